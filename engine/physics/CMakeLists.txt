@@ -1,0 +1,1 @@
+# Sources of engine/physics/ (target_sources(minav_engine PRIVATE ...)).

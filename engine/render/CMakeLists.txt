@@ -1,0 +1,1 @@
+# Sources of engine/render/ (target_sources(minav_engine PRIVATE ...)).

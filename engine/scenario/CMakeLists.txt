@@ -1,0 +1,1 @@
+# Sources of engine/scenario/ (target_sources(minav_engine PRIVATE ...)).

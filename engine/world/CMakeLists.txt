@@ -1,0 +1,1 @@
+# Sources of engine/world/ (target_sources(minav_engine PRIVATE ...)).

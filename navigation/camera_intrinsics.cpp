@@ -1,0 +1,49 @@
+#include "navigation/camera_intrinsics.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace minav::navigation {
+
+CameraIntrinsics CameraIntrinsics::from_hfov(int width, int height, double hfov_deg) {
+  if (!(hfov_deg > 0.0 && hfov_deg < 180.0)) {
+    throw InputError("hfov_deg: expected a value in (0, 180), got " + std::to_string(hfov_deg));
+  }
+  CameraIntrinsics k;
+  k.width = width;
+  k.height = height;
+  k.fx = 0.5 * width / std::tan(0.5 * hfov_deg * std::numbers::pi / 180.0);
+  k.fy = k.fx;
+  // Pixel centres are at integer coordinates, so the image centre is at (w - 1) / 2.
+  k.cx = 0.5 * (width - 1);
+  k.cy = 0.5 * (height - 1);
+  k.validate();
+  return k;
+}
+
+CameraIntrinsics CameraIntrinsics::scaled(double factor) const {
+  CameraIntrinsics k = *this;
+  k.width = static_cast<int>(std::lround(width * factor));
+  k.height = static_cast<int>(std::lround(height * factor));
+  k.fx = fx * factor;
+  k.fy = fy * factor;
+  // Keep pixel-centre conventions consistent: centre (c + 0.5) scales, then shift back.
+  k.cx = (cx + 0.5) * factor - 0.5;
+  k.cy = (cy + 0.5) * factor - 0.5;
+  return k;
+}
+
+void CameraIntrinsics::validate() const {
+  if (width <= 0 || height <= 0) {
+    throw InputError("camera: expected a positive width and height, got " + std::to_string(width) +
+                     " x " + std::to_string(height));
+  }
+  if (!(fx > 0.0) || !(fy > 0.0)) {
+    throw InputError("camera: expected positive focal lengths fx, fy");
+  }
+}
+
+}  // namespace minav::navigation

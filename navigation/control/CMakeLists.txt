@@ -1,0 +1,1 @@
+# Sources of navigation/control/ (target_sources(minav_navigation PRIVATE ...)).

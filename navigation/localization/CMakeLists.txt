@@ -1,0 +1,1 @@
+# Sources of navigation/localization/ (target_sources(minav_navigation PRIVATE ...)).

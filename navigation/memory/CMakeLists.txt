@@ -1,0 +1,1 @@
+# Sources of navigation/memory/ (target_sources(minav_navigation PRIVATE ...)).

@@ -1,0 +1,1 @@
+# Sources of navigation/mi/ (target_sources(minav_navigation PRIVATE ...)).

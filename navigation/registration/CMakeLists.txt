@@ -1,0 +1,1 @@
+# Sources of navigation/registration/ (target_sources(minav_navigation PRIVATE ...)).

@@ -1,0 +1,1 @@
+minav_add_test(core_test SOURCES log_test.cpp LIBS minav_core)

@@ -1,0 +1,1 @@
+minav_add_test(navigation_camera_test SOURCES camera_intrinsics_test.cpp LIBS minav_navigation)

@@ -1,0 +1,1 @@
+# Tests of the minav CLI (exit codes, JSON output).

@@ -1,0 +1,4 @@
+add_subdirectory(minav)
+if(MINAV_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace minav::cli {
+
+/// Exit codes of the minav CLI.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;    ///< The job ran but failed its thresholds.
+inline constexpr int kExitBadInput = 2;  ///< Bad command line, file or value.
+
+/// A subcommand: its CLI11 node and what to run when it was chosen. `run` returns the exit code;
+/// it may throw minav::InputError for bad input (mapped to exit code 2).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+// Each subcommand lives in its own file and registers itself on the root app.
+// Command add_drive_command(CLI::App& root);
+
+}  // namespace minav::cli
