@@ -32,8 +32,11 @@ BodyVelocity CommandShaper::step(const PioneerParams& p, BodyVelocity command, d
   const double v_target = std::clamp(command.v_mps, -p.max_speed_mps, p.max_speed_mps);
   const double w_target =
       std::clamp(command.omega_radps, -p.max_yaw_rate_radps, p.max_yaw_rate_radps);
-  current_.v_mps = rate_limit(current_.v_mps, v_target, p.max_accel_mps2, p.max_decel_mps2, dt_s);
-  current_.omega_radps = rate_limit(current_.omega_radps, w_target, p.max_yaw_accel_radps2,
+  const double alpha = 1.0 - std::exp(-dt_s / p.motor_time_constant_s);
+  const double v_lagged = current_.v_mps + alpha * (v_target - current_.v_mps);
+  const double w_lagged = current_.omega_radps + alpha * (w_target - current_.omega_radps);
+  current_.v_mps = rate_limit(current_.v_mps, v_lagged, p.max_accel_mps2, p.max_decel_mps2, dt_s);
+  current_.omega_radps = rate_limit(current_.omega_radps, w_lagged, p.max_yaw_accel_radps2,
                                     p.max_yaw_decel_radps2, dt_s);
   return current_;
 }
@@ -55,12 +58,6 @@ BodyVelocity body_velocity_of_wheels(const PioneerParams& p, WheelPair wheel_rad
   const double right_mps = wheel_radps.right * p.wheel_radius_m;
   const double left_mps = wheel_radps.left * p.wheel_radius_m;
   return {0.5 * (right_mps + left_mps), (right_mps - left_mps) / p.track_m};
-}
-
-double FirstOrderLag::step(double target, double time_constant_s, double dt_s) {
-  const double alpha = 1.0 - std::exp(-dt_s / time_constant_s);
-  value_ += alpha * (target - value_);
-  return value_;
 }
 
 }  // namespace minav::engine

@@ -16,15 +16,24 @@ struct WheelPair {
   double right = 0.0;
 };
 
-/// The command shaping of the robot's firmware, applied first in the drive chain:
-///   command (v, omega) -> clamp to |v| <= max_speed, |omega| <= max_yaw_rate
-///                      -> rate limit (acceleration when |speed| grows, deceleration when it
-///                         shrinks; a sign change decelerates to zero first)
-///                      -> shaped (v, omega), the velocity profile the motors are asked to follow.
-/// Copyable state; the limits are read from the parameters on every step.
+/// The command shaping between a velocity command and the wheel motors. Per step, for v and
+/// likewise for omega:
+///   1. clamp the command: |v| <= max_speed_mps, |omega| <= max_yaw_rate_radps;
+///   2. first-order lag toward it, the response of the motors' speed loops, discretized exactly
+///      for a target held over the step: proposed = y + (1 - exp(-dt / tau)) (u - y), with
+///      tau = motor_time_constant_s;
+///   3. rate limit the change: |v| grows by at most max_accel_mps2 * dt and shrinks by at most
+///      max_decel_mps2 * dt (yaw limits for omega); a sign change stops at zero first.
+/// The lag's state is the limited output, so large command changes follow the acceleration ramp
+/// and end in the lag's exponential tail, small ones follow the lag alone, and the limits hold
+/// exactly on the output (a lag after the limiter would overshoot them on a reversal, a lag
+/// before it would wind up and keep accelerating after a stop command).
+/// The output goes to wheel_speed_targets_radps() and on to the joint motors, whose torque limit
+/// is the last limit of the chain (PhysicsWorld). Copyable state; the limits are read from the
+/// parameters on every step.
 class CommandShaper {
  public:
-  /// Advances the profile by dt toward `command` and returns the shaped velocity.
+  /// Advances the shaping by dt toward `command` and returns the shaped velocity.
   BodyVelocity step(const PioneerParams& params, BodyVelocity command, double dt_s);
 
   /// The last shaped velocity.
@@ -44,20 +53,5 @@ class CommandShaper {
 /// without saturation.
 [[nodiscard]] BodyVelocity body_velocity_of_wheels(const PioneerParams& params,
                                                    WheelPair wheel_radps);
-
-/// The motor model's speed loop: a first-order lag with time constant tau, discretized exactly
-/// for a target held constant over each step: y += (1 - exp(-dt / tau)) * (u - y). Its output is
-/// the velocity target of the Bullet joint motor, which follows it within the torque limit. A
-/// lag never steepens a ramp, so the shaped acceleration limits still hold after it.
-class FirstOrderLag {
- public:
-  /// Advances the lag by dt toward `target` and returns the new output.
-  double step(double target, double time_constant_s, double dt_s);
-
-  [[nodiscard]] double value() const { return value_; }
-
- private:
-  double value_ = 0.0;
-};
 
 }  // namespace minav::engine

@@ -7,6 +7,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -91,8 +92,9 @@ struct Robot {
 
   BodyVelocity command;
   CommandShaper shaper;
-  FirstOrderLag lag_left;
-  FirstOrderLag lag_right;
+  WheelPair wheel_targets_radps;
+  // Integrated wheel speed targets: the servo's reference angles (see drive_wheel_motors).
+  WheelPair reference_angle_rad;
   WheelEncoder encoder_left;
   WheelEncoder encoder_right;
   double last_angle_left_rad = 0.0;
@@ -131,6 +133,11 @@ struct PhysicsWorld::Impl {
                                                        solver.get(), configuration.get());
     world->setGravity(btVector3(0.0, 0.0, -params.gravity_mps2));
     world->getSolverInfo().m_numIterations = params.solver_iterations;
+    // Warm-start multibody contacts and friction with the full impulse of the previous step: the
+    // iterative solver then converges on resting contact, where a partial warm start leaves a
+    // residual that lets a parked robot slide by micrometres per second.
+    world->getSolverInfo().m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+    world->getSolverInfo().m_articulatedWarmstartingFactor = 1.0;
 
     floor_shape = std::make_unique<btStaticPlaneShape>(btVector3(0.0, 0.0, 1.0), 0.0);
     floor = std::make_unique<btRigidBody>(0.0, nullptr, floor_shape.get());
@@ -202,6 +209,7 @@ struct PhysicsWorld::Impl {
   }
 
   void spawn(double x_m, double y_m, double yaw_rad);
+  void drive_wheel_motors(Robot& r) const;
   void step();
   bool chassis_touched_obstacle() const;
 };
@@ -311,16 +319,34 @@ bool PhysicsWorld::Impl::chassis_touched_obstacle() const {
   return false;
 }
 
+// Each wheel motor servos its joint to the speed target and to the reference angle, the target's
+// integral: a PI speed loop. The angle term removes the steady velocity error the iterative
+// solver leaves (without it a parked robot creeps by tens of micrometres per second) and holds
+// the wheels at zero command, as the robot's own servo does. Anti-windup: the reference stays
+// within kWindow of the wheel's angle, so a blocked wheel does not store a jump for later.
+void PhysicsWorld::Impl::drive_wheel_motors(Robot& r) const {
+  constexpr double kWindow = 0.05;    // rad, 5 mm of tyre
+  constexpr double kAngleGain = 0.2;  // fraction of the angle error corrected per step
+  const double dt = params.time_step_s;
+  const auto servo = [&](btMultiBodyJointMotor* motor, int link, double target_radps,
+                         double& reference) {
+    const double angle = r.body->getJointPos(link);
+    reference = std::clamp(reference, angle - kWindow, angle + kWindow);
+    motor->setPositionTarget(reference, kAngleGain);
+    motor->setVelocityTarget(target_radps, 1.0);
+    reference += target_radps * dt;
+  };
+  servo(r.motor_left, kLinkLeftWheel, r.wheel_targets_radps.left, r.reference_angle_rad.left);
+  servo(r.motor_right, kLinkRightWheel, r.wheel_targets_radps.right, r.reference_angle_rad.right);
+}
+
 void PhysicsWorld::Impl::step() {
   const double dt = params.time_step_s;
   if (robot) {
     Robot& r = *robot;
     const BodyVelocity shaped = r.shaper.step(params, r.command, dt);
-    const WheelPair targets = wheel_speed_targets_radps(params, shaped);
-    r.motor_left->setVelocityTarget(
-        r.lag_left.step(targets.left, params.motor_time_constant_s, dt));
-    r.motor_right->setVelocityTarget(
-        r.lag_right.step(targets.right, params.motor_time_constant_s, dt));
+    r.wheel_targets_radps = wheel_speed_targets_radps(params, shaped);
+    drive_wheel_motors(r);
   }
   world->stepSimulation(dt, 0, dt);
   ++steps;
@@ -490,7 +516,7 @@ RobotState PhysicsWorld::robot_state() const {
   const double yaw = s.ground_truth_2d.yaw_rad;
   s.velocity = {v_B.x() * std::cos(yaw) + v_B.y() * std::sin(yaw), omega.z()};
   s.shaped_command = r.shaper.current();
-  s.wheel_targets_radps = {r.lag_left.value(), r.lag_right.value()};
+  s.wheel_targets_radps = r.wheel_targets_radps;
   s.wheel_speeds_radps = {r.body->getJointVel(kLinkLeftWheel),
                           r.body->getJointVel(kLinkRightWheel)};
   s.ticks_left = r.encoder_left.ticks(p.encoder_ticks_per_rev);

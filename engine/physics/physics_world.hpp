@@ -34,7 +34,7 @@ struct RobotState {
   BodyVelocity velocity;
   /// The command after the firmware's limits (CommandShaper) this step.
   BodyVelocity shaped_command;
-  /// Wheel speed targets after the motor lag, as sent to the joint motors (rad/s).
+  /// Wheel speed targets of the shaped command, as sent to the joint motors (rad/s).
   WheelPair wheel_targets_radps;
   /// True wheel rotation speeds (rad/s), positive rolling forward.
   WheelPair wheel_speeds_radps;
@@ -58,10 +58,12 @@ struct RobotState {
 /// bodies.
 ///
 /// The drive chain, in the order applied in step():
-///   set_command (v, omega) -> CommandShaper (speed limits, acceleration limits: the firmware)
-///   -> wheel_speed_targets_radps (differential drive, rim-speed saturation)
-///   -> FirstOrderLag per wheel (motor speed loop, motor_time_constant_s)
-///   -> Bullet joint velocity motor (torque limit wheel_max_torque_nm) -> contact with the floor.
+///   set_command (v, omega)
+///   -> CommandShaper: clamp to the speed limits, first-order motor lag (motor_time_constant_s),
+///      acceleration/deceleration limits (see drive_model.hpp for why in this order)
+///   -> wheel_speed_targets_radps: differential drive, rim-speed saturation
+///   -> one btMultiBodyJointMotor per wheel: a PI servo to the speed target and its integral,
+///      impulse capped at wheel_max_torque_nm * dt (the torque limit) -> tyre contact.
 ///
 /// Determinism: one fixed step of time_step_s per step() (Bullet's stepSimulation(dt, 0): no
 /// substeps, no interpolation), one thread, no sleeping, a fresh world per run. Identical calls

@@ -1,0 +1,4 @@
+# Tests of engine/physics/: the drive chain without Bullet, then the simulated robot.
+minav_add_test(engine_physics_drive_model_test SOURCES drive_model_test.cpp LIBS minav_engine)
+minav_add_test(engine_physics_world_test SOURCES physics_world_test.cpp LIBS minav_engine)
+minav_add_test(engine_physics_robot_motion_test SOURCES robot_motion_test.cpp LIBS minav_engine)
