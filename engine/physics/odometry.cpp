@@ -7,7 +7,7 @@ namespace minav::engine {
 
 std::int64_t WheelEncoder::ticks(int ticks_per_rev) const {
   const double tick_rad = 2.0 * std::numbers::pi / ticks_per_rev;
-  return static_cast<std::int64_t>(std::floor(measured_angle_rad_ / tick_rad));
+  return static_cast<std::int64_t>(std::floor(measured_angle_rad_ / tick_rad + 0.5));
 }
 
 void DeadReckoning::reset(const Pose2D& start, std::int64_t ticks_left, std::int64_t ticks_right) {

@@ -14,7 +14,8 @@ struct Pose2D {
 };
 
 /// An incremental wheel encoder: it accumulates the measured rotation of its wheel and reports
-/// whole ticks (floor of measured angle / tick angle), like a quadrature counter.
+/// whole ticks, like a quadrature counter. The wheel starts half a tick from an edge (count =
+/// floor(angle / tick + 1/2)), so that a parked wheel's micro-motion does not toggle the count.
 class WheelEncoder {
  public:
   /// Adds one step's rotation as measured (true rotation times any noise factor).

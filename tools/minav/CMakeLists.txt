@@ -1,6 +1,7 @@
 # The minav CLI: where engine/ and navigation/ meet.
 add_executable(minav
   main.cpp
+  drive_command.cpp
   json_output.cpp)
 target_include_directories(minav PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(minav PRIVATE minav_engine minav_navigation CLI11::CLI11

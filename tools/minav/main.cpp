@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   root.set_version_flag("--version", "minav 0.1.0");
 
   std::vector<Command> commands;
-  // commands.push_back(add_drive_command(root));
+  commands.push_back(add_drive_command(root));
 
   try {
     root.parse(argc, argv);

@@ -86,12 +86,16 @@ TEST(WheelMapping, DifferentialDriveRoundTripsAndSaturatesRims) {
   EXPECT_NEAR(scaled.v_mps / scaled.omega_radps, 1.2 / 2.0, 1e-12);  // same curvature
 }
 
-TEST(WheelEncoder, CountsWholeTicksTowardMinusInfinity) {
+TEST(WheelEncoder, CountsWholeTicksFromHalfATickOffAnEdge) {
   WheelEncoder encoder;
   const double tick = 2.0 * std::numbers::pi / 500.0;
-  encoder.add_rotation(2.5 * tick);
+  encoder.add_rotation(-0.4 * tick);  // jitter at rest does not count
+  EXPECT_EQ(encoder.ticks(500), 0);
+  encoder.add_rotation(0.8 * tick);
+  EXPECT_EQ(encoder.ticks(500), 0);
+  encoder.add_rotation(2.0 * tick);  // 2.4 ticks
   EXPECT_EQ(encoder.ticks(500), 2);
-  encoder.add_rotation(-3.0 * tick);
+  encoder.add_rotation(-3.0 * tick);  // -0.6 ticks
   EXPECT_EQ(encoder.ticks(500), -1);
 }
 
