@@ -1,1 +1,7 @@
 # Sources of engine/scenario/ (target_sources(minav_engine PRIVATE ...)).
+# Scenario files (strict YAML), teach driver, drift scoring and the run's output files.
+target_sources(minav_engine PRIVATE
+  scenario.cpp
+  scenario_read.cpp
+  scenario_write.cpp)
+target_link_libraries(minav_engine PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

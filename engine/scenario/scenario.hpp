@@ -1,0 +1,153 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace minav::engine {
+
+/// A point of the ground plane in the world frame (x forward, y left), in metres.
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+  bool operator==(const Point2&) const = default;
+};
+
+/// A planar pose in the world frame: position in metres and heading in degrees (as in the file).
+struct Pose2Config {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw_deg = 0.0;
+  bool operator==(const Pose2Config&) const = default;
+};
+
+/// The robot's camera: image size, field of view and mounting on the robot base.
+struct CameraConfig {
+  int width = 640;          ///< Image width in pixels.
+  int height = 480;         ///< Image height in pixels.
+  double hfov_deg = 60.0;   ///< Horizontal field of view.
+  double height_m = 0.45;   ///< Optical centre above the floor.
+  double forward_m = 0.15;  ///< Optical centre ahead of the robot's base origin.
+  double pitch_deg = 0.0;   ///< Pitch of the optical axis, positive looking down.
+  bool operator==(const CameraConfig&) const = default;
+};
+
+/// The teach phase: a path-following driver (pure pursuit on ground truth) drives the waypoints.
+struct TeachConfig {
+  std::vector<Point2> waypoints;         ///< Required; the robot starts at the first one.
+  double speed_mps = 0.3;                ///< Cruise speed on straight stretches.
+  double camera_rate_hz = 15.0;          ///< Rate of recorded camera frames (simulated time).
+  double lighting = 1.0;                 ///< Scale of every light's intensity.
+  double emissive_scale = 1.0;           ///< Scale of emissive materials (windows, lamps).
+  double lookahead_m = 0.4;              ///< Pure-pursuit lookahead at cruise speed.
+  double min_lookahead_m = 0.12;         ///< Lookahead floor at low speed (in corners).
+  double corner_speed_mps = 0.08;        ///< Speed through a 90 degree corner.
+  double max_angular_speed_radps = 0.8;  ///< Angular speed limit of the driver.
+  double max_accel_mps2 = 0.3;           ///< Acceleration and braking limit of the driver.
+  double goal_tolerance_m = 0.03;        ///< The driver stops this close to the last waypoint.
+  double timeout_s = 600.0;              ///< The teach phase fails after this simulated time.
+  bool operator==(const TeachConfig&) const = default;
+};
+
+/// A person walking through the scene during the repeat phase (rendered, and an obstacle).
+struct WalkerConfig {
+  std::vector<Point2> waypoints;  ///< Required; walked in order from the first one.
+  double speed_mps = 1.0;         ///< Walking speed.
+  bool loop = true;               ///< Back to the first waypoint at the end (else stop there).
+  double start_time_s = 0.0;      ///< Repeat time at which the walker starts moving.
+  double radius_m = 0.25;         ///< Radius of the walker's body (collision cylinder).
+  double height_m = 1.7;          ///< Height of the walker.
+  bool operator==(const WalkerConfig&) const = default;
+};
+
+/// The repeat phase: the navigation stack drives the robot from `start` along the memory.
+struct RepeatConfig {
+  Pose2Config start;                  ///< Start pose; default: the taught start and heading.
+  double speed_mps = 0.08;            ///< Forward speed on straight stretches (paper: 0.08).
+  double turn_speed_mps = 0.05;       ///< Forward speed while turning (paper: 0.05).
+  double camera_rate_hz = 5.0;        ///< Navigator rate = camera rate (paper: 5 Hz).
+  double lighting = 1.0;              ///< Scale of every light's intensity (0.4: dimmed).
+  double emissive_scale = 1.0;        ///< Scale of emissive materials (brighter windows: > 1).
+  double timeout_s = 900.0;           ///< The run ends (failed) after this simulated time.
+  double lost_timeout_s = 10.0;       ///< The run ends (failed) when lost this long.
+  std::vector<WalkerConfig> walkers;  ///< People walking during the repeat.
+  bool operator==(const RepeatConfig&) const = default;
+};
+
+/// Mapping (key-image selection) thresholds, paper Sect. II-C.
+struct MappingConfig {
+  double min_normalized_mi = 0.45;  ///< New key image when MI / MI(I_c, I_c) falls below this.
+  double max_shift_deg = 3.0;       ///< ... or the registered shift exceeds this heading angle.
+  bool operator==(const MappingConfig&) const = default;
+};
+
+/// Parameters of the navigation stack, as plain data (engine/ does not include navigation/; the
+/// CLI maps this onto the navigation library's own parameters).
+struct NavigationConfig {
+  int bins = 8;                   ///< Histogram bins of MI (paper: 8).
+  int levels = 3;                 ///< Pyramid levels of registration (paper: 3).
+  double epsilon = 0.15;          ///< Switching threshold on normalized MI, Sect. II-E.
+  double lambda = 1.0;            ///< Gain of the omega law, eq. (26).
+  double h1 = 0.7;                ///< Weight of I_N in eq. (26).
+  double h2 = 0.3;                ///< Weight of I_NN in eq. (26).
+  int switch_iterations = 4;      ///< Coarse registration iterations for switching.
+  double turn_omega_radps = 0.1;  ///< |omega| above which the robot slows to turn_speed_mps.
+  MappingConfig mapping;
+  bool operator==(const NavigationConfig&) const = default;
+};
+
+/// Simulation settings.
+struct PhysicsConfig {
+  double dt_s = 1.0 / 240.0;  ///< Fixed physics step (at most 1/240 s).
+  bool operator==(const PhysicsConfig&) const = default;
+};
+
+/// The kind of a light source.
+enum class LightType { kPoint, kDirectional, kSpot };
+
+/// One light added to the world (when `lights` is empty, the world file's own lights are used).
+struct LightConfig {
+  LightType type = LightType::kPoint;
+  std::array<double, 3> position{0.0, 0.0, 2.5};    ///< World position in metres (point, spot).
+  std::array<double, 3> direction{0.0, 0.0, -1.0};  ///< Direction (directional, spot).
+  double intensity = 1.0;                           ///< Relative intensity (before `lighting`).
+  double spot_angle_deg = 45.0;                     ///< Half-angle of a spot's cone.
+  bool operator==(const LightConfig&) const = default;
+};
+
+/// Pass thresholds of a run.
+struct PassConfig {
+  double max_lateral_drift_m = 0.07;  ///< Largest |lateral drift| allowed (at most 0.15).
+  double rms_lateral_drift_m = 0.05;  ///< Largest RMS lateral drift allowed.
+  bool reach_end = true;              ///< Whether the run must reach the taught end.
+  double end_tolerance_m = 0.3;       ///< "Reached" = final position this close to the end.
+  int max_collisions = 0;             ///< Collisions allowed.
+  bool operator==(const PassConfig&) const = default;
+};
+
+/// A whole experiment: one world, one taught path, one repeat run and its pass thresholds.
+/// Every field has the unit of its name; angles are in degrees where the name says `_deg`.
+struct Scenario {
+  std::string name;             ///< Required; [A-Za-z0-9_-]+, names the output folder.
+  std::string description;      ///< Free text.
+  std::filesystem::path world;  ///< Required; absolute after loading (file-relative in YAML).
+  std::uint64_t seed = 1;       ///< Seed of the run's one RNG.
+  CameraConfig camera;
+  TeachConfig teach;
+  RepeatConfig repeat;
+  NavigationConfig navigation;
+  PhysicsConfig physics;
+  std::vector<LightConfig> lights;
+  PassConfig pass;
+  bool operator==(const Scenario&) const = default;
+};
+
+/// The name of a light type as written in scenario files ("point", "directional", "spot").
+[[nodiscard]] const char* to_string(LightType type);
+
+/// The pose where the teach phase starts: the first waypoint, heading to the second.
+[[nodiscard]] Pose2Config teach_start_pose(const TeachConfig& teach);
+
+}  // namespace minav::engine

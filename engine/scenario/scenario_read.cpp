@@ -1,0 +1,545 @@
+// Strict loading of scenario files: defaults -> file -> --set overrides, then cross-field checks.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <system_error>
+
+#include "core/error.hpp"
+#include "engine/scenario/scenario_io.hpp"
+#include "engine/scenario/scenario_schema.hpp"
+
+namespace minav::engine {
+namespace internal {
+namespace {
+
+template <class T>
+struct IsVector : std::false_type {};
+template <class T>
+struct IsVector<std::vector<T>> : std::true_type {
+  using Item = T;
+};
+
+template <class T>
+inline constexpr bool kIsMappingList = false;
+template <class T>
+inline constexpr bool kIsMappingList<std::vector<T>> = kIsMapping<T>;
+
+/// Where values come from: a file (locations from YAML marks) or one --set override.
+struct ReadContext {
+  std::string source;  // "scenarios/room.yaml" or "--set repeat.speed_mps"
+  bool is_override = false;
+  std::filesystem::path base_dir;
+  std::map<std::string, std::string>* locations = nullptr;
+
+  [[nodiscard]] std::string where(const YAML::Node& node) const {
+    if (is_override)
+      return source;
+    const YAML::Mark mark = node.Mark();
+    if (mark.is_null())
+      return source;
+    return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+  }
+};
+
+[[noreturn]] void fail(const ReadContext& ctx, const YAML::Node& node, const std::string& path,
+                       const std::string& what) {
+  // An override's source already names its key path ("--set repeat.speed_mps").
+  const bool named = path.empty() || (ctx.is_override && ctx.source == "--set " + path);
+  throw InputError(where_what(ctx.where(node), named ? what : path + ": " + what));
+}
+
+std::string describe_node(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "nothing";
+}
+
+std::string section_name(const std::string& path) {
+  return path.empty() ? "the top level" : path;
+}
+
+double read_number(const YAML::Node& node, const std::string& path, const ReadContext& ctx) {
+  if (!node.IsScalar())
+    fail(ctx, node, path, "expected a number, got " + describe_node(node));
+  const std::string& text = node.Scalar();
+  if (node.Tag() == "!")
+    fail(ctx, node, path, "expected a number, got the quoted string '" + text + "'");
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+    fail(ctx, node, path, "expected a number, got '" + text + "'");
+  }
+  return value;
+}
+
+template <class Int>
+Int read_integer(const YAML::Node& node, const std::string& path, const ReadContext& ctx,
+                 const char* expected) {
+  if (!node.IsScalar() || node.Tag() == "!") {
+    fail(ctx, node, path, std::string("expected ") + expected + ", got " + describe_node(node));
+  }
+  const std::string& text = node.Scalar();
+  Int value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec == std::errc::result_out_of_range)
+    fail(ctx, node, path, "'" + text + "' is too large");
+  if (ec != std::errc() || end != text.data() + text.size()) {
+    fail(ctx, node, path, std::string("expected ") + expected + ", got '" + text + "'");
+  }
+  return value;
+}
+
+void check_range(double value, const std::string& shown, const Spec& spec, const YAML::Node& node,
+                 const std::string& path, const ReadContext& ctx) {
+  const bool above_min = spec.min_open ? value > spec.min : value >= spec.min;
+  const bool below_max = spec.max_open ? value < spec.max : value <= spec.max;
+  if (!above_min || !below_max) {
+    fail(ctx, node, path, shown + " is out of range (expected " + range_text(spec) + ")");
+  }
+}
+
+void read_leaf(const YAML::Node& node, double& out, const Spec& spec, const std::string& path,
+               const ReadContext& ctx) {
+  const double value = read_number(node, path, ctx);
+  check_range(value, node.Scalar(), spec, node, path, ctx);
+  out = value;
+}
+
+void read_leaf(const YAML::Node& node, int& out, const Spec& spec, const std::string& path,
+               const ReadContext& ctx) {
+  const int value = read_integer<int>(node, path, ctx, "an integer");
+  check_range(value, node.Scalar(), spec, node, path, ctx);
+  out = value;
+}
+
+void read_leaf(const YAML::Node& node, std::uint64_t& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  out = read_integer<std::uint64_t>(node, path, ctx, "a non-negative integer");
+}
+
+void read_leaf(const YAML::Node& node, bool& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  if (node.IsScalar() && node.Tag() != "!") {
+    const std::string& t = node.Scalar();
+    if (t == "true" || t == "True" || t == "TRUE") {
+      out = true;
+      return;
+    }
+    if (t == "false" || t == "False" || t == "FALSE") {
+      out = false;
+      return;
+    }
+  }
+  fail(ctx, node, path, "expected true or false, got " + describe_node(node));
+}
+
+void read_leaf(const YAML::Node& node, std::string& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  if (!node.IsScalar())
+    fail(ctx, node, path, "expected a string, got " + describe_node(node));
+  out = node.Scalar();
+}
+
+void read_leaf(const YAML::Node& node, std::filesystem::path& out, const Spec&,
+               const std::string& path, const ReadContext& ctx) {
+  if (!node.IsScalar() || node.Scalar().empty()) {
+    fail(ctx, node, path, "expected a file path, got " + describe_node(node));
+  }
+  out = std::filesystem::absolute(ctx.base_dir / node.Scalar()).lexically_normal();
+}
+
+void read_leaf(const YAML::Node& node, Point2& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  if (!node.IsSequence() || node.size() != 2) {
+    fail(ctx, node, path, "expected a point [x, y] of 2 numbers, got " + describe_node(node));
+  }
+  out.x = read_number(node[0], path + ".x", ctx);
+  out.y = read_number(node[1], path + ".y", ctx);
+}
+
+void read_leaf(const YAML::Node& node, std::array<double, 3>& out, const Spec&,
+               const std::string& path, const ReadContext& ctx) {
+  if (!node.IsSequence() || node.size() != 3) {
+    fail(ctx, node, path, "expected [x, y, z] of 3 numbers, got " + describe_node(node));
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    out[i] = read_number(node[i], path + "." + std::to_string(i), ctx);
+  }
+}
+
+void read_leaf(const YAML::Node& node, LightType& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  if (node.IsScalar()) {
+    for (LightType t : {LightType::kPoint, LightType::kDirectional, LightType::kSpot}) {
+      if (node.Scalar() == to_string(t)) {
+        out = t;
+        return;
+      }
+    }
+  }
+  fail(ctx, node, path, "expected one of point, directional, spot, got " + describe_node(node));
+}
+
+template <class T>
+void read_value(const YAML::Node& node, T& out, const Spec& spec, const std::string& path,
+                const ReadContext& ctx);
+
+template <class T>
+void read_struct(const YAML::Node& node, T& out, const std::string& path, const ReadContext& ctx);
+
+template <class T>
+void read_list(const YAML::Node& node, std::vector<T>& out, const Spec& spec,
+               const std::string& path, const ReadContext& ctx) {
+  if (!node.IsSequence())
+    fail(ctx, node, path, "expected a list, got " + describe_node(node));
+  if (static_cast<int>(node.size()) < spec.min_items) {
+    fail(ctx, node, path,
+         "expected at least " + std::to_string(spec.min_items) + " items, got " +
+             std::to_string(node.size()));
+  }
+  std::vector<T> items(node.size());
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    read_value(node[i], items[i], Spec{}, path + "." + std::to_string(i), ctx);
+  }
+  out = std::move(items);
+}
+
+template <class T>
+void read_value(const YAML::Node& node, T& out, const Spec& spec, const std::string& path,
+                const ReadContext& ctx) {
+  if constexpr (kIsMapping<T>) {
+    read_struct(node, out, path, ctx);
+  } else if constexpr (IsVector<T>::value) {
+    read_list(node, out, spec, path, ctx);
+  } else {
+    read_leaf(node, out, spec, path, ctx);
+  }
+}
+
+/// Collects the key names of a struct (for "expected one of").
+struct KeyCollector {
+  std::vector<std::string> names;
+  template <class M>
+  void field(const char* name, const M&, const Spec&) {
+    names.emplace_back(name);
+  }
+  [[nodiscard]] bool has(const std::string& name) const {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  }
+  [[nodiscard]] std::string joined() const {
+    std::string text;
+    for (const std::string& n : names)
+      text += (text.empty() ? "" : ", ") + n;
+    return text;
+  }
+};
+
+struct Entry {
+  std::string name;
+  YAML::Node key;
+  YAML::Node value;
+};
+
+/// Reads the fields of one mapping that the file names; complains about required ones it lacks.
+struct FieldReader {
+  const std::vector<Entry>& entries;
+  const YAML::Node& map_node;
+  const std::string& path;
+  const ReadContext& ctx;
+
+  template <class M>
+  void field(const char* name, M& member, const Spec& spec) {
+    for (const Entry& e : entries) {
+      if (e.name != name)
+        continue;
+      const std::string field_path = join_path(path, name);
+      if (ctx.locations != nullptr)
+        (*ctx.locations)[field_path] = ctx.where(e.key);
+      read_value(e.value, member, spec, field_path, ctx);
+      return;
+    }
+    if (spec.required) {
+      throw InputError(where_what(ctx.where(map_node), std::string("missing required key '") +
+                                                           name + "' in " + section_name(path)));
+    }
+  }
+};
+
+template <class T>
+void read_struct(const YAML::Node& node, T& out, const std::string& path, const ReadContext& ctx) {
+  if (!node.IsMap()) {
+    fail(ctx, node, path.empty() ? "scenario" : path,
+         "expected a mapping, got " + describe_node(node));
+  }
+  KeyCollector known;
+  Schema<T>::describe(known, out);
+  std::vector<Entry> entries;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node key = it->first;
+    if (!key.IsScalar())
+      fail(ctx, key, path, "expected a key name, got " + describe_node(key));
+    const std::string& name = key.Scalar();
+    if (!known.has(name)) {
+      throw InputError(
+          where_what(ctx.where(key), "unknown key '" + name + "' in " + section_name(path) +
+                                         " (expected one of: " + known.joined() + ")"));
+    }
+    for (const Entry& e : entries) {
+      if (e.name == name) {
+        throw InputError(where_what(ctx.where(key), "duplicate key '" + name + "' in " +
+                                                        section_name(path) + " (first at " +
+                                                        ctx.where(e.key) + ")"));
+      }
+    }
+    entries.push_back({name, key, it->second});
+  }
+  FieldReader reader{entries, node, path, ctx};
+  Schema<T>::describe(reader, out);
+}
+
+YAML::Node parse_yaml(std::string_view text, const std::string& source) {
+  try {
+    return YAML::Load(std::string(text));
+  } catch (const YAML::ParserException& e) {
+    const std::string where =
+        source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    throw InputError(where_what(where, "YAML syntax error: " + e.msg));
+  }
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(path);
+  while (std::getline(in, part, '.'))
+    parts.push_back(part);
+  if (!path.empty() && path.back() == '.')
+    parts.emplace_back();
+  return parts;
+}
+
+/// Applies one override: walks the key path through the schema and reads the value at its end.
+struct OverrideApplier {
+  const std::vector<std::string>& parts;
+  std::size_t index;
+  const YAML::Node& value;
+  const ReadContext& ctx;
+  bool found = false;
+
+  [[nodiscard]] std::string path_to(std::size_t end) const {
+    std::string p;
+    for (std::size_t i = 0; i <= end; ++i)
+      p = join_path(p, parts[i]);
+    return p;
+  }
+
+  template <class M>
+  void field(const char* name, M& member, const Spec& spec) {
+    if (found || parts[index] != name)
+      return;
+    found = true;
+    descend(member, spec, index);
+  }
+
+  template <class M>
+  void descend(M& member, const Spec& spec, std::size_t at) const {
+    const std::string here = path_to(at);
+    if (at + 1 == parts.size()) {
+      read_value(value, member, spec, here, ctx);
+      if (ctx.locations != nullptr)
+        (*ctx.locations)[here] = ctx.source;
+      return;
+    }
+    if constexpr (kIsMapping<M>) {
+      OverrideApplier sub{parts, at + 1, value, ctx};
+      Schema<M>::describe(sub, member);
+      if (!sub.found) {
+        KeyCollector known;
+        Schema<M>::describe(known, member);
+        throw InputError(where_what(ctx.source, "unknown key '" + parts[at + 1] + "' in " + here +
+                                                    " (expected one of: " + known.joined() + ")"));
+      }
+    } else if constexpr (kIsMappingList<M>) {
+      const std::string& item = parts[at + 1];
+      std::size_t i = 0;
+      const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), i);
+      if (ec != std::errc() || end != item.data() + item.size() || i >= member.size()) {
+        throw InputError(where_what(ctx.source, "'" + item + "' is not an item of " + here +
+                                                    " (it has " + std::to_string(member.size()) +
+                                                    " items)"));
+      }
+      descend(member[i], Spec{}, at + 1);
+    } else {
+      throw InputError(where_what(
+          ctx.source,
+          "'" + here + "' is a value, not a mapping; cannot set '" + parts[at + 1] + "' in it"));
+    }
+  }
+};
+
+void apply_override(Scenario& scenario, const ScenarioOverride& o,
+                    std::map<std::string, std::string>& locations) {
+  ReadContext ctx{"--set " + o.path, true, std::filesystem::current_path(), &locations};
+  const std::vector<std::string> parts = split_path(o.path);
+  for (const std::string& p : parts) {
+    if (p.empty())
+      throw InputError(where_what(ctx.source, "empty component in the key path"));
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(where_what(ctx.source, "cannot read '" + o.value + "' as YAML: " + e.msg));
+  }
+  OverrideApplier root{parts, 0, value, ctx};
+  Schema<Scenario>::describe(root, scenario);
+  if (!root.found) {
+    KeyCollector known;
+    Schema<Scenario>::describe(known, scenario);
+    throw InputError(
+        where_what(ctx.source, "unknown key '" + parts[0] +
+                                   "' in the top level (expected one of: " + known.joined() + ")"));
+  }
+}
+
+bool starts_with_path(const std::string& path, const std::string& prefix) {
+  return path == prefix || path.rfind(prefix + ".", 0) == 0;
+}
+
+/// Cross-field checks, after every override, with the location of the field concerned.
+struct Validator {
+  const Scenario& s;
+  const std::map<std::string, std::string>& locations;
+  const std::string& source;
+
+  [[nodiscard]] std::string where(std::string path) const {
+    while (true) {
+      const auto it = locations.find(path);
+      if (it != locations.end())
+        return it->second;
+      const auto dot = path.rfind('.');
+      if (dot == std::string::npos)
+        return source;
+      path.resize(dot);
+    }
+  }
+  void require(bool ok, const std::string& path, const std::string& what) const {
+    if (!ok)
+      throw InputError(where_what(where(path), path + ": " + what));
+  }
+  void distinct_points(const std::vector<Point2>& points, const std::string& path) const {
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const double d = std::hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);
+      require(d > 1e-6, path,
+              "waypoints " + std::to_string(i - 1) + " and " + std::to_string(i) +
+                  " coincide (expected distinct consecutive waypoints)");
+    }
+  }
+  void run() const {
+    bool name_ok = !s.name.empty();
+    for (char c : s.name) {
+      const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '_' || c == '-';
+      name_ok = name_ok && ok;
+    }
+    require(name_ok, "name", "'" + s.name + "' is not a valid name (expected [A-Za-z0-9_-]+)");
+    require(s.teach.waypoints.size() >= 2, "teach.waypoints", "expected at least 2 waypoints");
+    distinct_points(s.teach.waypoints, "teach.waypoints");
+    require(s.teach.min_lookahead_m <= s.teach.lookahead_m, "teach.min_lookahead_m",
+            "expected <= teach.lookahead_m (" + format_number(s.teach.lookahead_m) + ")");
+    require(s.teach.corner_speed_mps <= s.teach.speed_mps, "teach.corner_speed_mps",
+            "expected <= teach.speed_mps (" + format_number(s.teach.speed_mps) + ")");
+    require(s.repeat.turn_speed_mps <= s.repeat.speed_mps, "repeat.turn_speed_mps",
+            "expected <= repeat.speed_mps (" + format_number(s.repeat.speed_mps) + ")");
+    for (std::size_t i = 0; i < s.repeat.walkers.size(); ++i) {
+      const std::string p = "repeat.walkers." + std::to_string(i) + ".waypoints";
+      require(!s.repeat.walkers[i].waypoints.empty(), p, "expected at least 1 waypoint");
+      distinct_points(s.repeat.walkers[i].waypoints, p);
+    }
+    require(s.navigation.h1 + s.navigation.h2 > 0.0, "navigation.h2",
+            "h1 + h2 must be > 0 (eq. (26) would give no command)");
+    require(
+        s.pass.rms_lateral_drift_m <= s.pass.max_lateral_drift_m, "pass.rms_lateral_drift_m",
+        "expected <= pass.max_lateral_drift_m (" + format_number(s.pass.max_lateral_drift_m) + ")");
+    for (std::size_t i = 0; i < s.lights.size(); ++i) {
+      const LightConfig& l = s.lights[i];
+      const double n = std::hypot(l.direction[0], l.direction[1], l.direction[2]);
+      require(l.type == LightType::kPoint || n > 1e-9, "lights." + std::to_string(i) + ".direction",
+              "expected a non-zero direction for a " + std::string(to_string(l.type)) + " light");
+    }
+  }
+};
+
+}  // namespace
+}  // namespace internal
+
+ScenarioOverride parse_override(std::string_view text) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw InputError(where_what("--set " + std::string(text), "expected key.path=value"));
+  }
+  return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+}
+
+Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
+                        const std::filesystem::path& base_dir,
+                        const std::vector<ScenarioOverride>& overrides) {
+  using namespace internal;
+  std::map<std::string, std::string> locations;
+  const ReadContext ctx{source, false, base_dir, &locations};
+  const YAML::Node root = parse_yaml(yaml_text, source);
+  Scenario scenario;
+  read_struct(root, scenario, "", ctx);
+
+  for (const ScenarioOverride& o : overrides)
+    apply_override(scenario, o, locations);
+
+  // The default start is the taught start; derive it from the final waypoints, then let
+  // overrides of single start fields (repeat.start.y=0.05) apply on top of it.
+  const bool start_given = locations.count("repeat.start") > 0;
+  if (!start_given && scenario.teach.waypoints.size() >= 2) {
+    scenario.repeat.start = teach_start_pose(scenario.teach);
+    for (const ScenarioOverride& o : overrides) {
+      if (starts_with_path(o.path, "repeat.start"))
+        apply_override(scenario, o, locations);
+    }
+  }
+  Validator{scenario, locations, source}.run();
+  return scenario;
+}
+
+Scenario load_scenario(const std::filesystem::path& file,
+                       const std::vector<ScenarioOverride>& overrides) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError(where_what(file.string(), "cannot open the scenario file"));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), file.string(), file.parent_path(), overrides);
+}
+
+void check_scenario_files(const Scenario& scenario) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(scenario.world, ec)) {
+    throw InputError(where_what("scenario '" + scenario.name + "'",
+                                "world file " + scenario.world.string() + " does not exist"));
+  }
+}
+
+}  // namespace minav::engine

@@ -1,0 +1,298 @@
+#pragma once
+
+// The one description of every scenario field (name, documentation, constraints), shared by the
+// loader, the --set overrides, the resolved-scenario writer and the field table of the README.
+// Internal to engine/scenario/.
+
+#include <limits>
+
+#include "engine/scenario/scenario.hpp"
+
+namespace minav::engine::internal {
+
+/// What a field accepts: its documentation, whether it is required, a numeric range and, for
+/// lists, the minimum number of items.
+struct Spec {
+  const char* doc = "";
+  bool required = false;
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false;
+  bool max_open = false;
+  int min_items = 0;
+
+  [[nodiscard]] constexpr Spec needed() const {
+    Spec s = *this;
+    s.required = true;
+    return s;
+  }
+  [[nodiscard]] constexpr Spec positive() const { return above(0.0); }
+  [[nodiscard]] constexpr Spec non_negative() const { return at_least(0.0); }
+  [[nodiscard]] constexpr Spec at_least(double v) const {
+    Spec s = *this;
+    s.min = v;
+    s.min_open = false;
+    return s;
+  }
+  [[nodiscard]] constexpr Spec above(double v) const {
+    Spec s = *this;
+    s.min = v;
+    s.min_open = true;
+    return s;
+  }
+  [[nodiscard]] constexpr Spec at_most(double v) const {
+    Spec s = *this;
+    s.max = v;
+    s.max_open = false;
+    return s;
+  }
+  [[nodiscard]] constexpr Spec below(double v) const {
+    Spec s = *this;
+    s.max = v;
+    s.max_open = true;
+    return s;
+  }
+  [[nodiscard]] constexpr Spec items(int n) const {
+    Spec s = *this;
+    s.min_items = n;
+    return s;
+  }
+};
+
+constexpr Spec doc(const char* text) {
+  return Spec{text};
+}
+
+/// Schema<T>::describe(visitor, value) calls visitor.field(key, member, spec) for every field of
+/// a struct, in file order. Specialized for every struct that is a YAML mapping.
+template <class T>
+struct Schema {
+  static constexpr bool kIsMapping = false;
+};
+
+template <class T>
+inline constexpr bool kIsMapping = Schema<T>::kIsMapping;
+
+template <>
+struct Schema<Pose2Config> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class P>
+  static void describe(V& v, P& p) {
+    v.field("x", p.x, doc("x position in the world frame [m]").needed());
+    v.field("y", p.y, doc("y position in the world frame (left) [m]").needed());
+    v.field("yaw_deg", p.yaw_deg,
+            doc("heading, counter-clockwise from +x [deg]").needed().at_least(-360).at_most(360));
+  }
+};
+
+template <>
+struct Schema<CameraConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class C>
+  static void describe(V& v, C& c) {
+    v.field("width", c.width,
+            doc("image width [px]; lower it for fast runs").at_least(16).at_most(8192));
+    v.field("height", c.height, doc("image height [px]").at_least(16).at_most(8192));
+    v.field("hfov_deg", c.hfov_deg, doc("horizontal field of view [deg]").above(1).below(179));
+    v.field("height_m", c.height_m, doc("optical centre above the floor [m]").above(0).at_most(3));
+    v.field("forward_m", c.forward_m,
+            doc("optical centre ahead of the robot base origin [m]").at_least(-1).at_most(1));
+    v.field(
+        "pitch_deg", c.pitch_deg,
+        doc("pitch of the optical axis, positive looking down [deg]").at_least(-89).at_most(89));
+  }
+};
+
+template <>
+struct Schema<TeachConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class T>
+  static void describe(V& v, T& t) {
+    v.field("waypoints", t.waypoints,
+            doc("taught path [[x, y], ...] in the world frame [m]; the robot starts on the first, "
+                "heading to the second")
+                .needed()
+                .items(2));
+    v.field("speed_mps", t.speed_mps, doc("driver cruise speed [m/s]").above(0).at_most(1.5));
+    v.field("camera_rate_hz", t.camera_rate_hz,
+            doc("recorded frames per simulated second [Hz]").above(0).at_most(240));
+    v.field("lighting", t.lighting,
+            doc("scale of every light's intensity").at_least(0).at_most(10));
+    v.field("emissive_scale", t.emissive_scale,
+            doc("scale of emissive materials (windows, lamps)").at_least(0).at_most(100));
+    v.field("lookahead_m", t.lookahead_m,
+            doc("pure-pursuit lookahead at cruise speed [m]").above(0).at_most(5));
+    v.field("min_lookahead_m", t.min_lookahead_m,
+            doc("lookahead at low speed, in corners [m]").above(0).at_most(5));
+    v.field("corner_speed_mps", t.corner_speed_mps,
+            doc("driver speed through a 90 deg corner [m/s]").above(0).at_most(1.5));
+    v.field("max_angular_speed_radps", t.max_angular_speed_radps,
+            doc("driver angular speed limit [rad/s]").above(0).at_most(10));
+    v.field("max_accel_mps2", t.max_accel_mps2,
+            doc("driver acceleration and braking limit [m/s^2]").above(0).at_most(10));
+    v.field("goal_tolerance_m", t.goal_tolerance_m,
+            doc("the driver stops this close to the last waypoint [m]").above(0).at_most(1));
+    v.field("timeout_s", t.timeout_s, doc("teach fails after this simulated time [s]").above(0));
+  }
+};
+
+template <>
+struct Schema<WalkerConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class W>
+  static void describe(V& v, W& w) {
+    v.field("waypoints", w.waypoints, doc("walked path [[x, y], ...] [m]").needed().items(1));
+    v.field("speed_mps", w.speed_mps, doc("walking speed [m/s]").non_negative().at_most(3));
+    v.field("loop", w.loop,
+            doc("walk back to the first waypoint and repeat (else stop at the end)"));
+    v.field("start_time_s", w.start_time_s,
+            doc("repeat time at which the walker starts [s]").non_negative());
+    v.field("radius_m", w.radius_m,
+            doc("body radius (collision cylinder) [m]").above(0).at_most(1));
+    v.field("height_m", w.height_m, doc("body height [m]").above(0).at_most(2.5));
+  }
+};
+
+template <>
+struct Schema<RepeatConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class R>
+  static void describe(V& v, R& r) {
+    v.field("start", r.start,
+            doc("start pose {x, y, yaw_deg}; default: the taught start, heading to waypoint 2"));
+    v.field("speed_mps", r.speed_mps,
+            doc("forward speed [m/s] (paper: 0.08)").above(0).at_most(1.5));
+    v.field("turn_speed_mps", r.turn_speed_mps,
+            doc("forward speed while turning [m/s] (paper: 0.05)").above(0).at_most(1.5));
+    v.field("camera_rate_hz", r.camera_rate_hz,
+            doc("camera and navigator rate [Hz] (paper: 5)").above(0).at_most(240));
+    v.field("lighting", r.lighting,
+            doc("scale of every light's intensity (0.4: dimmed)").at_least(0).at_most(10));
+    v.field("emissive_scale", r.emissive_scale,
+            doc("scale of emissive materials (> 1: brighter windows)").at_least(0).at_most(100));
+    v.field("timeout_s", r.timeout_s,
+            doc("the run ends, failed, after this simulated time [s]").above(0));
+    v.field("lost_timeout_s", r.lost_timeout_s,
+            doc("the run ends, failed, after being lost this long [s]").above(0));
+    v.field("walkers", r.walkers, doc("people walking during the repeat (list)"));
+  }
+};
+
+template <>
+struct Schema<MappingConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class M>
+  static void describe(V& v, M& m) {
+    v.field(
+        "min_normalized_mi", m.min_normalized_mi,
+        doc("new key image when MI(I_c, I_k) / MI(I_c, I_c) falls below this").above(0).below(1));
+    v.field("max_shift_deg", m.max_shift_deg,
+            doc("... or when the registered shift exceeds this heading angle [deg]")
+                .above(0)
+                .at_most(45));
+  }
+};
+
+template <>
+struct Schema<NavigationConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class N>
+  static void describe(V& v, N& n) {
+    v.field("bins", n.bins, doc("histogram bins of MI (paper: 8)").at_least(2).at_most(256));
+    v.field("levels", n.levels,
+            doc("pyramid levels of registration (paper: 3)").at_least(1).at_most(8));
+    v.field("epsilon", n.epsilon,
+            doc("switching threshold on normalized MI (paper: 0.15)").above(0).below(1));
+    v.field("lambda", n.lambda,
+            doc("gain of the omega law, eq. (26) (paper: 1.0)").above(0).at_most(100));
+    v.field("h1", n.h1, doc("weight of I_N in eq. (26) (paper: 0.7)").at_least(0).at_most(1));
+    v.field("h2", n.h2, doc("weight of I_NN in eq. (26) (paper: 0.3)").at_least(0).at_most(1));
+    v.field(
+        "switch_iterations", n.switch_iterations,
+        doc("coarse registration iterations when switching (paper: 3-4)").at_least(1).at_most(100));
+    v.field("turn_omega_radps", n.turn_omega_radps,
+            doc("|omega| above which the robot slows to turn_speed_mps [rad/s]").non_negative());
+    v.field("mapping", n.mapping, doc("key-image selection thresholds"));
+  }
+};
+
+template <>
+struct Schema<PhysicsConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class P>
+  static void describe(V& v, P& p) {
+    v.field("dt_s", p.dt_s, doc("fixed physics step [s]").above(0).at_most(1.0 / 240.0));
+  }
+};
+
+template <>
+struct Schema<LightConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class L>
+  static void describe(V& v, L& l) {
+    v.field("type", l.type, doc("point, directional or spot"));
+    v.field("position", l.position, doc("[x, y, z] in the world frame [m] (point, spot)"));
+    v.field("direction", l.direction, doc("[x, y, z] direction of the light (directional, spot)"));
+    v.field("intensity", l.intensity,
+            doc("relative intensity, scaled by `lighting`").at_least(0).at_most(1000));
+    v.field("spot_angle_deg", l.spot_angle_deg,
+            doc("half-angle of a spot's cone [deg]").above(0).at_most(90));
+  }
+};
+
+template <>
+struct Schema<PassConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class P>
+  static void describe(V& v, P& p) {
+    v.field("max_lateral_drift_m", p.max_lateral_drift_m,
+            doc("largest |lateral drift| allowed [m] (paper: within 0.07)").above(0).at_most(0.15));
+    v.field("rms_lateral_drift_m", p.rms_lateral_drift_m,
+            doc("largest RMS lateral drift allowed [m]").above(0).at_most(0.15));
+    v.field("reach_end", p.reach_end, doc("whether the run must reach the taught end"));
+    v.field("end_tolerance_m", p.end_tolerance_m,
+            doc("reached = final position this close to the taught end [m]").above(0).at_most(2));
+    v.field("max_collisions", p.max_collisions, doc("collisions allowed").at_least(0));
+  }
+};
+
+template <>
+struct Schema<Scenario> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class S>
+  static void describe(V& v, S& s) {
+    v.field("name", s.name, doc("scenario name, [A-Za-z0-9_-]+; names the output folder").needed());
+    v.field("description", s.description, doc("free text"));
+    v.field("world", s.world,
+            doc("world mesh (any assimp-readable file), relative to the scenario file; checked "
+                "when a run starts")
+                .needed());
+    v.field("seed", s.seed, doc("seed of the run's one RNG"));
+    v.field("camera", s.camera, doc("camera"));
+    v.field("teach", s.teach, doc("teach phase"));
+    v.field("repeat", s.repeat, doc("repeat phase"));
+    v.field("navigation", s.navigation, doc("navigation stack parameters"));
+    v.field("physics", s.physics, doc("simulation"));
+    v.field("lights", s.lights, doc("lights (list); empty: the world file's own lights"));
+    v.field("pass", s.pass, doc("pass thresholds"));
+  }
+};
+
+}  // namespace minav::engine::internal
+
+#include <string>
+
+namespace minav::engine::internal {
+
+/// The shortest decimal text that reads back to exactly `value` (std::to_chars).
+[[nodiscard]] std::string format_number(double value);
+
+/// "a.b" from "a" and "b"; "b" when the prefix is empty.
+[[nodiscard]] inline std::string join_path(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+/// The text of a range constraint, e.g. "> 0 and <= 1.5"; empty when unconstrained.
+[[nodiscard]] std::string range_text(const Spec& spec);
+
+}  // namespace minav::engine::internal
