@@ -3,5 +3,9 @@
 target_sources(minav_engine PRIVATE
   scenario.cpp
   scenario_read.cpp
-  scenario_write.cpp)
+  scenario_write.cpp
+  polyline.cpp
+  drift.cpp
+  teach_driver.cpp
+  run_outputs.cpp)
 target_link_libraries(minav_engine PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
