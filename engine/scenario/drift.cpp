@@ -77,10 +77,18 @@ DriftResult score_lateral_drift(const std::vector<Point2>& taught,
   result.stats.p95_m = quantile(magnitudes, 0.95);
   result.stats.final_m = result.samples.back().lateral_m;
 
+  // Reached: some sample matched within the tolerance of the taught length came within the
+  // tolerance of the end point (an overshoot still counts; a path ending near its start does
+  // not count at the start).
   const Point2 end = path.points().back();
-  result.end_distance_m = std::hypot(repeat.back().x - end.x, repeat.back().y - end.y);
-  result.reached_end = result.end_distance_m <= options.end_tolerance_m &&
-                       result.max_along_m >= path.length_m() - options.end_tolerance_m;
+  result.end_distance_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < repeat.size(); ++k) {
+    if (result.samples[k].along_m < path.length_m() - options.end_tolerance_m)
+      continue;
+    result.end_distance_m =
+        std::min(result.end_distance_m, std::hypot(repeat[k].x - end.x, repeat[k].y - end.y));
+  }
+  result.reached_end = result.end_distance_m <= options.end_tolerance_m;
   return result;
 }
 
@@ -113,8 +121,10 @@ PassVerdict judge_run(const PassConfig& pass, const DriftResult& drift, int coll
                 metres(pass.rms_lateral_drift_m));
   }
   if (pass.reach_end && !drift.reached_end) {
-    f.push_back("end not reached (final position " + metres(drift.end_distance_m) +
-                " from the taught end, tolerance " + metres(pass.end_tolerance_m) + ")");
+    f.push_back(std::isfinite(drift.end_distance_m)
+                    ? "end not reached (closest " + metres(drift.end_distance_m) +
+                          " from the taught end, tolerance " + metres(pass.end_tolerance_m) + ")"
+                    : "end not reached (the repeat never got near the end of the taught path)");
   }
   if (collisions > pass.max_collisions) {
     f.push_back(std::to_string(collisions) + " collisions (" + std::to_string(pass.max_collisions) +

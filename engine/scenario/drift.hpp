@@ -15,8 +15,8 @@ struct DriftOptions {
   /// first position is projected onto the whole path. This keeps the match from jumping to a
   /// later (or earlier) part of a path that comes back near itself.
   double window_m = 1.0;
-  /// "Reached the end": the final position is within this distance of the taught end, and the
-  /// matched arc length came within it of the taught length.
+  /// "Reached the end": a repeat position whose matched arc length is within this distance of
+  /// the taught length comes within this distance of the taught end point.
   double end_tolerance_m = 0.3;
 };
 
@@ -42,7 +42,9 @@ struct DriftResult {
   std::vector<DriftSample> samples;
   DriftStats stats;
   bool reached_end = false;
-  double end_distance_m = 0.0;  ///< Final position to the taught end.
+  /// Closest distance to the taught end point of the positions matched within end_tolerance_m of
+  /// the taught length (infinity when none was).
+  double end_distance_m = 0.0;
   double taught_length_m = 0.0;
   double max_along_m = 0.0;  ///< Largest matched arc length.
 };

@@ -1,0 +1,294 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "engine/scenario/scenario_io.hpp"
+
+namespace {
+
+using minav::InputError;
+using minav::engine::parse_override;
+using minav::engine::parse_scenario;
+using minav::engine::Scenario;
+using minav::engine::ScenarioOverride;
+
+// Line numbers matter in these tests: keep the layout.
+const char* const kMinimal =
+    "name: room\n"                                   // 1
+    "world: ../worlds/room/room.glb\n"               // 2
+    "teach:\n"                                       // 3
+    "  waypoints: [[0, 0], [3, 0], [4, 1]]\n"        // 4
+    "repeat:\n"                                      // 5
+    "  speed_mps: 0.08\n"                            // 6
+    "  walkers: [{waypoints: [[5, 1], [5, -1]]}]\n"  // 7
+    "pass: {max_lateral_drift_m: 0.1}\n";            // 8
+
+std::string error_of(const std::string& text, const std::vector<ScenarioOverride>& overrides = {}) {
+  try {
+    (void)parse_scenario(text, "scenarios/room.yaml", "/base/scenarios", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(ScenarioLoad, MinimalFileGetsDefaultsAndFileValues) {
+  const Scenario s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios");
+  EXPECT_EQ(s.name, "room");
+  EXPECT_EQ(s.world, std::filesystem::path("/base/worlds/room/room.glb"));
+  ASSERT_EQ(s.teach.waypoints.size(), 3u);
+  EXPECT_EQ(s.teach.waypoints[2].x, 4.0);
+  EXPECT_EQ(s.repeat.speed_mps, 0.08);
+  EXPECT_EQ(s.repeat.turn_speed_mps, 0.05);  // default
+  ASSERT_EQ(s.repeat.walkers.size(), 1u);
+  EXPECT_EQ(s.repeat.walkers[0].speed_mps, 1.0);  // default
+  EXPECT_TRUE(s.repeat.walkers[0].loop);
+  EXPECT_EQ(s.pass.max_lateral_drift_m, 0.1);
+  EXPECT_EQ(s.physics.dt_s, 1.0 / 240.0);
+  // No start in the file: the taught start, heading to the second waypoint.
+  EXPECT_EQ(s.repeat.start.x, 0.0);
+  EXPECT_EQ(s.repeat.start.y, 0.0);
+  EXPECT_EQ(s.repeat.start.yaw_deg, 0.0);
+}
+
+TEST(ScenarioLoad, UnknownKeyNamesLineColumnSectionAndKnownKeys) {
+  const std::string text = replace(kMinimal, "  speed_mps: 0.08", "  sped_mps: 0.08");
+  EXPECT_EQ(error_of(text),
+            "scenarios/room.yaml:6:3: unknown key 'sped_mps' in repeat (expected one of: start, "
+            "speed_mps, turn_speed_mps, camera_rate_hz, lighting, emissive_scale, timeout_s, "
+            "lost_timeout_s, walkers)");
+}
+
+TEST(ScenarioLoad, UnknownKeyAtTopLevelAndInListItems) {
+  EXPECT_EQ(
+      error_of(std::string(kMinimal) + "colour: red\n")
+          .rfind("scenarios/room.yaml:9:1: unknown key 'colour' in the top level (expected one of: "
+                 "name, ",
+                 0),
+      0u);
+  const std::string text = replace(kMinimal, "{waypoints:", "{speed: 1, waypoints:");
+  EXPECT_EQ(
+      error_of(text).rfind(
+          "scenarios/room.yaml:7:14: unknown key 'speed' in repeat.walkers.0 (expected one of: "
+          "waypoints, speed_mps,",
+          0),
+      0u)
+      << error_of(text);
+}
+
+TEST(ScenarioLoad, WrongTypeNamesKeyPathAndExpectation) {
+  EXPECT_EQ(error_of(replace(kMinimal, "speed_mps: 0.08", "speed_mps: fast")),
+            "scenarios/room.yaml:6:14: repeat.speed_mps: expected a number, got 'fast'");
+  EXPECT_EQ(error_of(replace(kMinimal, "speed_mps: 0.08", "speed_mps: \"0.08\"")),
+            "scenarios/room.yaml:6:14: repeat.speed_mps: expected a number, got the quoted string "
+            "'0.08'");
+  EXPECT_EQ(error_of(replace(kMinimal, "speed_mps: 0.08", "speed_mps: [1]")),
+            "scenarios/room.yaml:6:14: repeat.speed_mps: expected a number, got a list");
+  EXPECT_EQ(
+      error_of(replace(kMinimal, "[4, 1]]", "[4, 1, 2]]")),
+      "scenarios/room.yaml:4:31: teach.waypoints.2: expected a point [x, y] of 2 numbers, got "
+      "a list");
+  EXPECT_EQ(error_of(replace(kMinimal, "[4, 1]]", "[4, x]]")),
+            "scenarios/room.yaml:4:35: teach.waypoints.2.y: expected a number, got 'x'");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "camera: {width: 64.5}\n"),
+            "scenarios/room.yaml:9:17: camera.width: expected an integer, got '64.5'");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "camera: 3\n"),
+            "scenarios/room.yaml:9:9: camera: expected a mapping, got '3'");
+  EXPECT_EQ(error_of(replace(kMinimal, "[5, -1]]}", "[5, -1]], loop: yes}")),
+            "scenarios/room.yaml:7:50: repeat.walkers.0.loop: expected true or false, got 'yes'");
+}
+
+TEST(ScenarioLoad, MissingRequiredFieldNamesItsSection) {
+  EXPECT_EQ(error_of(replace(kMinimal, "world: ../worlds/room/room.glb\n", "")),
+            "scenarios/room.yaml:1:1: missing required key 'world' in the top level");
+  EXPECT_EQ(
+      error_of(replace(kMinimal, "  waypoints: [[0, 0], [3, 0], [4, 1]]\n", "  speed_mps: 1\n")),
+      "scenarios/room.yaml:4:3: missing required key 'waypoints' in teach");
+  EXPECT_EQ(error_of(replace(kMinimal, "  speed_mps: 0.08\n", "  start: {x: 1, y: 2}\n")),
+            "scenarios/room.yaml:6:10: missing required key 'yaw_deg' in repeat.start");
+}
+
+TEST(ScenarioLoad, OutOfRangeNamesTheRange) {
+  EXPECT_EQ(
+      error_of(replace(kMinimal, "speed_mps: 0.08", "speed_mps: 0")),
+      "scenarios/room.yaml:6:14: repeat.speed_mps: 0 is out of range (expected > 0 and <= 1.5)");
+  EXPECT_EQ(
+      error_of(replace(kMinimal, "max_lateral_drift_m: 0.1", "max_lateral_drift_m: 0.2")),
+      "scenarios/room.yaml:8:29: pass.max_lateral_drift_m: 0.2 is out of range (expected > 0 and "
+      "<= 0.15)");
+  EXPECT_EQ(error_of(replace(kMinimal, "[[0, 0], [3, 0], [4, 1]]", "[[0, 0]]")),
+            "scenarios/room.yaml:4:14: teach.waypoints: expected at least 2 items, got 1");
+}
+
+TEST(ScenarioLoad, CrossFieldChecksNameTheField) {
+  EXPECT_EQ(
+      error_of(replace(kMinimal, "[3, 0], [4, 1]", "[0, 0], [4, 1]")),
+      "scenarios/room.yaml:4:3: teach.waypoints: waypoints 0 and 1 coincide (expected distinct "
+      "consecutive waypoints)");
+  EXPECT_EQ(error_of(replace(kMinimal, "  speed_mps: 0.08\n", "  speed_mps: 0.04\n")),
+            "scenarios/room.yaml:5:1: repeat.turn_speed_mps: expected <= repeat.speed_mps (0.04)");
+  EXPECT_EQ(
+      error_of(replace(kMinimal, "name: room", "name: my room")),
+      "scenarios/room.yaml:1:1: name: 'my room' is not a valid name (expected [A-Za-z0-9_-]+)");
+}
+
+TEST(ScenarioLoad, DuplicateKeysAndSyntaxErrorsAreReported) {
+  EXPECT_EQ(error_of(std::string(kMinimal) + "name: again\n"),
+            "scenarios/room.yaml:9:1: duplicate key 'name' in the top level (first at "
+            "scenarios/room.yaml:1:1)");
+  EXPECT_EQ(error_of("name: [\n").rfind("scenarios/room.yaml:", 0), 0u);
+  EXPECT_NE(error_of("name: [\n").find("YAML syntax error"), std::string::npos);
+  EXPECT_EQ(error_of(""), "scenarios/room.yaml: scenario: expected a mapping, got nothing");
+}
+
+TEST(ScenarioOverrides, ApplyAfterTheFileInOrder) {
+  const Scenario s = parse_scenario(
+      kMinimal, "scenarios/room.yaml", "/base/scenarios",
+      {parse_override("repeat.speed_mps=0.1"), parse_override("camera.width=160"),
+       parse_override("camera.width=320"), parse_override("repeat.walkers.0.loop=false"),
+       parse_override("teach.waypoints=[[1, 1], [2, 1]]"),
+       parse_override("lights=[{type: spot, position: [1, 2, 3]}]")});
+  EXPECT_EQ(s.repeat.speed_mps, 0.1);
+  EXPECT_EQ(s.camera.width, 320);
+  EXPECT_FALSE(s.repeat.walkers[0].loop);
+  ASSERT_EQ(s.teach.waypoints.size(), 2u);
+  EXPECT_EQ(s.teach.waypoints[0].x, 1.0);
+  // The derived start follows the final waypoints.
+  EXPECT_EQ(s.repeat.start.x, 1.0);
+  EXPECT_EQ(s.repeat.start.y, 1.0);
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].type, minav::engine::LightType::kSpot);
+  EXPECT_EQ(s.lights[0].position[2], 3.0);
+}
+
+TEST(ScenarioOverrides, SingleStartFieldAppliesOnTopOfTheDerivedStart) {
+  const Scenario s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
+                                    {parse_override("repeat.start.y=0.05")});
+  EXPECT_EQ(s.repeat.start.x, 0.0);
+  EXPECT_EQ(s.repeat.start.y, 0.05);
+  EXPECT_EQ(s.repeat.start.yaw_deg, 0.0);
+}
+
+TEST(ScenarioOverrides, ErrorsNameTheOverride) {
+  EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.speed_mps=fast")}),
+            "--set repeat.speed_mps: expected a number, got 'fast'");
+  EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.speed_mps=-1")}),
+            "--set repeat.speed_mps: -1 is out of range (expected > 0 and <= 1.5)");
+  EXPECT_EQ(
+      error_of(kMinimal, {parse_override("repeat.sped_mps=1")})
+          .rfind(
+              "--set repeat.sped_mps: unknown key 'sped_mps' in repeat (expected one of: start, ",
+              0),
+      0u);
+  EXPECT_EQ(error_of(kMinimal, {parse_override("camera.width.x=1")}),
+            "--set camera.width.x: 'camera.width' is a value, not a mapping; cannot set 'x' in it");
+  EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.walkers.3.loop=true")}),
+            "--set repeat.walkers.3.loop: '3' is not an item of repeat.walkers (it has 1 items)");
+  EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.start={x: 1}")}),
+            "--set repeat.start: missing required key 'y' in repeat.start");
+  // A cross-field check broken by an override names the override.
+  EXPECT_EQ(
+      error_of(kMinimal, {parse_override("repeat.turn_speed_mps=0.5")}),
+      "--set repeat.turn_speed_mps: repeat.turn_speed_mps: expected <= repeat.speed_mps (0.08)");
+  EXPECT_THROW((void)parse_override("camera.width"), InputError);
+  EXPECT_THROW((void)parse_override("=3"), InputError);
+  try {
+    (void)parse_override("camera.width");
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--set camera.width: expected key.path=value");
+  }
+}
+
+TEST(ScenarioResolved, WritesEveryValueAndLoadsBackEqual) {
+  Scenario s =
+      parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
+                     {parse_override("lights=[{type: directional, direction: [0.1, 0.2, -1]}]"),
+                      parse_override("repeat.start={x: 0.1, y: 0.05, yaw_deg: 2}"),
+                      parse_override("description='a: \"quoted\", # not a comment'")});
+  s.teach.speed_mps = 0.1 + 0.2;  // not a short decimal: must still round-trip exactly
+  s.seed = 18446744073709551615ull;
+  const std::string text = minav::engine::resolved_scenario_yaml(s);
+  for (const char* key :
+       {"lookahead_m:", "dt_s:", "max_collisions:", "switch_iterations:", "min_normalized_mi:",
+        "radius_m:", "spot_angle_deg:", "emissive_scale:"}) {
+    EXPECT_NE(text.find(key), std::string::npos) << key;
+  }
+  const Scenario back = parse_scenario(text, "resolved.yaml", "/elsewhere");
+  EXPECT_EQ(back, s) << text;
+  EXPECT_EQ(back.description, "a: \"quoted\", # not a comment");
+  EXPECT_EQ(minav::engine::resolved_scenario_yaml(back), text);
+}
+
+TEST(ScenarioResolved, FileWriterWritesTheSameText) {
+  const Scenario s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios");
+  const auto file = std::filesystem::path(MINAV_BINARY_DIR) / "scenario_resolved_test.yaml";
+  minav::engine::write_resolved_scenario(file, s);
+  EXPECT_EQ(minav::engine::load_scenario(file), s);
+  std::filesystem::remove(file);
+  EXPECT_THROW(minav::engine::write_resolved_scenario("/nonexistent/dir/x.yaml", s), InputError);
+}
+
+TEST(ScenarioFiles, WorldExistenceIsCheckedSeparately) {
+  const Scenario s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios");
+  try {
+    minav::engine::check_scenario_files(s);
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "scenario 'room': world file /base/worlds/room/room.glb does not exist");
+  }
+  Scenario here = s;
+  here.world = std::filesystem::path(MINAV_SOURCE_DIR) / "CMakeLists.txt";
+  EXPECT_NO_THROW(minav::engine::check_scenario_files(here));
+}
+
+TEST(ScenarioFiles, EveryShippedScenarioLoadsAndRoundTrips) {
+  const auto dir = std::filesystem::path(MINAV_SOURCE_DIR) / "scenarios";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml")
+      continue;
+    SCOPED_TRACE(entry.path().string());
+    const Scenario s = minav::engine::load_scenario(entry.path());
+    EXPECT_EQ(s.name, entry.path().stem().string()) << "file name and scenario name differ";
+    EXPECT_LE(s.pass.max_lateral_drift_m, 0.15);
+    EXPECT_EQ(s.world.parent_path().parent_path().filename(), "worlds");
+    EXPECT_EQ(parse_scenario(minav::engine::resolved_scenario_yaml(s), "resolved", "/"), s);
+    ++count;
+  }
+  EXPECT_GE(count, 5);
+}
+
+TEST(ScenarioFields, TableListsEveryKeyOfTheSchema) {
+  const auto fields = minav::engine::scenario_fields();
+  auto has = [&](const std::string& path) {
+    for (const auto& f : fields) {
+      if (f.path == path)
+        return true;
+    }
+    return false;
+  };
+  for (const char* p :
+       {"name", "world", "seed", "camera.width", "teach.waypoints", "repeat.start.yaw_deg",
+        "repeat.walkers[].loop", "navigation.mapping.max_shift_deg", "physics.dt_s",
+        "lights[].type", "pass.reach_end", "repeat.lost_timeout_s", "repeat.emissive_scale"}) {
+    EXPECT_TRUE(has(p)) << p;
+  }
+  for (const auto& f : fields) {
+    EXPECT_FALSE(f.meaning.empty()) << f.path;
+    EXPECT_FALSE(f.type.empty()) << f.path;
+  }
+  const std::string md = minav::engine::scenario_fields_markdown();
+  EXPECT_NE(md.find("| `repeat.speed_mps` | number, > 0 and <= 1.5 | 0.08 |"), std::string::npos)
+      << md;
+}
+
+}  // namespace
