@@ -1,4 +1,4 @@
 # Tests of engine/scenario/: scenario files, drift scoring, teach driver, run outputs, plots.
 minav_add_test(engine_scenario_test
-  SOURCES scenario_load_test.cpp drift_test.cpp
+  SOURCES scenario_load_test.cpp drift_test.cpp teach_driver_test.cpp
   LIBS minav_engine)

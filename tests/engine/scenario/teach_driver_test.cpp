@@ -1,0 +1,167 @@
+#include "engine/scenario/teach_driver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace {
+
+using minav::engine::DriveCommand;
+using minav::engine::Point2;
+using minav::engine::Polyline;
+using minav::engine::Pose2;
+using minav::engine::PurePursuitParams;
+using minav::engine::PurePursuitState;
+
+struct Drive {
+  std::vector<Pose2> poses;
+  std::vector<DriveCommand> commands;
+  bool finished = false;
+  double time_s = 0.0;
+};
+
+/// Drives a kinematic unicycle (exact arc integration) with the teach driver at a fixed step.
+Drive drive(const PurePursuitParams& params, const std::vector<Point2>& waypoints, Pose2 pose,
+            double dt_s = 1.0 / 240.0, double max_time_s = 300.0) {
+  const Polyline path(waypoints);
+  PurePursuitState state;
+  Drive d;
+  for (; d.time_s < max_time_s; d.time_s += dt_s) {
+    const DriveCommand c = pure_pursuit_step(params, path, state, pose, dt_s);
+    if (state.finished) {
+      d.finished = true;
+      EXPECT_EQ(c.v_mps, 0.0);
+      EXPECT_EQ(c.omega_radps, 0.0);
+      break;
+    }
+    d.commands.push_back(c);
+    const double yaw1 = pose.yaw_rad + c.omega_radps * dt_s;
+    if (std::abs(c.omega_radps) > 1e-12) {
+      const double r = c.v_mps / c.omega_radps;
+      pose.x += r * (std::sin(yaw1) - std::sin(pose.yaw_rad));
+      pose.y -= r * (std::cos(yaw1) - std::cos(pose.yaw_rad));
+    } else {
+      pose.x += c.v_mps * dt_s * std::cos(pose.yaw_rad);
+      pose.y += c.v_mps * dt_s * std::sin(pose.yaw_rad);
+    }
+    pose.yaw_rad = yaw1;
+    d.poses.push_back(pose);
+  }
+  return d;
+}
+
+double max_deviation(const Drive& d, const std::vector<Point2>& waypoints) {
+  const Polyline path(waypoints);
+  double worst = 0.0;
+  for (const Pose2& p : d.poses) {
+    // Distance to the polyline itself (not its extensions): clamp the arc to [0, length].
+    const auto proj = path.project({p.x, p.y});
+    double dist = std::abs(proj.lateral_m);
+    if (proj.arc_m < 0.0 || proj.arc_m > path.length_m()) {
+      const Point2 end = proj.arc_m < 0.0 ? waypoints.front() : waypoints.back();
+      dist = std::hypot(p.x - end.x, p.y - end.y);
+    }
+    worst = std::max(worst, dist);
+  }
+  return worst;
+}
+
+Pose2 start_of(const std::vector<Point2>& w) {
+  return {w[0].x, w[0].y, std::atan2(w[1].y - w[0].y, w[1].x - w[0].x)};
+}
+
+TEST(TeachDriver, FollowsRightAngleCornersWithinAFewCentimetresAndStopsAtTheEnd) {
+  const PurePursuitParams params;  // the scenario defaults
+  // Left, right and left 90 degree turns.
+  const std::vector<Point2> path{{0, 0}, {3, 0}, {3, 3}, {5, 3}, {5, 5}};
+  const Drive d = drive(params, path, start_of(path));
+  ASSERT_TRUE(d.finished) << "did not finish in " << d.time_s << " s";
+  const double deviation = max_deviation(d, path);
+  // Pure pursuit rounds a 90 degree corner by about 0.37 lookahead (4.4 cm with the defaults).
+  EXPECT_LT(deviation, 0.05) << "max distance to the taught polyline";
+  EXPECT_GT(deviation, 0.01) << "a rounded corner, not a corner cut to the exact vertex";
+  const Pose2& last = d.poses.back();
+  EXPECT_LT(std::hypot(last.x - 5.0, last.y - 5.0), params.goal_tolerance_m + 0.002);
+  double v_max = 0.0;
+  for (const DriveCommand& c : d.commands) {
+    v_max = std::max(v_max, c.v_mps);
+    EXPECT_LE(std::abs(c.omega_radps), params.max_angular_speed_radps + 1e-12);
+    EXPECT_GE(c.v_mps, 0.0);
+  }
+  EXPECT_NEAR(v_max, params.speed_mps, 1e-12) << "reaches cruise speed on the 3 m stretches";
+  // 10 m at up to 0.3 m/s with four slow corners: well under a minute, more than 10 / 0.3 s.
+  EXPECT_GT(d.time_s, 10.0 / 0.3);
+  EXPECT_LT(d.time_s, 60.0);
+}
+
+TEST(TeachDriver, SlowsDownIntoCorners) {
+  const PurePursuitParams params;
+  const std::vector<Point2> path{{0, 0}, {4, 0}, {4, 4}};
+  const Drive d = drive(params, path, start_of(path));
+  ASSERT_TRUE(d.finished);
+  // The speed where the robot is closest to the corner, and far before it.
+  double v_at_corner = 1.0;
+  double best = 1e9;
+  for (std::size_t i = 0; i < d.poses.size(); ++i) {
+    const double dist = std::hypot(d.poses[i].x - 4.0, d.poses[i].y);
+    if (dist < best) {
+      best = dist;
+      v_at_corner = d.commands[i].v_mps;
+    }
+  }
+  EXPECT_LE(v_at_corner, params.corner_speed_mps + 1e-9);
+  // Accelerations stay within the limit (speed rises at most max_accel * dt per step).
+  for (std::size_t i = 1; i < d.commands.size(); ++i) {
+    EXPECT_LE(d.commands[i].v_mps - d.commands[i - 1].v_mps, params.max_accel_mps2 / 240.0 + 1e-12);
+  }
+}
+
+TEST(TeachDriver, ConvergesFromAnOffsetStart) {
+  const PurePursuitParams params;
+  const std::vector<Point2> path{{0, 0}, {6, 0}};
+  const Drive d = drive(params, path, {0.0, 0.15, 10.0 * std::numbers::pi / 180.0});
+  ASSERT_TRUE(d.finished);
+  for (const Pose2& p : d.poses) {
+    if (p.x > 2.0) {
+      EXPECT_LT(std::abs(p.y), 0.01) << "at x = " << p.x;
+    }
+  }
+}
+
+TEST(TeachDriver, IsDeterministicAndStateIsCopyable) {
+  const PurePursuitParams params;
+  const std::vector<Point2> path{{0, 0}, {2, 0}, {2, 1}};
+  const Drive a = drive(params, path, start_of(path));
+  const Drive b = drive(params, path, start_of(path));
+  ASSERT_EQ(a.poses.size(), b.poses.size());
+  for (std::size_t i = 0; i < a.poses.size(); ++i) {
+    ASSERT_EQ(a.poses[i].x, b.poses[i].x);
+    ASSERT_EQ(a.poses[i].y, b.poses[i].y);
+  }
+  // Copying the state and stepping both copies gives the same command.
+  const Polyline line(path);
+  PurePursuitState s1;
+  (void)pure_pursuit_step(params, line, s1, {0.5, 0.01, 0.0}, 0.01);
+  PurePursuitState s2 = s1;
+  const DriveCommand c1 = pure_pursuit_step(params, line, s1, {0.6, 0.01, 0.0}, 0.01);
+  const DriveCommand c2 = pure_pursuit_step(params, line, s2, {0.6, 0.01, 0.0}, 0.01);
+  EXPECT_EQ(c1.v_mps, c2.v_mps);
+  EXPECT_EQ(c1.omega_radps, c2.omega_radps);
+  EXPECT_EQ(s1, s2);
+}
+
+TEST(TeachDriver, ParamsComeFromTheTeachConfig) {
+  minav::engine::TeachConfig teach;
+  teach.speed_mps = 0.25;
+  teach.lookahead_m = 0.5;
+  teach.goal_tolerance_m = 0.04;
+  const PurePursuitParams p = PurePursuitParams::from(teach);
+  EXPECT_EQ(p.speed_mps, 0.25);
+  EXPECT_EQ(p.lookahead_m, 0.5);
+  EXPECT_EQ(p.goal_tolerance_m, 0.04);
+  EXPECT_EQ(p.corner_speed_mps, teach.corner_speed_mps);
+}
+
+}  // namespace
