@@ -1,2 +1,3 @@
 minav_add_test(engine_io_test SOURCES io/tum_test.cpp LIBS minav_engine)
 add_subdirectory(physics)
+add_subdirectory(scenario)
