@@ -1,1 +1,6 @@
-# Sources of engine/world/ (target_sources(minav_engine PRIVATE ...)).
+# Sources of engine/world/: assimp world loading, lights, walkers, collision triangles.
+target_sources(minav_engine PRIVATE
+  person_mesh.cpp
+  walker.cpp
+  world_loader.cpp)
+target_link_libraries(minav_engine PRIVATE assimp::assimp)

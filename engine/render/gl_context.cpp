@@ -1,0 +1,163 @@
+#include "engine/render/gl_context.hpp"
+
+#include <GL/osmesa.h>
+
+#include <stdexcept>
+#include <vector>
+
+#include "core/error.hpp"
+
+#ifdef MINAV_HAVE_EGL
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#endif
+
+namespace minav::render {
+
+GlBackend parse_gl_backend(const std::string& name) {
+  if (name == "osmesa")
+    return GlBackend::kOsmesa;
+  if (name == "egl")
+    return GlBackend::kEglSurfaceless;
+  throw InputError("GL backend: expected 'osmesa' or 'egl', got '" + name + "'");
+}
+
+std::string to_string(GlBackend backend) {
+  return backend == GlBackend::kOsmesa ? "osmesa" : "egl";
+}
+
+bool gl_backend_available(GlBackend backend) {
+#ifdef MINAV_HAVE_EGL
+  (void)backend;
+  return true;
+#else
+  return backend == GlBackend::kOsmesa;
+#endif
+}
+
+namespace internal {
+namespace {
+
+class OsmesaContext final : public GlContext {
+ public:
+  OsmesaContext() {
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
+                           0};
+    context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (context_ == nullptr) {
+      throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context");
+    }
+    // The default framebuffer is never drawn to (rendering goes to an FBO); OSMesa still wants
+    // a colour buffer to make the context current.
+    buffer_.assign(4 * 4 * 4, 0);
+  }
+  ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+  OsmesaContext(const OsmesaContext&) = delete;
+  OsmesaContext& operator=(const OsmesaContext&) = delete;
+
+  void make_current() override {
+    if (OSMesaGetCurrentContext() == context_)
+      return;
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 4, 4)) {
+      throw std::runtime_error("OSMesa: cannot make the context current");
+    }
+  }
+  void* proc_address(const char* name) override {
+    return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+  }
+  [[nodiscard]] std::string backend_name() const override { return "osmesa"; }
+
+ private:
+  OSMesaContext context_ = nullptr;
+  std::vector<unsigned char> buffer_;
+};
+
+#ifdef MINAV_HAVE_EGL
+class EglContext final : public GlContext {
+ public:
+  EglContext() {
+    auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (get_platform_display == nullptr) {
+      throw std::runtime_error("EGL: eglGetPlatformDisplayEXT is not available");
+    }
+    display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, nullptr, nullptr)) {
+      throw std::runtime_error("EGL: cannot initialise the surfaceless platform");
+    }
+    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint count = 0;
+    if (!eglChooseConfig(display_, config_attribs, &config, 1, &count) || count < 1) {
+      config = nullptr;  // EGL_KHR_no_config_context: surfaceless needs no config.
+    }
+    if (!eglBindAPI(EGL_OPENGL_API))
+      throw std::runtime_error("EGL: cannot bind OpenGL");
+    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                      3,
+                                      EGL_CONTEXT_MINOR_VERSION,
+                                      3,
+                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      EGL_NONE};
+    context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attribs);
+    if (context_ == EGL_NO_CONTEXT) {
+      eglTerminate(display_);
+      throw std::runtime_error("EGL: cannot create an OpenGL 3.3 core context");
+    }
+  }
+  ~EglContext() override {
+    if (eglGetCurrentContext() == context_) {
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+  }
+  EglContext(const EglContext&) = delete;
+  EglContext& operator=(const EglContext&) = delete;
+
+  void make_current() override {
+    if (eglGetCurrentContext() == context_)
+      return;
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+      throw std::runtime_error("EGL: cannot make the context current");
+    }
+  }
+  void* proc_address(const char* name) override {
+    return reinterpret_cast<void*>(eglGetProcAddress(name));
+  }
+  [[nodiscard]] std::string backend_name() const override { return "egl"; }
+
+ private:
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+};
+#endif
+
+}  // namespace
+
+std::unique_ptr<GlContext> create_gl_context(GlBackend backend) {
+  if (backend == GlBackend::kOsmesa)
+    return std::make_unique<OsmesaContext>();
+#ifdef MINAV_HAVE_EGL
+  return std::make_unique<EglContext>();
+#else
+  throw InputError("GL backend 'egl': this build has no EGL (libegl-dev was not found)");
+#endif
+}
+
+}  // namespace internal
+}  // namespace minav::render

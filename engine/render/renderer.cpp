@@ -1,0 +1,442 @@
+#include "engine/render/renderer.hpp"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "core/log.hpp"
+#include "engine/render/gl_api.hpp"
+#include "engine/render/shaders.hpp"
+
+namespace minav::render {
+
+using internal::GlApi;
+using internal::ShaderVariant;
+
+namespace {
+
+struct GpuMesh {
+  GLuint vao = 0;
+  GLuint vbo = 0;
+  GLuint ibo = 0;
+  GLsizei index_count = 0;
+  int material = 0;
+};
+
+struct GpuMaterial {
+  GLuint base_texture = 0;
+  GLuint emissive_texture = 0;
+  Eigen::Vector3f base_color{1, 1, 1};
+  Eigen::Vector3f emissive{0, 0, 0};
+  bool emissive_on = false;
+};
+
+struct Program {
+  GLuint id = 0;
+  GLint view_proj = -1, model = -1, eye = -1, num_lights = -1, light_pos = -1, light_color = -1,
+        light_dir = -1, light_params = -1, ambient = -1, lighting_scale = -1, base_color = -1,
+        emissive = -1, base_texture = -1, emissive_texture = -1;
+};
+
+struct Target {
+  GLuint fbo = 0;
+  GLuint color = 0;
+  GLuint depth = 0;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  PinholeCamera camera;
+  RenderOptions options;
+  std::unique_ptr<internal::GlContext> context;
+  GlApi gl;
+  std::string description;
+
+  std::vector<GpuMaterial> materials;  // World materials, then each walker's.
+  std::vector<GpuMesh> meshes;
+  struct GpuWalker {
+    world::WalkerSpec spec;
+    std::vector<GpuMesh> meshes;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  };
+  std::vector<GpuWalker> walkers;
+  GLuint white_texture = 0;
+
+  // Light uniforms, packed once.
+  int num_lights = 0;
+  std::vector<float> light_pos, light_color, light_dir, light_params;
+  double ambient = 0.25;
+  double lighting_scale = 1.0;
+  double emissive_scale = 1.0;
+
+  std::map<int, Program> programs;
+  Target gray_target, color_target;
+  Eigen::Matrix4f projection;
+
+  void load_functions() {
+#define MINAV_GL_LOAD(type, name)                                      \
+  gl.name = reinterpret_cast<type>(context->proc_address("gl" #name)); \
+  if (gl.name == nullptr)                                              \
+    throw std::runtime_error("OpenGL entry point gl" #name " missing");
+    MINAV_GL_FUNCTIONS(MINAV_GL_LOAD)
+#undef MINAV_GL_LOAD
+  }
+
+  GLuint compile(GLenum type, const std::string& source) {
+    const GLuint s = gl.CreateShader(type);
+    const char* text = source.c_str();
+    gl.ShaderSource(s, 1, &text, nullptr);
+    gl.CompileShader(s);
+    GLint ok = 0;
+    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      std::array<char, 4096> log{};
+      gl.GetShaderInfoLog(s, static_cast<GLsizei>(log.size()), nullptr, log.data());
+      throw std::runtime_error(std::string("GLSL compile error: ") + log.data());
+    }
+    return s;
+  }
+
+  const Program& program(const ShaderVariant& v) {
+    const int key = (v.per_fragment_lighting ? 1 : 0) | (v.emissive ? 2 : 0) | (v.gray ? 4 : 0);
+    if (auto it = programs.find(key); it != programs.end())
+      return it->second;
+    Program p;
+    p.id = gl.CreateProgram();
+    const GLuint vs = compile(GL_VERTEX_SHADER, internal::vertex_shader_source(v));
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, internal::fragment_shader_source(v));
+    gl.AttachShader(p.id, vs);
+    gl.AttachShader(p.id, fs);
+    gl.LinkProgram(p.id);
+    gl.DeleteShader(vs);
+    gl.DeleteShader(fs);
+    GLint ok = 0;
+    gl.GetProgramiv(p.id, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      std::array<char, 4096> log{};
+      gl.GetProgramInfoLog(p.id, static_cast<GLsizei>(log.size()), nullptr, log.data());
+      throw std::runtime_error(std::string("GLSL link error: ") + log.data());
+    }
+    auto loc = [&](const char* name) { return gl.GetUniformLocation(p.id, name); };
+    p.view_proj = loc("u_view_proj");
+    p.model = loc("u_model");
+    p.eye = loc("u_eye");
+    p.num_lights = loc("u_num_lights");
+    p.light_pos = loc("u_light_pos");
+    p.light_color = loc("u_light_color");
+    p.light_dir = loc("u_light_dir");
+    p.light_params = loc("u_light_params");
+    p.ambient = loc("u_ambient");
+    p.lighting_scale = loc("u_lighting_scale");
+    p.base_color = loc("u_base_color");
+    p.emissive = loc("u_emissive");
+    p.base_texture = loc("u_base_texture");
+    p.emissive_texture = loc("u_emissive_texture");
+    gl.UseProgram(p.id);
+    gl.Uniform1i(p.base_texture, 0);
+    if (p.emissive_texture >= 0)
+      gl.Uniform1i(p.emissive_texture, 1);
+    return programs.emplace(key, p).first->second;
+  }
+
+  GLuint upload_texture(const cv::Mat& rgb) {
+    GLuint t = 0;
+    gl.GenTextures(1, &t);
+    gl.BindTexture(GL_TEXTURE_2D, t);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Image row 0 is the top; OpenGL's t = 0 is the bottom row (assimp flips glTF's v to match).
+    cv::Mat data;
+    cv::flip(rgb, data, 0);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, data.cols, data.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                  data.data);
+    gl.GenerateMipmap(GL_TEXTURE_2D);
+    gl.TexParameteri(
+        GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+        options.trilinear_filtering ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return t;
+  }
+
+  void add_materials(const std::vector<world::Material>& in) {
+    for (const world::Material& m : in) {
+      GpuMaterial g;
+      g.base_color = m.base_color;
+      g.emissive = m.emissive;
+      g.emissive_on = m.is_emissive();
+      g.base_texture =
+          m.base_color_texture.empty() ? white_texture : upload_texture(m.base_color_texture);
+      g.emissive_texture =
+          m.emissive_texture.empty() ? white_texture : upload_texture(m.emissive_texture);
+      materials.push_back(g);
+    }
+  }
+
+  GpuMesh upload_mesh(const world::Mesh& m, int material_offset) {
+    GpuMesh g;
+    g.material = m.material + material_offset;
+    g.index_count = static_cast<GLsizei>(m.indices.size());
+    std::vector<float> interleaved;
+    interleaved.reserve(m.positions.size() * 8);
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+      const Eigen::Vector2f uv = i < m.uvs.size() ? m.uvs[i] : Eigen::Vector2f::Zero();
+      const Eigen::Vector3f n = i < m.normals.size() ? m.normals[i] : Eigen::Vector3f::UnitZ();
+      interleaved.insert(interleaved.end(),
+                         {m.positions[i].x(), m.positions[i].y(), m.positions[i].z(), n.x(), n.y(),
+                          n.z(), uv.x(), uv.y()});
+    }
+    gl.GenVertexArrays(1, &g.vao);
+    gl.BindVertexArray(g.vao);
+    gl.GenBuffers(1, &g.vbo);
+    gl.BindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
+                  interleaved.data(), GL_STATIC_DRAW);
+    gl.GenBuffers(1, &g.ibo);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
+                  m.indices.data(), GL_STATIC_DRAW);
+    const GLsizei stride = 8 * sizeof(float);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                           reinterpret_cast<const void*>(3 * sizeof(float)));
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
+                           reinterpret_cast<const void*>(6 * sizeof(float)));
+    gl.BindVertexArray(0);
+    return g;
+  }
+
+  void pack_lights(const world::World& w) {
+    if (static_cast<int>(w.lights.size()) > internal::kMaxLights) {
+      log::warning("renderer: " + std::to_string(w.lights.size()) + " lights, only the first " +
+                   std::to_string(internal::kMaxLights) + " are used");
+    }
+    num_lights = std::min<int>(static_cast<int>(w.lights.size()), internal::kMaxLights);
+    for (int i = 0; i < num_lights; ++i) {
+      const world::Light& l = w.lights[static_cast<std::size_t>(i)];
+      const Eigen::Vector3f c = l.color * static_cast<float>(l.intensity);
+      const Eigen::Vector3f d = l.direction.normalized().cast<float>();
+      light_pos.insert(light_pos.end(),
+                       {static_cast<float>(l.position_m.x()), static_cast<float>(l.position_m.y()),
+                        static_cast<float>(l.position_m.z())});
+      light_color.insert(light_color.end(), {c.x(), c.y(), c.z()});
+      light_dir.insert(light_dir.end(), {d.x(), d.y(), d.z()});
+      const bool spot = l.type == world::Light::Type::kSpot;
+      const float deg = static_cast<float>(3.14159265358979323846 / 180.0);
+      const float cos_outer = spot ? std::cos(static_cast<float>(l.outer_cone_deg) * deg) : -2.0f;
+      float cos_inner = spot ? std::cos(static_cast<float>(l.inner_cone_deg) * deg) : -1.0f;
+      if (spot && cos_inner <= cos_outer)
+        cos_inner = cos_outer + 1e-4f;
+      light_params.insert(light_params.end(),
+                          {cos_inner, cos_outer, static_cast<float>(l.range_m), 0.0f});
+    }
+    ambient = w.ambient;
+  }
+
+  Target make_target(bool gray) {
+    Target t;
+    gl.GenFramebuffers(1, &t.fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    gl.GenRenderbuffers(1, &t.color);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, t.color);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, gray ? GL_R8 : GL_RGBA8, camera.width, camera.height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color);
+    gl.GenRenderbuffers(1, &t.depth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, t.depth);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, camera.width, camera.height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("renderer: incomplete framebuffer");
+    }
+    return t;
+  }
+
+  void set_lights(const Program& p) {
+    gl.Uniform1i(p.num_lights, num_lights);
+    if (num_lights > 0) {
+      gl.Uniform3fv(p.light_pos, num_lights, light_pos.data());
+      gl.Uniform3fv(p.light_color, num_lights, light_color.data());
+      gl.Uniform3fv(p.light_dir, num_lights, light_dir.data());
+      gl.Uniform4fv(p.light_params, num_lights, light_params.data());
+    }
+    gl.Uniform1f(p.ambient, static_cast<float>(ambient));
+    gl.Uniform1f(p.lighting_scale, static_cast<float>(lighting_scale));
+  }
+
+  void draw(const Eigen::Isometry3d& X_WC, bool gray) {
+    context->make_current();
+    Target& target = gray ? gray_target : color_target;
+    if (target.fbo == 0)
+      target = make_target(gray);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+    gl.Viewport(0, 0, camera.width, camera.height);
+    const auto bg = static_cast<float>(options.background);
+    gl.ClearColor(bg, bg, bg, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Disable(GL_CULL_FACE);
+
+    const Eigen::Matrix4f view_proj = projection * X_WC.inverse().matrix().cast<float>();
+    const Eigen::Vector3f eye = X_WC.translation().cast<float>();
+    const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+
+    // Two passes: lit-only materials, then emissive ones (another program).
+    for (int pass = 0; pass < 2; ++pass) {
+      ShaderVariant v;
+      v.per_fragment_lighting = options.per_fragment_lighting;
+      v.emissive = pass == 1;
+      v.gray = gray;
+      const Program* p = nullptr;
+      auto draw_mesh = [&](const GpuMesh& m, const Eigen::Matrix4f& model) {
+        const GpuMaterial& mat = materials[static_cast<std::size_t>(m.material)];
+        if (mat.emissive_on != (pass == 1))
+          return;
+        if (p == nullptr) {
+          p = &program(v);
+          gl.UseProgram(p->id);
+          gl.UniformMatrix4fv(p->view_proj, 1, GL_FALSE, view_proj.data());
+          gl.Uniform3f(p->eye, eye.x(), eye.y(), eye.z());
+          set_lights(*p);
+        }
+        gl.UniformMatrix4fv(p->model, 1, GL_FALSE, model.data());
+        gl.Uniform3f(p->base_color, mat.base_color.x(), mat.base_color.y(), mat.base_color.z());
+        gl.ActiveTexture(GL_TEXTURE0);
+        gl.BindTexture(GL_TEXTURE_2D, mat.base_texture);
+        if (pass == 1) {
+          const Eigen::Vector3f e = mat.emissive * static_cast<float>(emissive_scale);
+          gl.Uniform3f(p->emissive, e.x(), e.y(), e.z());
+          gl.ActiveTexture(GL_TEXTURE1);
+          gl.BindTexture(GL_TEXTURE_2D, mat.emissive_texture);
+        }
+        gl.BindVertexArray(m.vao);
+        gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+      };
+      for (const GpuMesh& m : meshes)
+        draw_mesh(m, identity);
+      for (const GpuWalker& w : walkers) {
+        const Eigen::Matrix4f model = w.pose.matrix().cast<float>();
+        for (const GpuMesh& m : w.meshes)
+          draw_mesh(m, model);
+      }
+    }
+    gl.BindVertexArray(0);
+  }
+
+  void read(cv::Mat& out, bool gray) {
+    const int type = gray ? CV_8UC1 : CV_8UC3;
+    if (out.rows != camera.height || out.cols != camera.width || out.type() != type ||
+        !out.isContinuous()) {
+      out.create(camera.height, camera.width, type);
+    }
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl.ReadPixels(0, 0, camera.width, camera.height, gray ? GL_RED : GL_BGR, GL_UNSIGNED_BYTE,
+                  out.data);
+    const GLenum error = gl.GetError();
+    if (error != GL_NO_ERROR) {
+      throw std::runtime_error("renderer: OpenGL error " + std::to_string(error));
+    }
+  }
+};
+
+Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
+                   const RenderOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  camera.validate();
+  Impl& r = *impl_;
+  r.camera = camera;
+  r.options = options;
+  r.context = internal::create_gl_context(options.backend);
+  r.context->make_current();
+  r.load_functions();
+  r.description = r.context->backend_name() + ": " +
+                  reinterpret_cast<const char*>(r.gl.GetString(GL_RENDERER)) + ", OpenGL " +
+                  reinterpret_cast<const char*>(r.gl.GetString(GL_VERSION));
+  r.projection = projection_matrix(camera, options.near_m, options.far_m);
+  const cv::Mat white(1, 1, CV_8UC3, cv::Scalar(255, 255, 255));
+  r.white_texture = r.upload_texture(white);
+  r.add_materials(world.materials);
+  for (const world::Mesh& m : world.meshes)
+    r.meshes.push_back(r.upload_mesh(m, 0));
+  for (const world::Walker& w : world.walkers) {
+    Impl::GpuWalker g;
+    g.spec = w.spec;
+    const int offset = static_cast<int>(r.materials.size());
+    r.add_materials(w.materials);
+    for (const world::Mesh& m : w.meshes)
+      g.meshes.push_back(r.upload_mesh(m, offset));
+    r.walkers.push_back(std::move(g));
+  }
+  r.pack_lights(world);
+  set_time(0.0);
+}
+
+Renderer::~Renderer() {
+  // The context owns every GL object; destroying it frees them.
+  impl_->context.reset();
+}
+
+const PinholeCamera& Renderer::camera() const {
+  return impl_->camera;
+}
+
+void Renderer::set_lighting_scale(double scale) {
+  impl_->lighting_scale = scale;
+}
+double Renderer::lighting_scale() const {
+  return impl_->lighting_scale;
+}
+void Renderer::set_emissive_scale(double scale) {
+  impl_->emissive_scale = scale;
+}
+double Renderer::emissive_scale() const {
+  return impl_->emissive_scale;
+}
+
+void Renderer::set_time(double t_s) {
+  for (auto& w : impl_->walkers)
+    w.pose = world::walker_pose(w.spec, t_s);
+}
+
+void Renderer::set_walker_poses(const std::vector<Eigen::Isometry3d>& poses) {
+  if (poses.size() != impl_->walkers.size()) {
+    throw std::invalid_argument("set_walker_poses: " + std::to_string(poses.size()) +
+                                " poses for " + std::to_string(impl_->walkers.size()) + " walkers");
+  }
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    impl_->walkers[i].pose = poses[i];
+}
+
+cv::Mat Renderer::render_gray(const Eigen::Isometry3d& X_WC) {
+  cv::Mat out;
+  render_gray_into(X_WC, out);
+  return out;
+}
+
+void Renderer::render_gray_into(const Eigen::Isometry3d& X_WC, cv::Mat& out) {
+  impl_->draw(X_WC, true);
+  impl_->read(out, true);
+}
+
+cv::Mat Renderer::render_color(const Eigen::Isometry3d& X_WC) {
+  cv::Mat out;
+  impl_->draw(X_WC, false);
+  impl_->read(out, false);
+  return out;
+}
+
+std::string Renderer::description() const {
+  return impl_->description;
+}
+
+}  // namespace minav::render

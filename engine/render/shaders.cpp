@@ -1,0 +1,128 @@
+#include "engine/render/shaders.hpp"
+
+namespace minav::render::internal {
+namespace {
+
+std::string header(const ShaderVariant& v) {
+  std::string s = "#version 330 core\n#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
+  if (v.per_fragment_lighting)
+    s += "#define PER_FRAGMENT_LIGHTING 1\n";
+  if (v.emissive)
+    s += "#define EMISSIVE 1\n";
+  if (v.gray)
+    s += "#define GRAY 1\n";
+  return s;
+}
+
+// Diffuse lighting: ambient + point/spot lights with inverse-square falloff, optional range
+// window (glTF's recommendation) and smooth spot cones. Two-sided: normals face the viewer.
+constexpr const char* kLighting = R"(
+uniform int u_num_lights;
+uniform vec3 u_light_pos[MAX_LIGHTS];
+uniform vec3 u_light_color[MAX_LIGHTS];
+uniform vec3 u_light_dir[MAX_LIGHTS];
+uniform vec4 u_light_params[MAX_LIGHTS];  // cos inner, cos outer, range (0: none), unused
+uniform float u_ambient;
+uniform float u_lighting_scale;
+uniform vec3 u_eye;
+vec3 lighting(vec3 p, vec3 n) {
+  if (dot(n, u_eye - p) < 0.0) n = -n;
+  vec3 sum = vec3(u_ambient);
+  for (int i = 0; i < u_num_lights; ++i) {
+    vec3 d = u_light_pos[i] - p;
+    float d2 = max(dot(d, d), 1e-4);
+    vec3 l = d * inversesqrt(d2);
+    float k = max(dot(n, l), 0.0) / d2;
+    vec4 q = u_light_params[i];
+    if (q.y > -1.5) {
+      float c = dot(-l, u_light_dir[i]);
+      k *= smoothstep(q.y, q.x, c);
+    }
+    if (q.z > 0.0) {
+      float r = d2 / (q.z * q.z);
+      float w = clamp(1.0 - r * r, 0.0, 1.0);
+      k *= w * w;
+    }
+    sum += k * u_light_color[i];
+  }
+  return sum * u_lighting_scale;
+}
+)";
+
+constexpr const char* kVertexBody = R"(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+uniform mat4 u_view_proj;
+uniform mat4 u_model;
+out vec2 v_uv;
+#ifdef PER_FRAGMENT_LIGHTING
+out vec3 v_position;
+out vec3 v_normal;
+#else
+out vec3 v_light;
+#endif
+void main() {
+  vec4 p = u_model * vec4(a_position, 1.0);
+  vec3 n = normalize(mat3(u_model) * a_normal);
+  v_uv = a_uv;
+#ifdef PER_FRAGMENT_LIGHTING
+  v_position = p.xyz;
+  v_normal = n;
+#else
+  v_light = lighting(p.xyz, n);
+#endif
+  gl_Position = u_view_proj * p;
+}
+)";
+
+constexpr const char* kFragmentBody = R"(
+in vec2 v_uv;
+#ifdef PER_FRAGMENT_LIGHTING
+in vec3 v_position;
+in vec3 v_normal;
+#else
+in vec3 v_light;
+#endif
+uniform sampler2D u_base_texture;
+uniform vec3 u_base_color;
+#ifdef EMISSIVE
+uniform sampler2D u_emissive_texture;
+uniform vec3 u_emissive;
+#endif
+out vec4 o_color;
+void main() {
+#ifdef PER_FRAGMENT_LIGHTING
+  vec3 light = lighting(v_position, normalize(v_normal));
+#else
+  vec3 light = v_light;
+#endif
+  vec3 c = u_base_color * texture(u_base_texture, v_uv).rgb * light;
+#ifdef EMISSIVE
+  c += u_emissive * texture(u_emissive_texture, v_uv).rgb;
+#endif
+#ifdef GRAY
+  o_color = vec4(vec3(dot(c, vec3(0.299, 0.587, 0.114))), 1.0);
+#else
+  o_color = vec4(c, 1.0);
+#endif
+}
+)";
+
+}  // namespace
+
+std::string vertex_shader_source(const ShaderVariant& v) {
+  std::string s = header(v);
+  if (!v.per_fragment_lighting)
+    s += kLighting;
+  return s + kVertexBody;
+}
+
+std::string fragment_shader_source(const ShaderVariant& v) {
+  std::string s = header(v);
+  if (v.per_fragment_lighting)
+    s += kLighting;
+  return s + kFragmentBody;
+}
+
+}  // namespace minav::render::internal

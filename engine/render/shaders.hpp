@@ -1,0 +1,19 @@
+#pragma once
+// GLSL 3.30 sources of the renderer, assembled with #defines per variant.
+#include <string>
+
+namespace minav::render::internal {
+
+inline constexpr int kMaxLights = 32;
+
+/// Vertex and fragment sources for one variant.
+struct ShaderVariant {
+  bool per_fragment_lighting = false;
+  bool emissive = false;
+  bool gray = true;
+};
+
+[[nodiscard]] std::string vertex_shader_source(const ShaderVariant& v);
+[[nodiscard]] std::string fragment_shader_source(const ShaderVariant& v);
+
+}  // namespace minav::render::internal

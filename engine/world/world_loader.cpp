@@ -1,0 +1,345 @@
+// load_world(): assimp scene -> minav::world::World (z-up, one mesh per material, collision).
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cctype>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "engine/world/person_mesh.hpp"
+#include "engine/world/world.hpp"
+
+namespace minav::world {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool name_matches(const std::vector<std::string>& patterns, const std::string& name) {
+  const std::string l = lower(name);
+  return std::any_of(patterns.begin(), patterns.end(), [&](const std::string& p) {
+    return !p.empty() && l.find(lower(p)) != std::string::npos;
+  });
+}
+
+Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d e;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c)
+      e(r, c) = m[r][c];
+  }
+  return e;
+}
+
+// The file's frame to the world frame (x forward, y left, z up). glTF's y-up maps as
+// (x, y, z)_file -> (x, -z, y)_world, the same as Blender's glTF importer.
+Eigen::Matrix4d up_axis_transform(UpAxis up) {
+  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+  if (up == UpAxis::kY) {
+    t.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  }
+  return t;
+}
+
+class Loader {
+ public:
+  Loader(const std::string& path, const WorldOptions& options)
+      : path_(path), options_(options), dir_(fs::path(path).parent_path()) {}
+
+  World load() {
+    if (!fs::exists(path_)) {
+      throw InputError(where_what(path_, "cannot read world file: no such file"));
+    }
+    Assimp::Importer importer;
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    const aiScene* scene =
+        importer.ReadFile(path_, aiProcess_Triangulate | aiProcess_GenNormals |
+                                     aiProcess_SortByPType | aiProcess_JoinIdenticalVertices);
+    if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 ||
+        scene->mRootNode == nullptr) {
+      throw InputError(
+          where_what(path_, std::string("cannot load world: ") + importer.GetErrorString()));
+    }
+    scene_ = scene;
+    world_.source_path = path_;
+    load_materials();
+    buckets_.resize(world_.materials.size());
+    visit(scene->mRootNode, up_axis_transform(options_.up_axis));
+    for (std::size_t m = 0; m < buckets_.size(); ++m) {
+      if (buckets_[m].indices.empty())
+        continue;
+      buckets_[m].material = static_cast<int>(m);
+      buckets_[m].name = world_.materials[m].name;
+      world_.meshes.push_back(std::move(buckets_[m]));
+    }
+    if (world_.meshes.empty())
+      throw InputError(where_what(path_, "the world has no triangles"));
+    compute_bounds();
+    load_lights();
+    world_.ambient = options_.ambient.value_or(0.25);
+    for (const WalkerSpec& spec : options_.walkers)
+      add_walker(world_, spec);
+    return std::move(world_);
+  }
+
+ private:
+  cv::Mat load_texture(const aiString& ref) {
+    const std::string key = ref.C_Str();
+    if (auto it = textures_.find(key); it != textures_.end())
+      return it->second;
+    cv::Mat bgr;
+    std::string source;
+    if (const aiTexture* embedded = scene_->GetEmbeddedTexture(ref.C_Str())) {
+      source = path_ + " (embedded texture " + key + ")";
+      if (embedded->mHeight == 0) {
+        const cv::Mat bytes(1, static_cast<int>(embedded->mWidth), CV_8UC1,
+                            const_cast<aiTexel*>(embedded->pcData));
+        bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
+      } else {
+        // Raw ARGB8888 texels (aiTexel is b, g, r, a).
+        const cv::Mat bgra(static_cast<int>(embedded->mHeight), static_cast<int>(embedded->mWidth),
+                           CV_8UC4, const_cast<aiTexel*>(embedded->pcData));
+        cv::cvtColor(bgra, bgr, cv::COLOR_BGRA2BGR);
+      }
+    } else {
+      std::string rel = key;
+      std::replace(rel.begin(), rel.end(), '\\', '/');
+      const fs::path file = fs::path(rel).is_absolute() ? fs::path(rel) : dir_ / rel;
+      source = file.string();
+      if (!fs::exists(file)) {
+        throw InputError(
+            where_what(source, "cannot read texture (referenced by " + path_ + "): no such file"));
+      }
+      bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
+    }
+    if (bgr.empty()) {
+      throw InputError(where_what(source, "cannot decode texture (not a readable image)"));
+    }
+    cv::Mat rgb;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    textures_[key] = rgb;
+    return rgb;
+  }
+
+  void load_materials() {
+    for (unsigned i = 0; i < scene_->mNumMaterials; ++i) {
+      const aiMaterial* am = scene_->mMaterials[i];
+      Material m;
+      aiString name;
+      if (am->Get(AI_MATKEY_NAME, name) == AI_SUCCESS)
+        m.name = name.C_Str();
+      aiColor4D color;
+      if (am->Get(AI_MATKEY_BASE_COLOR, color) == AI_SUCCESS ||
+          am->Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS) {
+        m.base_color = {color.r, color.g, color.b};
+      }
+      aiString tex;
+      if (am->GetTexture(aiTextureType_BASE_COLOR, 0, &tex) == AI_SUCCESS ||
+          am->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) {
+        m.base_color_texture = load_texture(tex);
+      }
+      aiColor3D emissive(0, 0, 0);
+      if (am->Get(AI_MATKEY_COLOR_EMISSIVE, emissive) == AI_SUCCESS) {
+        m.emissive = {emissive.r, emissive.g, emissive.b};
+      }
+      float strength = 1.0f;
+      if (am->Get(AI_MATKEY_EMISSIVE_INTENSITY, strength) == AI_SUCCESS)
+        m.emissive *= strength;
+      if (am->GetTexture(aiTextureType_EMISSIVE, 0, &tex) == AI_SUCCESS) {
+        m.emissive_texture = load_texture(tex);
+      }
+      world_.materials.push_back(std::move(m));
+    }
+  }
+
+  void visit(const aiNode* node, const Eigen::Matrix4d& parent) {
+    const Eigen::Matrix4d transform = parent * to_eigen(node->mTransformation);
+    const Eigen::Matrix3d normal_matrix = transform.topLeftCorner<3, 3>().inverse().transpose();
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      const aiMesh* am = scene_->mMeshes[node->mMeshes[k]];
+      if ((am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0)
+        continue;
+      Mesh& bucket = buckets_[am->mMaterialIndex];
+      const auto base = static_cast<std::uint32_t>(bucket.positions.size());
+      std::vector<Eigen::Vector3d> world_positions(am->mNumVertices);
+      for (unsigned v = 0; v < am->mNumVertices; ++v) {
+        const aiVector3D& p = am->mVertices[v];
+        world_positions[v] = (transform * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>();
+        bucket.positions.push_back(world_positions[v].cast<float>());
+        Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+        if (am->mNormals != nullptr) {
+          n = (normal_matrix *
+               Eigen::Vector3d(am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z))
+                  .normalized();
+        }
+        bucket.normals.push_back(n.cast<float>());
+        if (am->mTextureCoords[0] != nullptr) {
+          bucket.uvs.emplace_back(am->mTextureCoords[0][v].x, am->mTextureCoords[0][v].y);
+        } else {
+          bucket.uvs.emplace_back(0.0f, 0.0f);
+        }
+      }
+      const std::string material_name = world_.materials[am->mMaterialIndex].name;
+      const bool excluded = name_matches(options_.collision_exclude_names, node->mName.C_Str()) ||
+                            name_matches(options_.collision_exclude_names, am->mName.C_Str()) ||
+                            name_matches(options_.collision_exclude_names, material_name);
+      auto& col = world_.collision;
+      for (unsigned f = 0; f < am->mNumFaces; ++f) {
+        const aiFace& face = am->mFaces[f];
+        if (face.mNumIndices != 3)
+          continue;
+        for (unsigned j = 0; j < 3; ++j)
+          bucket.indices.push_back(base + face.mIndices[j]);
+        if (excluded)
+          continue;
+        const double top =
+            std::max({world_positions[face.mIndices[0]].z(), world_positions[face.mIndices[1]].z(),
+                      world_positions[face.mIndices[2]].z()});
+        if (top < options_.collision_floor_z_m)
+          continue;
+        for (unsigned j = 0; j < 3; ++j) {
+          col.indices.push_back(static_cast<std::uint32_t>(col.vertices.size()));
+          col.vertices.push_back(world_positions[face.mIndices[j]]);
+        }
+      }
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c)
+      visit(node->mChildren[c], transform);
+  }
+
+  void compute_bounds() {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300);
+    Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e300);
+    for (const Mesh& m : world_.meshes) {
+      for (const auto& p : m.positions) {
+        lo = lo.cwiseMin(p.cast<double>());
+        hi = hi.cwiseMax(p.cast<double>());
+      }
+    }
+    world_.bounds_min = lo;
+    world_.bounds_max = hi;
+  }
+
+  Eigen::Matrix4d node_transform(const aiNode* node) const {
+    Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+    for (const aiNode* n = node; n != nullptr; n = n->mParent) {
+      t = to_eigen(n->mTransformation) * t;
+    }
+    return up_axis_transform(options_.up_axis) * t;
+  }
+
+  void load_lights() {
+    if (!options_.lights.empty()) {
+      world_.lights = options_.lights;
+      return;
+    }
+    for (unsigned i = 0; i < scene_->mNumLights; ++i) {
+      const aiLight* al = scene_->mLights[i];
+      if (al->mType != aiLightSource_POINT && al->mType != aiLightSource_SPOT) {
+        log::warning(path_ + ": light '" + al->mName.C_Str() +
+                     "' is neither a point nor a spot light; ignored");
+        continue;
+      }
+      const aiNode* node = scene_->mRootNode->FindNode(al->mName);
+      const Eigen::Matrix4d t =
+          node != nullptr ? node_transform(node) : up_axis_transform(options_.up_axis);
+      Light l;
+      l.name = al->mName.C_Str();
+      l.type = al->mType == aiLightSource_SPOT ? Light::Type::kSpot : Light::Type::kPoint;
+      l.position_m =
+          (t * Eigen::Vector4d(al->mPosition.x, al->mPosition.y, al->mPosition.z, 1.0)).head<3>();
+      l.direction = (t.topLeftCorner<3, 3>() *
+                     Eigen::Vector3d(al->mDirection.x, al->mDirection.y, al->mDirection.z))
+                        .normalized();
+      // assimp folds the intensity into the colour.
+      const aiColor3D& c = al->mColorDiffuse;
+      const double peak = std::max({c.r, c.g, c.b});
+      if (peak <= 0.0)
+        continue;
+      l.color = Eigen::Vector3f(c.r, c.g, c.b) / static_cast<float>(peak);
+      l.intensity = peak * options_.file_light_scale;
+      if (l.type == Light::Type::kSpot) {
+        l.inner_cone_deg = al->mAngleInnerCone * 180.0 / 3.14159265358979323846;
+        l.outer_cone_deg = al->mAngleOuterCone * 180.0 / 3.14159265358979323846;
+      }
+      world_.lights.push_back(l);
+    }
+    if (world_.lights.empty()) {
+      world_.lights = default_ceiling_lights(world_.bounds_min, world_.bounds_max);
+      world_.default_lighting = true;
+    }
+  }
+
+  std::string path_;
+  const WorldOptions& options_;
+  fs::path dir_;
+  const aiScene* scene_ = nullptr;
+  World world_;
+  std::vector<Mesh> buckets_;
+  std::map<std::string, cv::Mat> textures_;
+};
+
+}  // namespace
+
+std::size_t World::triangle_count() const {
+  std::size_t n = 0;
+  for (const Mesh& m : meshes)
+    n += m.indices.size() / 3;
+  return n;
+}
+
+World load_world(const std::string& path, const WorldOptions& options) {
+  return Loader(path, options).load();
+}
+
+std::vector<Light> default_ceiling_lights(const Eigen::Vector3d& bounds_min,
+                                          const Eigen::Vector3d& bounds_max) {
+  const Eigen::Vector3d extent = bounds_max - bounds_min;
+  const double height = std::max(extent.z(), 1.0);
+  const double z = bounds_max.z() - 0.05 * height;
+  const int nx = std::max(1, static_cast<int>(std::lround(extent.x() / 3.0)));
+  const int ny = std::max(1, static_cast<int>(std::lround(extent.y() / 3.0)));
+  std::vector<Light> lights;
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      Light l;
+      l.name = "default_ceiling_" + std::to_string(i) + "_" + std::to_string(j);
+      l.position_m = {bounds_min.x() + (i + 0.5) * extent.x() / nx,
+                      bounds_min.y() + (j + 0.5) * extent.y() / ny, z};
+      // About 0.6 on the floor right below the light.
+      l.intensity = 0.6 * (z - bounds_min.z()) * (z - bounds_min.z());
+      lights.push_back(l);
+    }
+  }
+  return lights;
+}
+
+void add_walker(World& world, const WalkerSpec& spec) {
+  validate(spec);
+  Walker walker;
+  walker.spec = spec;
+  if (spec.mesh_path.empty()) {
+    internal::build_person_mesh(spec.height_m, walker.meshes, walker.materials);
+  } else {
+    WorldOptions o;
+    o.collision_exclude_names.clear();
+    World person = load_world(spec.mesh_path, o);
+    walker.meshes = std::move(person.meshes);
+    walker.materials = std::move(person.materials);
+  }
+  world.walkers.push_back(std::move(walker));
+}
+
+}  // namespace minav::world

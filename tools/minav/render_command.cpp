@@ -1,0 +1,143 @@
+// `minav render WORLD_FILE --pose x,y,yaw_deg --out img.png`: what the robot camera sees there.
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "engine/render/camera.hpp"
+#include "engine/render/image_stats.hpp"
+#include "engine/render/renderer.hpp"
+#include "engine/world/world.hpp"
+#include "tools/minav/command.hpp"
+#include "tools/minav/json_output.hpp"
+
+namespace minav::cli {
+namespace {
+
+struct RenderArgs {
+  std::string world_file;
+  std::string pose = "0,0,0";
+  std::string out;
+  double lighting = 1.0;
+  double emissive = 1.0;
+  int width = 640;
+  int height = 480;
+  double hfov_deg = 60.0;
+  double camera_height_m = 0.45;
+  double camera_forward_m = 0.15;
+  double camera_pitch_deg = 0.0;
+  double time_s = 0.0;
+  bool color = false;
+  bool per_fragment = false;
+  std::string backend = "osmesa";
+  std::string up_axis = "y";
+};
+
+std::array<double, 3> parse_pose(const std::string& text) {
+  std::array<double, 3> v{};
+  std::stringstream ss(text);
+  std::string item;
+  int n = 0;
+  while (std::getline(ss, item, ',')) {
+    if (n >= 3)
+      break;
+    try {
+      std::size_t used = 0;
+      v[static_cast<std::size_t>(n)] = std::stod(item, &used);
+      if (used != item.size())
+        throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError("--pose: expected x,y,yaw_deg (three numbers), got '" + text + "'");
+    }
+    ++n;
+  }
+  if (n != 3 || std::getline(ss, item, ',')) {
+    throw InputError("--pose: expected x,y,yaw_deg (three numbers), got '" + text + "'");
+  }
+  return v;
+}
+
+int run_render(const RenderArgs& a) {
+  const auto pose = parse_pose(a.pose);
+  if (!(a.lighting >= 0.0) || !(a.emissive >= 0.0)) {
+    throw InputError("--lighting and --emissive must be >= 0");
+  }
+  world::WorldOptions options;
+  if (a.up_axis == "z") {
+    options.up_axis = world::UpAxis::kZ;
+  } else if (a.up_axis != "y") {
+    throw InputError("--up-axis: expected 'y' or 'z', got '" + a.up_axis + "'");
+  }
+  const world::World w = world::load_world(a.world_file, options);
+  render::RenderOptions ro;
+  ro.backend = render::parse_gl_backend(a.backend);
+  ro.per_fragment_lighting = a.per_fragment;
+  const auto camera = render::PinholeCamera::from_hfov(a.width, a.height, a.hfov_deg);
+  render::Renderer renderer(w, camera, ro);
+  renderer.set_lighting_scale(a.lighting);
+  renderer.set_emissive_scale(a.emissive);
+  renderer.set_time(a.time_s);
+  render::CameraMount mount;
+  mount.height_m = a.camera_height_m;
+  mount.forward_m = a.camera_forward_m;
+  mount.pitch_deg = a.camera_pitch_deg;
+  const Eigen::Isometry3d X_WR =
+      render::planar_pose(pose[0], pose[1], pose[2] * std::numbers::pi / 180.0);
+  const Eigen::Isometry3d X_WC = X_WR * mount.X_RC();
+  const cv::Mat gray = renderer.render_gray(X_WC);
+  const cv::Mat image = a.color ? renderer.render_color(X_WC) : gray;
+  bool written = false;
+  try {
+    written = cv::imwrite(a.out, image);
+  } catch (const cv::Exception& e) {
+    throw InputError(where_what(a.out, std::string("cannot write image: ") + e.what()));
+  }
+  if (!written)
+    throw InputError(where_what(a.out, "cannot write image"));
+  nlohmann::ordered_json j;
+  j["out"] = a.out;
+  j["world"] = a.world_file;
+  j["width"] = a.width;
+  j["height"] = a.height;
+  j["mean_gray"] = cv::mean(gray)[0];
+  j["entropy_bits"] = render::image_entropy_bits(gray);
+  j["triangles"] = w.triangle_count();
+  j["lights"] = w.lights.size();
+  j["default_lighting"] = w.default_lighting;
+  j["renderer"] = renderer.description();
+  print_json(j);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& root) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* app = root.add_subcommand("render", "Render what the robot camera sees at a pose");
+  app->add_option("world_file", args->world_file, "World mesh file (glTF 2.0, OBJ, ...)")
+      ->required();
+  app->add_option("--pose", args->pose, "Robot pose x,y,yaw_deg in the world (metres, degrees)")
+      ->required();
+  app->add_option("--out", args->out, "Output image (PNG)")->required();
+  app->add_option("--lighting", args->lighting, "Lighting scale (1 = as designed, 0.4 = dimmed)");
+  app->add_option("--emissive", args->emissive, "Brightness scale of emissive surfaces");
+  app->add_option("--width", args->width, "Image width, pixels");
+  app->add_option("--height", args->height, "Image height, pixels");
+  app->add_option("--hfov-deg", args->hfov_deg, "Horizontal field of view, degrees");
+  app->add_option("--camera-height", args->camera_height_m, "Camera height above the floor, m");
+  app->add_option("--camera-forward", args->camera_forward_m,
+                  "Camera ahead of the robot origin, m");
+  app->add_option("--camera-pitch-deg", args->camera_pitch_deg,
+                  "Camera pitch, degrees (+ looks down)");
+  app->add_option("--time", args->time_s, "Simulated time (walker poses), s");
+  app->add_option("--backend", args->backend, "OpenGL backend: osmesa or egl");
+  app->add_option("--up-axis", args->up_axis, "Up axis of the file: y (glTF, OBJ) or z");
+  app->add_flag("--color", args->color, "Write a colour image instead of gray");
+  app->add_flag("--per-fragment-lighting", args->per_fragment,
+                "Light per fragment, not per vertex");
+  return Command{app, [args] { return run_render(*args); }};
+}
+
+}  // namespace minav::cli

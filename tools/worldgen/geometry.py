@@ -1,0 +1,85 @@
+"""Tessellated quads, boxes and walls with openings, in the minav world frame (z up)."""
+
+import math
+
+import numpy as np
+
+MAX_CELL_M = 0.5  # per-vertex lighting needs vertices at most this far apart
+
+
+def quad(g, origin, eu, ev, uv_scale=None, uv_unit=False, cell=MAX_CELL_M):
+    """Adds the parallelogram origin + s*eu + t*ev (s, t in [0, 1]) to Geometry g.
+    UVs: uv_unit -> [0,1]^2 over the quad (v down from the top edge, image convention);
+    otherwise metric, one texture repeat per uv_scale metres."""
+    o, eu, ev = (np.asarray(x, float) for x in (origin, eu, ev))
+    lu, lv = np.linalg.norm(eu), np.linalg.norm(ev)
+    if lu < 1e-9 or lv < 1e-9:
+        return
+    nu = max(1, math.ceil(lu / cell))
+    nv = max(1, math.ceil(lv / cell))
+    n = np.cross(eu, ev)
+    n /= np.linalg.norm(n)
+    s = np.linspace(0, 1, nu + 1)
+    t = np.linspace(0, 1, nv + 1)
+    S, T = np.meshgrid(s, t, indexing="ij")
+    P = o + S[..., None] * eu + T[..., None] * ev
+    if uv_unit:
+        U, V = S, 1.0 - T
+    else:
+        scale = uv_scale or 1.0
+        U, V = S * lu / scale, -T * lv / scale
+    pos = P.reshape(-1, 3)
+    uv = np.stack([U.reshape(-1), V.reshape(-1)], 1)
+    idx = []
+    for i in range(nu):
+        for j in range(nv):
+            a = i * (nv + 1) + j
+            b = (i + 1) * (nv + 1) + j
+            idx += [a, b, b + 1, a, b + 1, a + 1]
+    g.add(pos, np.tile(n, (len(pos), 1)), uv, idx)
+
+
+def box(g, lo, hi, uv_scale=1.0, skip_bottom=True):
+    """Axis-aligned box from corner lo to corner hi, metric UVs, outward normals."""
+    x0, y0, z0 = lo
+    x1, y1, z1 = hi
+    dx, dy, dz = x1 - x0, y1 - y0, z1 - z0
+    quad(g, (x0, y0, z1), (dx, 0, 0), (0, dy, 0), uv_scale)          # top
+    if not skip_bottom:
+        quad(g, (x0, y1, z0), (dx, 0, 0), (0, -dy, 0), uv_scale)
+    quad(g, (x0, y0, z0), (dx, 0, 0), (0, 0, dz), uv_scale)          # -y face (v up: fine)
+    quad(g, (x1, y1, z0), (-dx, 0, 0), (0, 0, dz), uv_scale)         # +y face
+    quad(g, (x0, y1, z0), (0, -dy, 0), (0, 0, dz), uv_scale)         # -x face
+    quad(g, (x1, y0, z0), (0, dy, 0), (0, 0, dz), uv_scale)          # +x face
+
+
+def wall(g, a, b, height, openings=(), uv_scale=1.0, z0=0.0):
+    """Vertical wall from floor point a to b, with rectangular openings given as
+    (s0, s1, z_bottom, z_top) along-wall distances from a."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    d = b - a
+    length = np.linalg.norm(d)
+    e = np.array([d[0], d[1], 0.0]) / length
+    cuts = sorted({0.0, length, *[o[0] for o in openings], *[o[1] for o in openings]})
+    for s0, s1 in zip(cuts[:-1], cuts[1:]):
+        mid = 0.5 * (s0 + s1)
+        spans = [(z0, height)]
+        for o in openings:
+            if o[0] <= mid <= o[1]:
+                spans = [(z0, o[2]), (o[3], height)]
+        for za, zb in spans:
+            if zb - za < 1e-6:
+                continue
+            origin = np.array([a[0], a[1], 0.0]) + e * s0 + np.array([0, 0, za])
+            _metric_wall_quad(g, origin, e * (s1 - s0), np.array([0, 0, zb - za]), s0, za,
+                              uv_scale)
+
+
+def _metric_wall_quad(g, origin, eu, ev, s_offset, z_offset, uv_scale):
+    # UVs continue across the pieces of a wall so the texture does not jump at openings.
+    before = g.count
+    quad(g, origin, eu, ev, uv_scale)
+    uv = g.uvs[-1]
+    uv[:, 0] += s_offset / uv_scale
+    uv[:, 1] -= z_offset / uv_scale
+    assert g.count > before
