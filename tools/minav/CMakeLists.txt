@@ -3,6 +3,7 @@ add_executable(minav
   main.cpp
   drive_command.cpp
   json_output.cpp
+  render_command.cpp
   validate_command.cpp)
 target_include_directories(minav PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(minav PRIVATE minav_engine minav_navigation CLI11::CLI11
