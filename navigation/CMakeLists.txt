@@ -16,3 +16,6 @@ add_subdirectory(registration)
 add_subdirectory(memory)
 add_subdirectory(localization)
 add_subdirectory(control)
+
+# The navigator ties memory, localization and control together.
+target_sources(minav_navigation PRIVATE navigator.cpp)

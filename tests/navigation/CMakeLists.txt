@@ -1,1 +1,5 @@
 minav_add_test(navigation_camera_test SOURCES camera_intrinsics_test.cpp LIBS minav_navigation)
+add_subdirectory(memory)
+add_subdirectory(localization)
+add_subdirectory(control)
+minav_add_test(navigation_navigator_test SOURCES navigator_test.cpp LIBS minav_navigation)

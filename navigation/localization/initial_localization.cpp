@@ -1,0 +1,52 @@
+#include "navigation/localization/initial_localization.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace minav::navigation {
+
+InitialLocalization bracket_from_mi(std::vector<double> mi) {
+  if (mi.size() < 2)
+    throw std::invalid_argument("initial localization: needs two key images");
+  InitialLocalization result;
+  // First maximum wins ties, so the answer does not depend on floating-point noise ordering.
+  // A NaN (failed registration) never wins.
+  const auto value = [&](std::size_t k) {
+    return std::isnan(mi[k]) ? -std::numeric_limits<double>::infinity() : mi[k];
+  };
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < mi.size(); ++k) {
+    if (value(k) > value(best))
+      best = k;
+  }
+  result.best = best;
+  bool next_side;
+  if (best == 0) {
+    next_side = true;
+  } else if (best + 1 == mi.size()) {
+    next_side = false;
+  } else {
+    next_side = value(best + 1) >= value(best - 1);
+  }
+  result.previous = next_side ? best : best - 1;
+  result.next = result.previous + 1;
+  result.mi = std::move(mi);
+  return result;
+}
+
+InitialLocalization localize_initially(ImageComparator& comparator) {
+  const std::size_t count = comparator.reference_count();
+  std::vector<double> mi(count);
+  std::vector<double> nmi(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const Comparison c = comparator.compare(k, RegistrationMode::kFine);
+    mi[k] = c.mi;
+    nmi[k] = c.nmi;
+  }
+  InitialLocalization result = bracket_from_mi(std::move(mi));
+  result.nmi = std::move(nmi);
+  return result;
+}
+
+}  // namespace minav::navigation

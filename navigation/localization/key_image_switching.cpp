@@ -1,0 +1,85 @@
+#include "navigation/localization/key_image_switching.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace minav::navigation {
+
+void SwitchingParameters::validate() const {
+  if (!(epsilon > 0.0 && epsilon < 1.0)) {
+    throw InputError("switching.epsilon: expected a value in (0, 1), got " +
+                     std::to_string(epsilon));
+  }
+  if (hold_frames < 1) {
+    throw InputError("switching.hold_frames: expected at least 1, got " +
+                     std::to_string(hold_frames));
+  }
+  if (!(end_mi_drop_fraction > 0.0 && end_mi_drop_fraction < 1.0)) {
+    throw InputError("switching.end_mi_drop_fraction: expected a value in (0, 1), got " +
+                     std::to_string(end_mi_drop_fraction));
+  }
+}
+
+KeyImageSwitcher::KeyImageSwitcher(const SwitchingParameters& parameters, std::size_t key_count,
+                                   std::size_t previous)
+    : parameters_(parameters), key_count_(key_count), previous_(previous) {
+  parameters_.validate();
+  if (key_count_ < 2 || previous_ + 1 >= key_count_) {
+    throw std::invalid_argument("KeyImageSwitcher: previous key image " +
+                                std::to_string(previous_) + " has no successor among " +
+                                std::to_string(key_count_));
+  }
+}
+
+std::optional<std::size_t> KeyImageSwitcher::next_next() const {
+  if (previous_ + 2 < key_count_)
+    return previous_ + 2;
+  return std::nullopt;
+}
+
+void KeyImageSwitcher::reset_evidence() {
+  switch_count_ = 0;
+  end_count_ = 0;
+  end_peak_mi_ = 0.0;
+}
+
+SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
+                                        const std::optional<Comparison>& to_next_next) {
+  const double eps = parameters_.epsilon;
+  if (!next_next()) {
+    // End of the memory: I_N is the last image of the learning sequence. Stop once past it.
+    end_peak_mi_ = std::max(end_peak_mi_, to_next.mi);
+    const bool dropped = to_next.mi < (1.0 - parameters_.end_mi_drop_fraction) * end_peak_mi_;
+    const bool lost_sight = !(to_next.nmi >= eps);
+    end_count_ = (dropped || lost_sight) ? end_count_ + 1 : 0;
+    return end_count_ >= parameters_.hold_frames ? SwitchDecision::kEnd : SwitchDecision::kKeep;
+  }
+  if (!to_next_next)
+    throw std::invalid_argument("KeyImageSwitcher: I_NN exists but was not given");
+  const Comparison& nn = *to_next_next;
+  const bool mi_order = nn.mi > to_next.mi;
+  const bool both_low = !(nn.nmi >= eps) && !(to_next.nmi >= eps);
+  if (!both_low)
+    blind_switch_armed_ = true;
+  const bool blind_allowed = both_low && blind_switch_armed_;
+  if (mi_order || blind_allowed) {
+    ++switch_count_;
+  } else {
+    switch_count_ = 0;
+  }
+  if (switch_count_ < parameters_.hold_frames)
+    return SwitchDecision::kKeep;
+
+  // I_N becomes I_P, I_NN becomes I_N.
+  ++previous_;
+  reset_evidence();
+  if (mi_order)
+    return SwitchDecision::kSwitchMi;
+  blind_switch_armed_ = false;
+  return SwitchDecision::kSwitchBothLow;
+}
+
+}  // namespace minav::navigation

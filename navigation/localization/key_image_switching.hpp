@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include "navigation/memory/image_comparator.hpp"
+
+namespace minav::navigation {
+
+/// Parameters of key-image switching (section II.E) and of the end of the memory.
+struct SwitchingParameters {
+  /// Both normalized MI values below ε also switch (the paper's second criterion; 0.15).
+  double epsilon = 0.15;
+  /// The criterion must hold for this many consecutive frames (the paper: I_a and I_a+1).
+  int hold_frames = 2;
+  /// With I_N the last key image, the robot has arrived when M̂I(I_a, I_N) has fallen this
+  /// fraction below its running maximum (it passed the place of the last image) ...
+  double end_mi_drop_fraction = 0.03;
+  /// ... for hold_frames consecutive frames, or when its normalized value is below ε for as long.
+
+  /// Throws minav::InputError when a value is out of range.
+  void validate() const;
+};
+
+/// What the switching rule decided on one frame.
+enum class SwitchDecision {
+  kKeep,           ///< I_N stays the target.
+  kSwitchMi,       ///< M̂I(I_a, I_NN) > M̂I(I_a, I_N) held: I_N becomes I_P, I_NN becomes I_N.
+  kSwitchBothLow,  ///< Both normalized MI below ε held: the same switch.
+  kEnd,            ///< I_N is the last key image and the robot has reached it: stop.
+};
+
+/// Key-image switching along the memory (section II.E): holds (I_P, I_N) and applies, once per
+/// frame, the criteria on the coarse registrations of I_a to I_N and I_NN. Copyable state.
+///
+/// One addition to the paper: the ε criterion alone cannot fire twice in a row. After a switch on
+/// "both low", another one needs a frame where the better of the two normalized MI values
+/// reaches ε again; otherwise a robot that sees nothing (camera covered, blank wall) would skip
+/// through the whole memory, two frames per key image.
+class KeyImageSwitcher {
+ public:
+  KeyImageSwitcher(const SwitchingParameters& parameters, std::size_t key_count,
+                   std::size_t previous);
+
+  [[nodiscard]] std::size_t previous() const { return previous_; }
+  [[nodiscard]] std::size_t next() const { return previous_ + 1; }
+  /// I_NN, absent when I_N is the last key image.
+  [[nodiscard]] std::optional<std::size_t> next_next() const;
+
+  /// Applies the rules to this frame's registrations: to I_N, and to I_NN when it exists
+  /// (ignored otherwise). Updates (I_P, I_N) on a switch.
+  SwitchDecision update(const Comparison& to_next, const std::optional<Comparison>& to_next_next);
+
+  /// Forgets the partial evidence (consecutive-frame counts, running maximum), e.g. after the
+  /// navigator was lost.
+  void reset_evidence();
+
+ private:
+  SwitchingParameters parameters_;
+  std::size_t key_count_ = 0;
+  std::size_t previous_ = 0;
+  int switch_count_ = 0;  // consecutive frames meeting a switching criterion
+  int end_count_ = 0;     // consecutive frames meeting the arrival criterion
+  double end_peak_mi_ = 0.0;
+  bool blind_switch_armed_ = true;
+};
+
+}  // namespace minav::navigation

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstddef>
+#include <opencv2/core/mat.hpp>
+
+namespace minav::navigation {
+
+/// How hard a registration works: coarse (a few iterations, for key-image switching, section II.E)
+/// or fine (to convergence, for mapping and the initial localization, sections II.C-II.D).
+enum class RegistrationMode { kCoarse, kFine };
+
+/// The outcome of registering the current image to one reference (key) image, eq. (8-9).
+struct Comparison {
+  double mi = 0.0;     ///< Registered mutual information M̂I(I_a, I_k), in nats.
+  double nmi = 0.0;    ///< M̂I(I_a, I_k) / MI(I_a, I_a), the normalization of section II.E.
+  double tx_px = 0.0;  ///< Registered translation in full-resolution pixels (content moved right).
+  double ty_px = 0.0;  ///< Registered translation in full-resolution pixels (content moved down).
+  bool converged = false;
+};
+
+/// MI between the current image and a reference image, and its first and second derivatives with
+/// respect to the robot's rotational velocity ω (positive = turn left, z up), eq. (11-12, 22-24).
+struct OmegaDerivatives {
+  double mi = 0.0;        ///< MI(I_a, I_k) without registration, in nats.
+  double gradient = 0.0;  ///< L_MIω = dMI/dω.
+  double hessian = 0.0;   ///< H_MIω = d²MI/dω²; negative near a maximum.
+};
+
+/// The seam between the navigation rules (mapping, localization, switching, control) and the
+/// image measurements (MI and registration). The rules only see this interface, so they are
+/// tested with a fake whose answers are known; the real one is MiComparator.
+///
+/// References are numbered in the order they were added (key image k is reference k). The current
+/// image is set once per camera frame; every query compares it with one reference.
+class ImageComparator {
+ public:
+  virtual ~ImageComparator() = default;
+
+  /// Number of references added so far.
+  [[nodiscard]] virtual std::size_t reference_count() const = 0;
+
+  /// Adds a reference image (8-bit gray, the size of every image compared with it); it becomes
+  /// reference number reference_count() - 1. The comparator keeps its own copy.
+  virtual void add_reference(const cv::Mat& image) = 0;
+
+  /// Sets the current image I_a for the following queries. The comparator keeps its own copy.
+  virtual void set_current(const cv::Mat& image) = 0;
+
+  /// Registers the current image to reference `reference` (eq. 8-9).
+  [[nodiscard]] virtual Comparison compare(std::size_t reference, RegistrationMode mode) = 0;
+
+  /// MI and its derivatives with respect to ω between the current image and `reference`.
+  [[nodiscard]] virtual OmegaDerivatives omega_derivatives(std::size_t reference) = 0;
+};
+
+}  // namespace minav::navigation

@@ -1,0 +1,93 @@
+#include "navigation/memory/key_image_selection.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace minav::navigation {
+
+KeyImageSelector::KeyImageSelector(const MappingParameters& parameters,
+                                   const CameraIntrinsics& camera, ImageComparator& comparator)
+    : parameters_(parameters), camera_(camera), comparator_(&comparator) {
+  parameters_.validate();
+  camera_.validate();
+  if (comparator_->reference_count() != 0) {
+    throw std::logic_error("KeyImageSelector: the comparator already holds references");
+  }
+  map_.parameters = parameters_;
+  map_.camera = camera_;
+}
+
+void KeyImageSelector::store(const cv::Mat& image, std::size_t frame,
+                             const std::optional<KeyImagePose>& pose) {
+  KeyImage key;
+  key.image = image.clone();
+  key.source_frame = frame;
+  key.pose = pose;
+  comparator_->add_reference(key.image);
+  map_.key_images.push_back(std::move(key));
+}
+
+bool KeyImageSelector::add_frame(const cv::Mat& image, const std::optional<KeyImagePose>& pose) {
+  if (finished_)
+    throw std::logic_error("KeyImageSelector: add_frame after finish");
+  const std::size_t frame = map_.frame_count;
+  if (image.empty() || image.type() != CV_8UC1 || image.cols != camera_.width ||
+      image.rows != camera_.height) {
+    throw InputError("frame " + std::to_string(frame) + ": expected an 8-bit gray image of " +
+                     std::to_string(camera_.width) + " x " + std::to_string(camera_.height));
+  }
+  ++map_.frame_count;
+  SelectionRecord record;
+  record.frame = frame;
+  bool is_key = false;
+  if (frame == 0) {
+    record.reason = SelectionReason::kFirst;
+    is_key = true;
+  } else {
+    record.key_reference = map_.key_images.size() - 1;
+    comparator_->set_current(image);
+    const Comparison c = comparator_->compare(record.key_reference, RegistrationMode::kFine);
+    record.nmi = c.nmi;
+    record.heading_change_deg =
+        std::atan(std::abs(c.tx_px) / camera_.fx) * 180.0 / std::numbers::pi;
+    if (!(c.nmi >= parameters_.nmi_threshold)) {  // a NaN MI counts as low
+      record.reason = SelectionReason::kLowMi;
+      is_key = true;
+    } else if (record.heading_change_deg > parameters_.max_heading_change_deg) {
+      record.reason = SelectionReason::kLargeTransform;
+      is_key = true;
+    }
+  }
+  if (is_key) {
+    store(image, frame, pose);
+    last_image_.release();
+  } else {
+    image.copyTo(last_image_);
+    last_pose_ = pose;
+  }
+  records_.push_back(record);
+  return is_key;
+}
+
+KeyImageMap KeyImageSelector::finish() {
+  if (finished_)
+    throw std::logic_error("KeyImageSelector: finish called twice");
+  finished_ = true;
+  if (map_.frame_count < 2) {
+    throw InputError("mapping: expected a learning sequence of at least two frames, got " +
+                     std::to_string(map_.frame_count));
+  }
+  // The last frame closes the path: it tells the navigator where to stop.
+  if (!last_image_.empty()) {
+    store(last_image_, map_.frame_count - 1, last_pose_);
+    records_.back().reason = SelectionReason::kLast;
+  }
+  assert(map_.key_images.back().source_frame == map_.frame_count - 1);
+  return std::move(map_);
+}
+
+}  // namespace minav::navigation

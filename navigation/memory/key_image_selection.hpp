@@ -1,0 +1,66 @@
+#pragma once
+
+#include <cstddef>
+#include <opencv2/core/mat.hpp>
+#include <optional>
+#include <vector>
+
+#include "navigation/camera_intrinsics.hpp"
+#include "navigation/memory/image_comparator.hpp"
+#include "navigation/memory/key_image_map.hpp"
+
+namespace minav::navigation {
+
+/// Why a frame of the learning sequence became a key image (or not).
+enum class SelectionReason {
+  kNone,            ///< Not a key image.
+  kFirst,           ///< The first frame is always a key image.
+  kLowMi,           ///< Registered normalized MI with the last key image below the threshold.
+  kLargeTransform,  ///< Registered translation beyond the heading-change threshold.
+  kLast,            ///< The last frame is always a key image.
+};
+
+/// What key-image selection measured on one frame (for reports and tests).
+struct SelectionRecord {
+  std::size_t frame = 0;
+  std::size_t key_reference = 0;  ///< The key image the frame was compared with.
+  double nmi = 1.0;               ///< Registered normalized MI with that key image.
+  double heading_change_deg = 0.0;
+  SelectionReason reason = SelectionReason::kNone;
+};
+
+/// Key-image selection over a learning sequence, one frame at a time (section II.C, Fig. 1).
+/// Frame c is registered (fine mode) to the last key image I_k; it becomes the new key image when
+/// M̂I(I_c, I_k) / MI(I_c, I_c) < nmi_threshold or atan(|tx| / fx) > max_heading_change_deg. The
+/// first and the last frames are always key images. The comparator must hold no references yet;
+/// every key image is added to it as it is selected.
+class KeyImageSelector {
+ public:
+  KeyImageSelector(const MappingParameters& parameters, const CameraIntrinsics& camera,
+                   ImageComparator& comparator);
+
+  /// Offers the next frame (8-bit gray, camera-sized); returns true when it became a key image.
+  /// Throws minav::InputError for an image of the wrong type or size.
+  bool add_frame(const cv::Mat& image, const std::optional<KeyImagePose>& pose = std::nullopt);
+
+  /// Ends the sequence: the last frame becomes a key image if it is not one already. Needs at
+  /// least two frames (throws minav::InputError otherwise). The selector is spent afterwards.
+  [[nodiscard]] KeyImageMap finish();
+
+  /// One record per frame offered so far.
+  [[nodiscard]] const std::vector<SelectionRecord>& records() const { return records_; }
+
+ private:
+  void store(const cv::Mat& image, std::size_t frame, const std::optional<KeyImagePose>& pose);
+
+  MappingParameters parameters_;
+  CameraIntrinsics camera_;
+  ImageComparator* comparator_;
+  KeyImageMap map_;
+  std::vector<SelectionRecord> records_;
+  cv::Mat last_image_;
+  std::optional<KeyImagePose> last_pose_;
+  bool finished_ = false;
+};
+
+}  // namespace minav::navigation

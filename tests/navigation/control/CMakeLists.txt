@@ -1,0 +1,1 @@
+minav_add_test(navigation_control_test SOURCES omega_law_test.cpp LIBS minav_navigation)

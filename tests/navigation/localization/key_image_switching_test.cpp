@@ -1,0 +1,97 @@
+#include "navigation/localization/key_image_switching.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+
+namespace minav::navigation {
+namespace {
+
+Comparison with(double mi, double nmi) {
+  Comparison c;
+  c.mi = mi;
+  c.nmi = nmi;
+  c.converged = true;
+  return c;
+}
+
+TEST(KeyImageSwitching, MiOrderMustHoldForTwoConsecutiveFrames) {
+  KeyImageSwitcher s(SwitchingParameters{}, 5, 0);
+  EXPECT_EQ(s.next(), 1u);
+  EXPECT_EQ(s.next_next(), 2u);
+  EXPECT_EQ(s.update(with(1.0, 0.5), with(0.8, 0.4)), SwitchDecision::kKeep);
+  // A single frame where I_NN wins is not enough.
+  EXPECT_EQ(s.update(with(0.9, 0.45), with(1.0, 0.5)), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(1.0, 0.5), with(0.8, 0.4)), SwitchDecision::kKeep);
+  EXPECT_EQ(s.previous(), 0u);
+  EXPECT_EQ(s.update(with(0.9, 0.45), with(1.0, 0.5)), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.8, 0.4), with(1.1, 0.55)), SwitchDecision::kSwitchMi);
+  // I_N became I_P and I_NN became I_N.
+  EXPECT_EQ(s.previous(), 1u);
+  EXPECT_EQ(s.next(), 2u);
+  EXPECT_EQ(s.next_next(), 3u);
+  // The evidence starts again after a switch.
+  EXPECT_EQ(s.update(with(0.8, 0.4), with(1.1, 0.55)), SwitchDecision::kKeep);
+}
+
+TEST(KeyImageSwitching, HoldFramesIsAParameter) {
+  SwitchingParameters p;
+  p.hold_frames = 1;
+  KeyImageSwitcher s(p, 4, 0);
+  EXPECT_EQ(s.update(with(0.9, 0.45), with(1.0, 0.5)), SwitchDecision::kSwitchMi);
+  p.hold_frames = 0;
+  EXPECT_THROW(KeyImageSwitcher(p, 4, 0), InputError);
+}
+
+TEST(KeyImageSwitching, BothNormalizedBelowEpsilonSwitchesOnceUntilMiRecovers) {
+  KeyImageSwitcher s(SwitchingParameters{}, 6, 0);
+  EXPECT_EQ(s.update(with(0.3, 0.14), with(0.2, 0.10)), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.3, 0.14), with(0.2, 0.10)), SwitchDecision::kSwitchBothLow);
+  EXPECT_EQ(s.previous(), 1u);
+  // Still blind: no cascade through the memory.
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(s.update(with(0.3, 0.14), with(0.2, 0.10)), SwitchDecision::kKeep);
+  }
+  EXPECT_EQ(s.previous(), 1u);
+  // One frame where a key image is recognized again re-arms the rule.
+  EXPECT_EQ(s.update(with(0.5, 0.2), with(0.2, 0.10)), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.3, 0.14), with(0.2, 0.10)), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.3, 0.14), with(0.2, 0.10)), SwitchDecision::kSwitchBothLow);
+  EXPECT_EQ(s.previous(), 2u);
+}
+
+TEST(KeyImageSwitching, OneLowValueIsNotEnough) {
+  KeyImageSwitcher s(SwitchingParameters{}, 4, 0);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(s.update(with(0.4, 0.2), with(0.2, 0.1)), SwitchDecision::kKeep);
+  }
+}
+
+TEST(KeyImageSwitching, StopsAfterPassingTheLastKeyImage) {
+  KeyImageSwitcher s(SwitchingParameters{}, 3, 1);
+  EXPECT_FALSE(s.next_next().has_value());
+  // Approaching the last image: MI rises.
+  for (double mi : {0.6, 0.8, 1.0, 1.2, 1.25}) {
+    EXPECT_EQ(s.update(with(mi, mi / 2), std::nullopt), SwitchDecision::kKeep) << mi;
+  }
+  // At the place and just past it: within 3 % of the peak.
+  EXPECT_EQ(s.update(with(1.24, 0.62), std::nullopt), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(1.20, 0.60), std::nullopt), SwitchDecision::kKeep);  // 4 % below
+  EXPECT_EQ(s.update(with(1.23, 0.61), std::nullopt), SwitchDecision::kKeep);  // back up
+  EXPECT_EQ(s.update(with(1.19, 0.60), std::nullopt), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(1.15, 0.58), std::nullopt), SwitchDecision::kEnd);
+}
+
+TEST(KeyImageSwitching, StopsWhenTheLastKeyImageIsOutOfSight) {
+  KeyImageSwitcher s(SwitchingParameters{}, 2, 0);
+  EXPECT_EQ(s.update(with(0.2, 0.1), std::nullopt), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.2, 0.1), std::nullopt), SwitchDecision::kEnd);
+}
+
+TEST(KeyImageSwitching, RefusesAPositionWithoutSuccessor) {
+  EXPECT_THROW(KeyImageSwitcher(SwitchingParameters{}, 3, 2), std::invalid_argument);
+  EXPECT_THROW(KeyImageSwitcher(SwitchingParameters{}, 1, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace minav::navigation
