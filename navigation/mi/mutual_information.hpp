@@ -1,0 +1,149 @@
+#pragma once
+// Mutual information of two 8-bit gray images with Parzen (cubic B-spline) histograms, and its
+// analytic derivatives (paper section II.B and II.F, eq. 1-7 and 11-17, 22-23).
+//
+// Conventions used everywhere in navigation/mi and navigation/registration:
+// - Intensities are scaled to `bins` levels, v = I * (bins - 1) / 255 (eq. 7), and each sample is
+//   spread over 4 neighbouring bins by the cubic B-spline (the paper's "fourth order" spline).
+//   The histogram is padded (bins + 3 entries per axis) so pixels at the first or last level keep
+//   their full kernel support; probabilities are normalized by the number of valid (in-image)
+//   samples; log terms are skipped where a probability is zero.
+// - Derivatives are carried by the REFERENCE (key) image, inverse-compositional style: its
+//   gradients and second derivatives are precomputed once (ReferenceImage) and reused against
+//   every camera frame. Only the current image is re-binned at each call.
+// - Rotation sign: theta (or omega) is a rotation of the robot about its z axis (up), positive to
+//   the left. Turning left moves image content to the RIGHT. The derivatives returned by
+//   ReferenceImage::rotation_derivatives() are those of MI(I_cur after the robot turns by theta,
+//   I_key) at theta = 0, computed inverse-compositionally as MI(I_cur, I_key warped by -theta).
+//   So omega = -lambda * gradient / hessian (eq. 25) turns the robot toward the MI maximum when
+//   hessian < 0 (the caller must check the sign of hessian).
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+#include <vector>
+
+#include "navigation/camera_intrinsics.hpp"
+
+namespace minav::navigation {
+
+/// Default number of histogram bins N_c (the paper uses 8).
+inline constexpr int kDefaultBins = 8;
+
+/// MI value of `current` and `reference` (eq. 1-6 with the Parzen window of eq. 13), in nats.
+/// Both must be 8-bit single-channel images of equal size; throws std::invalid_argument otherwise.
+/// `bins` must be in [2, 64].
+[[nodiscard]] double mutual_information(const cv::Mat& current, const cv::Mat& reference,
+                                        int bins = kDefaultBins);
+
+/// MI of `current` translated by (tx, ty) pixels against `reference`: the current image is
+/// sampled at x - t with bilinear interpolation, i.e. its content moved by +t (right, down), and
+/// only pixels whose sample lies inside the current image count (normalization by valid samples).
+/// With the registration sign convention, MI is maximal at the t returned by
+/// register_translation(current, reference).
+[[nodiscard]] double mutual_information_shifted(const cv::Mat& current, const cv::Mat& reference,
+                                                double tx, double ty, int bins = kDefaultBins);
+
+/// MI(I, I) with the same Parzen joint histogram as mutual_information(), so that
+/// normalized_mutual_information(I, I) == 1 exactly. Because the kernel spreads the diagonal of the
+/// joint histogram, it is slightly below the Parzen entropy H(I) (see entropy()).
+[[nodiscard]] double self_mutual_information(const cv::Mat& image, int bins = kDefaultBins);
+
+/// Parzen entropy H(I) of eq. (2) and (5), in nats.
+[[nodiscard]] double entropy(const cv::Mat& image, int bins = kDefaultBins);
+
+/// Normalized MI used by the switching rule: MI(current, reference) / MI(current, current), in
+/// [0, ~1]. Returns 0 for a constant current image (MI(I, I) = 0).
+[[nodiscard]] double normalized_mutual_information(const cv::Mat& current,
+                                                   const cv::Mat& reference,
+                                                   int bins = kDefaultBins);
+
+/// MI and its derivatives with respect to the robot's rotation (a scalar).
+struct RotationDerivatives {
+  double mi = 0.0;        ///< MI(current, key) in nats.
+  double gradient = 0.0;  ///< L_MIw of eq. (11) with eq. (22): dMI/dtheta, per radian.
+  double hessian = 0.0;   ///< H_MIw of eq. (12) with eq. (22-23): d2MI/dtheta2, per rad^2.
+};
+
+/// MI and its derivatives with respect to a 2-D translation (pixels).
+struct TranslationDerivatives {
+  double mi = 0.0;
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();  ///< dMI/dt, t = (tx, ty) in pixels.
+  Eigen::Matrix2d hessian = Eigen::Matrix2d::Zero();   ///< d2MI/dt2, per pixel^2.
+};
+
+/// Parameters of a prepared reference image (immutable once built).
+struct ReferenceOptions {
+  int bins = kDefaultBins;  ///< Histogram bins N_c, in [2, 64].
+  int levels = 3;           ///< Pyramid levels (level 0 = full resolution), in [1, 8].
+};
+
+/// A reference (key) image with everything that does not depend on the current image
+/// precomputed once per pyramid level: scaled intensities, bin indices, first and second image
+/// derivatives, and (when intrinsics are given) the normalized coordinates for eq. (22-23).
+/// Build it once per key image and reuse it against every camera frame; it is immutable and may be
+/// shared between threads. Level l has size ceil(w / 2^l) x ceil(h / 2^l) (cv::pyrDown).
+class ReferenceImage {
+ public:
+  /// Prepares `reference` (8-bit, 1 channel). `intrinsics` describe level 0 (its width and height
+  /// must match the image); they are only needed by rotation_derivatives(). Throws
+  /// std::invalid_argument for an empty or non-8-bit image or out-of-range options.
+  ReferenceImage(const cv::Mat& reference, const ReferenceOptions& options = {});
+  ReferenceImage(const cv::Mat& reference, const CameraIntrinsics& intrinsics,
+                 const ReferenceOptions& options = {});
+
+  [[nodiscard]] int width() const;
+  [[nodiscard]] int height() const;
+  [[nodiscard]] const ReferenceOptions& options() const { return options_; }
+  [[nodiscard]] bool has_intrinsics() const { return has_intrinsics_; }
+
+  /// MI(reference, reference) at full resolution (cached at construction).
+  [[nodiscard]] double self_mi() const { return self_mi_; }
+
+  /// MI of `current` (same size as the reference) with this reference, its content moved by t
+  /// as in mutual_information_shifted(), evaluated at pyramid `level`.
+  [[nodiscard]] double mi(const cv::Mat& current, double tx = 0.0, double ty = 0.0,
+                          int level = 0) const;
+
+  /// MI, gradient and Hessian w.r.t. the robot rotation theta (eq. 11-17 with L and H of
+  /// eq. 22-23, x and y normalized by the intrinsics of `level`), see the header comment for the
+  /// sign. All Hessian terms are kept (exact second derivative of the Parzen MI): the
+  /// Gauss-Newton-like term sum L_p^T L_p (1/p_ij - 1/p_i) is positive semi-definite and alone
+  /// would give the wrong sign; the negative curvature at the maximum comes from the H_p term.
+  /// Evaluating at a coarser `level` widens the basin of the omega law. Needs intrinsics.
+  /// `current` is either full resolution or already the size of `level`.
+  [[nodiscard]] RotationDerivatives rotation_derivatives(const cv::Mat& current,
+                                                         int level = 0) const;
+
+  /// MI, gradient and Hessian of delta -> MI(current shifted by t, reference shifted by -delta)
+  /// at delta = 0, i.e. the derivatives of MI w.r.t. the translation t (first order exact,
+  /// inverse compositional), at pyramid `level` (t in pixels of that level).
+  [[nodiscard]] TranslationDerivatives translation_derivatives(const cv::Mat& current, double tx,
+                                                               double ty, int level = 0) const;
+
+  /// Implementation data of one pyramid level (public for the registration code and tests).
+  struct Level {
+    int width = 0;
+    int height = 0;
+    std::vector<float> v;             ///< Scaled intensity in [0, bins - 1].
+    std::vector<float> gx, gy;        ///< dv/du, dv/dv (central differences, pixels).
+    std::vector<float> gxx, gxy, gyy; ///< Second derivatives of v.
+    std::vector<float> xn, yn;        ///< Normalized coordinates per column / row (intrinsics).
+  };
+  [[nodiscard]] const Level& level(int l) const { return levels_.at(static_cast<size_t>(l)); }
+
+ private:
+  void build(const cv::Mat& reference);
+  ReferenceOptions options_;
+  CameraIntrinsics intrinsics_;
+  bool has_intrinsics_ = false;
+  std::vector<Level> levels_;
+  double self_mi_ = 0.0;
+};
+
+/// One-shot helper: rotation derivatives of MI(current, key) (prepares the key; for repeated use
+/// build a ReferenceImage once instead).
+[[nodiscard]] RotationDerivatives rotation_derivatives(const cv::Mat& current, const cv::Mat& key,
+                                                       const CameraIntrinsics& intrinsics,
+                                                       int bins = kDefaultBins);
+
+}  // namespace minav::navigation

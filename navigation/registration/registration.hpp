@@ -1,0 +1,88 @@
+#pragma once
+// Multi-scale registration of two images by maximization of mutual information over a 2-D
+// translation (paper eq. 8-9).
+//
+// Sign convention: if image B is image A with its content moved by (+dx, +dy) pixels (right,
+// down), i.e. B(u, v) = A(u - dx, v - dy), then register_translation(A, B) returns
+// tx = +dx, ty = +dy. The first argument is the current image, the second the reference (key).
+//
+// Method: a pyramid of `levels` levels (cv::pyrDown; the last refinement is always at full
+// resolution). At the top level an optional exhaustive search over integer translations of that
+// level picks the start (it widens the convergence domain to +-search_x_px); then at each level
+// damped Newton steps on the exact Hessian of the Parzen MI (derivatives on the reference,
+// inverse compositional, see navigation/mi/mutual_information.hpp), a step that lowers MI is
+// rejected and the damping increased. Converged means a step shorter than `tolerance_px` (in
+// full-resolution pixels) at level 0 before max_iterations.
+
+#include <opencv2/core/mat.hpp>
+#include <vector>
+
+#include "navigation/mi/mutual_information.hpp"
+
+namespace minav::navigation {
+
+/// Registration parameters. Use fine() for initial localization, coarse() for key-image
+/// switching (a few iterations per level, no wide search: the previous frame's result is the
+/// initial guess).
+struct RegistrationOptions {
+  int bins = kDefaultBins;     ///< Histogram bins N_c, in [2, 64].
+  int levels = 3;              ///< Pyramid levels, in [1, 8]; refinement ends at full resolution.
+  int max_iterations = 20;     ///< Newton iterations per level at most (>= 1).
+  double tolerance_px = 0.01;  ///< Stop when a step is shorter (full-resolution pixels).
+  /// Half width of the exhaustive search at the top level, in full-resolution pixels around the
+  /// initial guess (0 disables it). Horizontal and vertical.
+  double search_x_px = 64.0;
+  double search_y_px = 16.0;
+
+  /// Localization: up to 20 iterations per level, search +-64 px horizontally, +-16 vertically.
+  [[nodiscard]] static RegistrationOptions fine();
+  /// Switching: up to 4 iterations per level, no search (start from the initial guess).
+  [[nodiscard]] static RegistrationOptions coarse();
+  /// Throws std::invalid_argument when a field is out of range.
+  void validate() const;
+};
+
+/// A translation in full-resolution pixels (the registration sign convention above).
+struct Translation {
+  double tx = 0.0;
+  double ty = 0.0;
+};
+
+/// Result of one registration.
+struct RegistrationResult {
+  double tx = 0.0;         ///< Pixels, content of `current` moved right to match the reference.
+  double ty = 0.0;         ///< Pixels, down.
+  double mi = 0.0;         ///< MI at (tx, ty) at full resolution, the M^I of eq. (9), nats.
+  int iterations = 0;      ///< Newton iterations over all levels (search not counted).
+  bool converged = false;  ///< Last level stopped on tolerance_px before max_iterations.
+};
+
+/// Reusable scratch buffers (current-image pyramid, warped samples). Keep one per thread and pass
+/// it to every call to avoid allocations; registration never allocates inside its iteration loop.
+class RegistrationWorkspace {
+ public:
+  RegistrationWorkspace() = default;
+
+  // Implementation detail: buffers sized on first use and reused.
+  std::vector<cv::Mat> pyramid;
+  std::vector<float> samples;
+  std::vector<unsigned char> valid;
+};
+
+/// Registers `current` (8-bit gray, same size as the reference) to a prepared `reference`.
+/// options.bins and options.levels must not exceed what the reference was prepared with
+/// (bins equal, levels <= reference levels); throws std::invalid_argument otherwise or when the
+/// sizes differ. `initial_guess` is in full-resolution pixels.
+[[nodiscard]] RegistrationResult register_translation(const cv::Mat& current,
+                                                      const ReferenceImage& reference,
+                                                      const RegistrationOptions& options = {},
+                                                      const Translation& initial_guess = {},
+                                                      RegistrationWorkspace* workspace = nullptr);
+
+/// One-shot overload: prepares the reference, then registers.
+[[nodiscard]] RegistrationResult register_translation(const cv::Mat& current,
+                                                      const cv::Mat& reference,
+                                                      const RegistrationOptions& options = {},
+                                                      const Translation& initial_guess = {});
+
+}  // namespace minav::navigation
