@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "navigation/localization/initial_localization.hpp"
+#include "navigation/memory/mi_comparator.hpp"
 
 namespace minav::navigation {
 
@@ -45,6 +46,24 @@ Navigator::Navigator(std::unique_ptr<ImageComparator> comparator, const CameraIn
                      std::to_string(key_count_));
   }
 }
+
+namespace {
+
+std::unique_ptr<ImageComparator> mi_comparator_for(const KeyImageMap& map, int omega_level) {
+  map.validate();
+  MiComparatorOptions options;
+  options.bins = map.parameters.bins;
+  options.levels = map.parameters.levels;
+  options.omega_level = std::min(omega_level, map.parameters.levels - 1);
+  auto comparator = std::make_unique<MiComparator>(map.camera, options);
+  for (const KeyImage& key : map.key_images) comparator->add_reference(key.image);
+  return comparator;
+}
+
+}  // namespace
+
+Navigator::Navigator(const KeyImageMap& map, const NavigatorParameters& parameters)
+    : Navigator(mi_comparator_for(map, parameters.omega_level), map.camera, parameters) {}
 
 Navigator::~Navigator() = default;
 Navigator::Navigator(Navigator&&) noexcept = default;

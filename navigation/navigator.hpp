@@ -21,6 +21,9 @@ struct NavigatorParameters {
   SwitchingParameters switching;
   ControlParameters control;
   LostParameters lost;
+  /// Pyramid level of the ω derivatives (see MiComparatorOptions::omega_level); the map
+  /// constructor only. Bins and registration levels come from the map.
+  int omega_level = 1;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;

@@ -16,6 +16,12 @@ void MappingParameters::validate() const {
     throw InputError("mapping.max_heading_change_deg: expected a value in (0, 90), got " +
                      std::to_string(max_heading_change_deg));
   }
+  if (bins < 2 || bins > 64) {
+    throw InputError("mapping.bins: expected a value in [2, 64], got " + std::to_string(bins));
+  }
+  if (levels < 1 || levels > 8) {
+    throw InputError("mapping.levels: expected a value in [1, 8], got " + std::to_string(levels));
+  }
 }
 
 std::vector<std::size_t> KeyImageMap::key_frames() const {

@@ -18,6 +18,10 @@ struct MappingParameters {
   /// atan(|tx| / fx), exceeds this many degrees (the "transformation too large" criterion that
   /// keeps key images dense through turns).
   double max_heading_change_deg = 3.0;
+  /// Histogram bins N_c of the MI measurements (the paper: 8); navigation uses the same.
+  int bins = 8;
+  /// Registration pyramid levels (the paper: 3), refinement ending at full resolution.
+  int levels = 3;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;

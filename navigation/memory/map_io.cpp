@@ -121,6 +121,8 @@ void save_map(const KeyImageMap& map, const std::filesystem::path& folder) {
   out << YAML::Key << "nmi_threshold" << YAML::Value << exact(map.parameters.nmi_threshold);
   out << YAML::Key << "max_heading_change_deg" << YAML::Value
       << exact(map.parameters.max_heading_change_deg);
+  out << YAML::Key << "bins" << YAML::Value << map.parameters.bins;
+  out << YAML::Key << "levels" << YAML::Value << map.parameters.levels;
   out << YAML::EndMap;
   out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "width" << YAML::Value << map.camera.width;
@@ -201,7 +203,10 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
 
   KeyImageMap map;
   const YAML::Node parameters = root["parameters"];
-  r.expect_keys(parameters, "parameters", {"nmi_threshold", "max_heading_change_deg"});
+  r.expect_keys(parameters, "parameters",
+                {"nmi_threshold", "max_heading_change_deg", "bins", "levels"});
+  map.parameters.bins = r.get<int>(parameters, "parameters", "bins");
+  map.parameters.levels = r.get<int>(parameters, "parameters", "levels");
   map.parameters.nmi_threshold = r.get<double>(parameters, "parameters", "nmi_threshold");
   map.parameters.max_heading_change_deg =
       r.get<double>(parameters, "parameters", "max_heading_change_deg");

@@ -67,8 +67,9 @@ class FakeComparator final : public ImageComparator {
       const double overlap =
           std::max(0.0, 1.0 - std::abs(a.heading_rad - k.heading_rad) / model_.hfov_rad);
       c.nmi = std::exp(-std::abs(a.s_m - k.s_m) / model_.length_m) * overlap;
-      // Camera yawed left of the key image: the key's content appears shifted right.
-      c.tx_px = camera().fx * std::tan(a.heading_rad - k.heading_rad);
+      // Camera yawed left of the key image: its content is the key's moved right, so the key is
+      // the current content moved left (registration sign convention: tx < 0).
+      c.tx_px = -camera().fx * std::tan(a.heading_rad - k.heading_rad);
     }
     c.mi = c.nmi * model_.self_mi;
     return c;

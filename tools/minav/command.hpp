@@ -19,5 +19,7 @@ struct Command {
 
 // Each subcommand lives in its own file and registers itself on the root app.
 // Command add_drive_command(CLI::App& root);
+Command add_map_command(CLI::App& root);
+Command add_localize_command(CLI::App& root);
 
 }  // namespace minav::cli

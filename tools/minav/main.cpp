@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
 
   std::vector<Command> commands;
   // commands.push_back(add_drive_command(root));
+  commands.push_back(add_map_command(root));
+  commands.push_back(add_localize_command(root));
 
   try {
     root.parse(argc, argv);

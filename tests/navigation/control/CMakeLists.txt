@@ -1,1 +1,2 @@
 minav_add_test(navigation_control_test SOURCES omega_law_test.cpp LIBS minav_navigation)
+minav_add_test(navigation_control_panorama_test SOURCES panorama_omega_test.cpp LIBS minav_navigation opencv_imgcodecs)

@@ -20,6 +20,8 @@ KeyImageMap small_map() {
   KeyImageMap map;
   map.parameters.nmi_threshold = 0.1 + 0.2;  // not representable in short decimal
   map.parameters.max_heading_change_deg = 2.5;
+  map.parameters.bins = 16;
+  map.parameters.levels = 2;
   map.camera = CameraIntrinsics::from_hfov(16, 12, 60.0);
   map.frame_count = 10;
   cv::RNG rng(7);
@@ -72,6 +74,8 @@ TEST(MapIo, RoundTripIsExact) {
   const KeyImageMap back = load_map(dir);
   EXPECT_EQ(back.parameters.nmi_threshold, map.parameters.nmi_threshold);
   EXPECT_EQ(back.parameters.max_heading_change_deg, map.parameters.max_heading_change_deg);
+  EXPECT_EQ(back.parameters.bins, map.parameters.bins);
+  EXPECT_EQ(back.parameters.levels, map.parameters.levels);
   EXPECT_EQ(back.camera.width, map.camera.width);
   EXPECT_EQ(back.camera.height, map.camera.height);
   EXPECT_EQ(back.camera.fx, map.camera.fx);

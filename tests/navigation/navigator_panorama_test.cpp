@@ -1,0 +1,72 @@
+// The whole navigator in a closed loop with the real MI: a robot moving through views cut from a
+// photograph along a taught path with a 60 degree turn.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "navigation/navigator.hpp"
+#include "tests/navigation/panorama_map.hpp"
+
+namespace minav::navigation {
+namespace {
+
+using testing::PanoramaPath;
+using testing::PanoramaViews;
+
+constexpr double kDeg = PanoramaPath::kDeg;
+// The teach run moved one frame per 0.016 m (0.08 m/s at 5 Hz).
+constexpr double kFramesPerMetre = 1.0 / 0.016;
+constexpr double kDt_s = 0.2;
+
+struct Outcome {
+  NavigationCommand last;
+  double p = 0.0;
+  double heading_error_rad = 0.0;
+  double max_error_rad = 0.0;
+  int lost_frames = 0;
+  int switches = 0;
+};
+
+Outcome drive(const PanoramaViews& views, const KeyImageMap& map, double start_p,
+              double start_offset_rad) {
+  const PanoramaPath path;
+  Navigator navigator(map, NavigatorParameters{});
+  Outcome o;
+  o.p = start_p;
+  double heading = PanoramaPath::heading_rad(start_p) + start_offset_rad;
+  for (int step = 0; step < 400; ++step) {
+    const double offset = heading - PanoramaPath::heading_rad(o.p);
+    o.last = navigator.step(testing::path_view(views, path, o.p, offset), step * kDt_s);
+    if (o.last.state == NavigatorState::kFinished) break;
+    if (o.last.state == NavigatorState::kLost) ++o.lost_frames;
+    if (o.last.switched) ++o.switches;
+    if (step > 15) o.max_error_rad = std::max(o.max_error_rad, std::abs(offset));
+    o.p += o.last.v_mps * kDt_s * kFramesPerMetre;
+    heading += o.last.omega_radps * kDt_s;
+  }
+  o.heading_error_rad = heading - PanoramaPath::heading_rad(o.p);
+  return o;
+}
+
+TEST(PanoramaNavigator, FollowsTheTurnAndStopsAtTheEnd) {
+  const PanoramaViews views;
+  const KeyImageMap map = testing::map_panorama_path(views);
+  for (double offset_deg : {3.0, -3.0}) {
+    const Outcome o = drive(views, map, 1.0, offset_deg * kDeg);
+    std::printf("start %+.0f deg: state %s at frame %.1f of %d, heading error %.2f deg (max %.2f), "
+                "%d switches over %zu key images, %d lost frames\n",
+                offset_deg, to_string(o.last.state), o.p, PanoramaPath::kFrames - 1,
+                o.heading_error_rad / kDeg, o.max_error_rad / kDeg, o.switches,
+                map.key_images.size(), o.lost_frames);
+    EXPECT_EQ(o.last.state, NavigatorState::kFinished);
+    EXPECT_EQ(o.last.next, static_cast<int>(map.key_images.size()) - 1);
+    EXPECT_NEAR(o.p, PanoramaPath::kFrames - 1, 4.0);
+    EXPECT_LT(std::abs(o.heading_error_rad), 2.0 * kDeg);
+    EXPECT_LT(o.max_error_rad, 6.0 * kDeg);
+    EXPECT_EQ(o.lost_frames, 0);
+  }
+}
+
+}  // namespace
+}  // namespace minav::navigation

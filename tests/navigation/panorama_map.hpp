@@ -1,0 +1,33 @@
+#pragma once
+
+// Maps the panorama path with the real MI comparator (shared by the panorama tests).
+
+#include <vector>
+
+#include "navigation/memory/key_image_selection.hpp"
+#include "navigation/memory/mi_comparator.hpp"
+#include "tests/navigation/panorama_views.hpp"
+
+namespace minav::navigation::testing {
+
+inline cv::Mat path_view(const PanoramaViews& views, const PanoramaPath& path, double p,
+                         double heading_offset_rad = 0.0) {
+  return views.view(path.x0, PanoramaPath::heading_rad(p) + heading_offset_rad,
+                    PanoramaPath::zoom(p));
+}
+
+inline KeyImageMap map_panorama_path(const PanoramaViews& views, const MappingParameters& p = {},
+                                     std::vector<SelectionRecord>* records = nullptr) {
+  const PanoramaPath path;
+  MiComparatorOptions options;
+  options.bins = p.bins;
+  options.levels = p.levels;
+  MiComparator comparator(views.camera(), options);
+  KeyImageSelector selector(p, views.camera(), comparator);
+  for (int i = 0; i < PanoramaPath::kFrames; ++i) selector.add_frame(path_view(views, path, i));
+  KeyImageMap map = selector.finish();
+  if (records) *records = selector.records();
+  return map;
+}
+
+}  // namespace minav::navigation::testing
