@@ -53,8 +53,7 @@ inline constexpr int kDefaultBins = 8;
 
 /// Normalized MI used by the switching rule: MI(current, reference) / MI(current, current), in
 /// [0, ~1]. Returns 0 for a constant current image (MI(I, I) = 0).
-[[nodiscard]] double normalized_mutual_information(const cv::Mat& current,
-                                                   const cv::Mat& reference,
+[[nodiscard]] double normalized_mutual_information(const cv::Mat& current, const cv::Mat& reference,
                                                    int bins = kDefaultBins);
 
 /// MI and its derivatives with respect to the robot's rotation (a scalar).
@@ -62,6 +61,13 @@ struct RotationDerivatives {
   double mi = 0.0;        ///< MI(current, key) in nats.
   double gradient = 0.0;  ///< L_MIw of eq. (11) with eq. (22): dMI/dtheta, per radian.
   double hessian = 0.0;   ///< H_MIw of eq. (12) with eq. (22-23): d2MI/dtheta2, per rad^2.
+  /// The Hessian at alignment, d2 MI(key, key warped by theta)/dtheta2 at 0 (precomputed, always
+  /// < 0 on a textured key). The exact `hessian` is negative only within about a pixel of the
+  /// maximum at that level (MI peaks are cusp-like on natural images); farther away it turns
+  /// positive while `gradient` still points to the maximum. omega = -lambda gradient /
+  /// reference_hessian (the constant interaction matrix at the desired pose, as in classical
+  /// IBVS) keeps the right sign over the whole basin of the gradient.
+  double reference_hessian = 0.0;
 };
 
 /// MI and its derivatives with respect to a 2-D translation (pixels).
@@ -106,9 +112,11 @@ class ReferenceImage {
 
   /// MI, gradient and Hessian w.r.t. the robot rotation theta (eq. 11-17 with L and H of
   /// eq. 22-23, x and y normalized by the intrinsics of `level`), see the header comment for the
-  /// sign. All Hessian terms are kept (exact second derivative of the Parzen MI): the
-  /// Gauss-Newton-like term sum L_p^T L_p (1/p_ij - 1/p_i) is positive semi-definite and alone
-  /// would give the wrong sign; the negative curvature at the maximum comes from the H_p term.
+  /// sign. All Hessian terms are kept (exact second derivative of the Parzen MI, checked against
+  /// finite differences): the term sum_ij L_p^T L_p / p_ij - sum_i L_pi^T L_pi / p_i (the
+  /// Gauss-Newton-like part, written L_p^T L_p (1/p_ij - 1/p_i) in eq. 12) is positive
+  /// semi-definite (Cauchy-Schwarz) and alone would give the wrong sign; the negative curvature
+  /// at the maximum comes from the H_p term, which includes the second image derivatives.
   /// Evaluating at a coarser `level` widens the basin of the omega law. Needs intrinsics.
   /// `current` is either full resolution or already the size of `level`.
   [[nodiscard]] RotationDerivatives rotation_derivatives(const cv::Mat& current,
@@ -124,12 +132,21 @@ class ReferenceImage {
   struct Level {
     int width = 0;
     int height = 0;
-    std::vector<float> v;             ///< Scaled intensity in [0, bins - 1].
-    std::vector<float> gx, gy;        ///< dv/du, dv/dv (central differences, pixels).
-    std::vector<float> gxx, gxy, gyy; ///< Second derivatives of v.
-    std::vector<float> xn, yn;        ///< Normalized coordinates per column / row (intrinsics).
+    std::vector<float> v;              ///< Scaled intensity in [0, bins - 1].
+    std::vector<float> gx, gy;         ///< dv/du, dv/dv (central differences, pixels).
+    std::vector<float> gxx, gxy, gyy;  ///< Second derivatives of v.
+    std::vector<float> xn, yn;         ///< Normalized coordinates per column / row (intrinsics).
+    /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of this level).
+    Eigen::Matrix2d self_translation_hessian = Eigen::Matrix2d::Zero();
+    /// Hessian at alignment w.r.t. theta (needs intrinsics), see RotationDerivatives.
+    double self_rotation_hessian = 0.0;
   };
   [[nodiscard]] const Level& level(int l) const { return levels_.at(static_cast<size_t>(l)); }
+  /// Levels stored: options().levels, plus coarser ones down to about 96 px wide that serve the
+  /// registration's exhaustive search (the mi() and derivative functions accept any of them).
+  [[nodiscard]] int stored_levels() const { return static_cast<int>(levels_.size()); }
+  /// The coarsest stored level (where the registration search runs).
+  [[nodiscard]] int search_level() const { return search_level_; }
 
  private:
   void build(const cv::Mat& reference);
@@ -138,6 +155,7 @@ class ReferenceImage {
   bool has_intrinsics_ = false;
   std::vector<Level> levels_;
   double self_mi_ = 0.0;
+  int search_level_ = 0;
 };
 
 /// One-shot helper: rotation derivatives of MI(current, key) (prepares the key; for repeated use

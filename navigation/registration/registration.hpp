@@ -17,6 +17,7 @@
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
+#include "navigation/mi/kernels.hpp"
 #include "navigation/mi/mutual_information.hpp"
 
 namespace minav::navigation {
@@ -64,9 +65,8 @@ class RegistrationWorkspace {
   RegistrationWorkspace() = default;
 
   // Implementation detail: buffers sized on first use and reused.
-  std::vector<cv::Mat> pyramid;
-  std::vector<float> samples;
-  std::vector<unsigned char> valid;
+  std::vector<cv::Mat> pyramid;        ///< Scaled float pyramid of the current image.
+  internal::HistogramScratch scratch;  ///< Joint and derivative histograms.
 };
 
 /// Registers `current` (8-bit gray, same size as the reference) to a prepared `reference`.

@@ -1,0 +1,331 @@
+#include "navigation/mi/mutual_information.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "navigation/mi/kernels.hpp"
+#include "navigation/mi/parzen.hpp"
+
+namespace minav::navigation {
+
+namespace {
+
+using internal::padded;
+
+// Per-gray-level Parzen data: base bin and the 4 cubic B-spline weights of eq. (7) and (13).
+struct BinTable {
+  std::array<int, 256> base{};
+  std::array<std::array<double, 4>, 256> w{};
+  explicit BinTable(int bins) {
+    // Double weights: their sum is 1 to rounding, so MI of independent images is 0 to ~1e-16.
+    const double scale = static_cast<double>(bins - 1) / 255.0;
+    for (int g = 0; g < 256; ++g) {
+      const double v = g * scale;
+      int b = std::clamp(static_cast<int>(std::floor(v)), 0, bins - 1);
+      double f = v - b;
+      double wf[4];
+      internal::bspline_weights(f, wf);
+      base[static_cast<size_t>(g)] = b;
+      for (int k = 0; k < 4; ++k)
+        w[static_cast<size_t>(g)][static_cast<size_t>(k)] = wf[k];
+    }
+  }
+};
+
+void check_pair(const cv::Mat& current, const cv::Mat& reference) {
+  internal::check_gray8(current, "current image");
+  internal::check_gray8(reference, "reference image");
+  if (current.size() != reference.size()) {
+    throw std::invalid_argument("images differ in size: current " + std::to_string(current.cols) +
+                                "x" + std::to_string(current.rows) + ", reference " +
+                                std::to_string(reference.cols) + "x" +
+                                std::to_string(reference.rows));
+  }
+}
+
+// Joint histogram of two 8-bit images through the gray-level tables (16 products per pixel).
+double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins) {
+  const BinTable table(bins);
+  const int n = padded(bins);
+  std::vector<double> hist(static_cast<size_t>(n) * n, 0.0);
+  // Pairs of gray levels first (65536 counters), then the Parzen spreading per pair: exact and
+  // much cheaper than spreading every pixel.
+  std::vector<uint32_t> pairs(256 * 256, 0);
+  for (int y = 0; y < current.rows; ++y) {
+    const uint8_t* c = current.ptr<uint8_t>(y);
+    const uint8_t* r = reference.ptr<uint8_t>(y);
+    for (int x = 0; x < current.cols; ++x)
+      ++pairs[static_cast<size_t>(r[x]) * 256 + c[x]];
+  }
+  for (size_t gr = 0; gr < 256; ++gr) {
+    for (size_t gc = 0; gc < 256; ++gc) {
+      const uint32_t count = pairs[gr * 256 + gc];
+      if (count == 0)
+        continue;
+      const size_t a0 = static_cast<size_t>(table.base[gr]);
+      const size_t b0 = static_cast<size_t>(table.base[gc]);
+      for (size_t a = 0; a < 4; ++a) {
+        const double wa = table.w[gr][a] * count;
+        for (size_t b = 0; b < 4; ++b) {
+          hist[(a0 + a) * static_cast<size_t>(n) + b0 + b] += wa * table.w[gc][b];
+        }
+      }
+    }
+  }
+  return internal::mi_from_joint(hist.data(), n, static_cast<double>(current.rows) * current.cols);
+}
+
+// Central differences with the border replicated (clamped indices).
+void derivatives(ReferenceImage::Level& level) {
+  const int w = level.width;
+  const int h = level.height;
+  const size_t size = static_cast<size_t>(w) * h;
+  level.gx.assign(size, 0.0f);
+  level.gy.assign(size, 0.0f);
+  level.gxx.assign(size, 0.0f);
+  level.gxy.assign(size, 0.0f);
+  level.gyy.assign(size, 0.0f);
+  const auto at = [&](int x, int y) {
+    x = std::clamp(x, 0, w - 1);
+    y = std::clamp(y, 0, h - 1);
+    return level.v[static_cast<size_t>(y) * w + x];
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const size_t i = static_cast<size_t>(y) * w + x;
+      const float c = at(x, y);
+      level.gx[i] = 0.5f * (at(x + 1, y) - at(x - 1, y));
+      level.gy[i] = 0.5f * (at(x, y + 1) - at(x, y - 1));
+      level.gxx[i] = at(x + 1, y) - 2.0f * c + at(x - 1, y);
+      level.gyy[i] = at(x, y + 1) - 2.0f * c + at(x, y - 1);
+      level.gxy[i] =
+          0.25f * (at(x + 1, y + 1) - at(x - 1, y + 1) - at(x + 1, y - 1) + at(x - 1, y - 1));
+    }
+  }
+}
+
+CameraIntrinsics level_intrinsics(const CameraIntrinsics& k, int level) {
+  return k.scaled(std::ldexp(1.0, -level));
+}
+
+}  // namespace
+
+double mutual_information(const cv::Mat& current, const cv::Mat& reference, int bins) {
+  check_pair(current, reference);
+  internal::check_bins(bins);
+  return joint_mi_8bit(current, reference, bins);
+}
+
+double mutual_information_shifted(const cv::Mat& current, const cv::Mat& reference, double tx,
+                                  double ty, int bins) {
+  check_pair(current, reference);
+  const ReferenceImage prepared(reference, ReferenceOptions{bins, 1});
+  return prepared.mi(current, tx, ty, 0);
+}
+
+double self_mutual_information(const cv::Mat& image, int bins) {
+  return mutual_information(image, image, bins);
+}
+
+double entropy(const cv::Mat& image, int bins) {
+  internal::check_gray8(image, "image");
+  internal::check_bins(bins);
+  const BinTable table(bins);
+  std::vector<double> hist(static_cast<size_t>(padded(bins)), 0.0);
+  std::array<uint32_t, 256> counts{};
+  for (int y = 0; y < image.rows; ++y) {
+    const uint8_t* p = image.ptr<uint8_t>(y);
+    for (int x = 0; x < image.cols; ++x)
+      ++counts[p[x]];
+  }
+  for (size_t g = 0; g < 256; ++g) {
+    for (size_t k = 0; k < 4; ++k) {
+      hist[static_cast<size_t>(table.base[g]) + k] += table.w[g][k] * counts[g];
+    }
+  }
+  const double n = static_cast<double>(image.rows) * image.cols;
+  double h = 0.0;
+  for (const double c : hist) {
+    const double p = c / n;
+    if (p > 1e-12)
+      h -= p * std::log(p);  // eq. (2)
+  }
+  return h;
+}
+
+double normalized_mutual_information(const cv::Mat& current, const cv::Mat& reference, int bins) {
+  const double self = self_mutual_information(current, bins);
+  if (self <= 0.0)
+    return 0.0;
+  return mutual_information(current, reference, bins) / self;
+}
+
+ReferenceImage::ReferenceImage(const cv::Mat& reference, const ReferenceOptions& options)
+    : options_(options) {
+  build(reference);
+}
+
+ReferenceImage::ReferenceImage(const cv::Mat& reference, const CameraIntrinsics& intrinsics,
+                               const ReferenceOptions& options)
+    : options_(options), intrinsics_(intrinsics), has_intrinsics_(true) {
+  if (intrinsics.width != reference.cols || intrinsics.height != reference.rows) {
+    throw std::invalid_argument("intrinsics: size " + std::to_string(intrinsics.width) + "x" +
+                                std::to_string(intrinsics.height) + " differs from the image " +
+                                std::to_string(reference.cols) + "x" +
+                                std::to_string(reference.rows));
+  }
+  intrinsics.validate();
+  build(reference);
+}
+
+void ReferenceImage::build(const cv::Mat& reference) {
+  internal::check_gray8(reference, "reference image");
+  internal::check_bins(options_.bins);
+  if (options_.levels < 1 || options_.levels > 8) {
+    throw std::invalid_argument("levels: expected a value in [1, 8], got " +
+                                std::to_string(options_.levels));
+  }
+  cv::Mat scaled;
+  internal::scale_image(reference, options_.bins, scaled);
+  // Extra coarse levels (down to about 96 px wide) serve the exhaustive translation search of the
+  // registration; the Newton levels are the first options_.levels.
+  int stored = options_.levels;
+  search_level_ = options_.levels - 1;
+  for (int w = (reference.cols + (1 << search_level_) - 1) >> search_level_; w > 96 && stored < 8;
+       w = (w + 1) / 2) {
+    ++stored;
+    ++search_level_;
+  }
+  levels_.resize(static_cast<size_t>(stored));
+  for (int l = 0; l < stored; ++l) {
+    if (l > 0) {
+      cv::Mat down;
+      cv::pyrDown(scaled, down);
+      scaled = down;
+    }
+    Level& level = levels_[static_cast<size_t>(l)];
+    level.width = scaled.cols;
+    level.height = scaled.rows;
+    level.v.assign(scaled.ptr<float>(0), scaled.ptr<float>(0) + scaled.total());
+    derivatives(level);
+    // The Hessian at alignment, d2 MI(ref, ref(x + delta)) / d delta2 at 0: negative definite,
+    // the fallback of the Newton steps where the exact Hessian is not (far from the maximum).
+    internal::HistogramScratch scratch;
+    internal::Evaluation e;
+    internal::evaluate_translation(level, options_.bins, level.v.data(), 0.0, 0.0,
+                                   internal::Order::kHessian, 1, scratch, e);
+    level.self_translation_hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
+    if (has_intrinsics_) {
+      const CameraIntrinsics k = level_intrinsics(intrinsics_, l);
+      level.xn.resize(static_cast<size_t>(level.width));
+      level.yn.resize(static_cast<size_t>(level.height));
+      for (int x = 0; x < level.width; ++x) {
+        level.xn[static_cast<size_t>(x)] = static_cast<float>((x - k.cx) / k.fx);
+      }
+      for (int y = 0; y < level.height; ++y) {
+        level.yn[static_cast<size_t>(y)] = static_cast<float>((y - k.cy) / k.fy);
+      }
+      internal::evaluate_rotation(level, options_.bins, level.v.data(), k.fx, k.fy, scratch, e);
+      level.self_rotation_hessian = e.hessian[0];
+    }
+  }
+  self_mi_ = joint_mi_8bit(reference, reference, options_.bins);
+}
+
+int ReferenceImage::width() const {
+  return levels_.front().width;
+}
+int ReferenceImage::height() const {
+  return levels_.front().height;
+}
+
+namespace {
+
+// The current image as scaled float intensities at `level` of a reference pyramid (the same
+// pyrDown chain as the reference, so both levels are built alike).
+cv::Mat current_at_level(const cv::Mat& current, const ReferenceImage& ref, int level) {
+  internal::check_gray8(current, "current image");
+  const ReferenceImage::Level& target = ref.level(level);
+  cv::Mat scaled;
+  if (current.cols == target.width && current.rows == target.height) {
+    internal::scale_image(current, ref.options().bins, scaled);
+    return scaled;
+  }
+  if (current.cols != ref.width() || current.rows != ref.height()) {
+    throw std::invalid_argument("current image: size " + std::to_string(current.cols) + "x" +
+                                std::to_string(current.rows) + " differs from the reference " +
+                                std::to_string(ref.width()) + "x" + std::to_string(ref.height()));
+  }
+  internal::scale_image(current, ref.options().bins, scaled);
+  for (int l = 0; l < level; ++l) {
+    cv::Mat down;
+    cv::pyrDown(scaled, down);
+    scaled = down;
+  }
+  return scaled;
+}
+
+void check_level(const ReferenceImage& ref, int level) {
+  if (level < 0 || level >= ref.stored_levels()) {
+    throw std::invalid_argument("level: expected a value in [0, " +
+                                std::to_string(ref.stored_levels() - 1) + "], got " +
+                                std::to_string(level));
+  }
+}
+
+}  // namespace
+
+double ReferenceImage::mi(const cv::Mat& current, double tx, double ty, int level) const {
+  check_level(*this, level);
+  const cv::Mat cur = current_at_level(current, *this, level);
+  internal::HistogramScratch scratch;
+  internal::Evaluation e;
+  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins,
+                                 cur.ptr<float>(0), tx, ty, internal::Order::kValue, 1, scratch, e);
+  return e.mi;
+}
+
+RotationDerivatives ReferenceImage::rotation_derivatives(const cv::Mat& current, int level) const {
+  if (!has_intrinsics_) {
+    throw std::invalid_argument(
+        "rotation_derivatives: the reference was prepared without intrinsics");
+  }
+  check_level(*this, level);
+  const cv::Mat cur = current_at_level(current, *this, level);
+  const CameraIntrinsics k = level_intrinsics(intrinsics_, level);
+  internal::HistogramScratch scratch;
+  internal::Evaluation e;
+  internal::evaluate_rotation(levels_[static_cast<size_t>(level)], options_.bins, cur.ptr<float>(0),
+                              k.fx, k.fy, scratch, e);
+  return RotationDerivatives{e.mi, e.gradient[0], e.hessian[0],
+                             levels_[static_cast<size_t>(level)].self_rotation_hessian};
+}
+
+TranslationDerivatives ReferenceImage::translation_derivatives(const cv::Mat& current, double tx,
+                                                               double ty, int level) const {
+  check_level(*this, level);
+  const cv::Mat cur = current_at_level(current, *this, level);
+  internal::HistogramScratch scratch;
+  internal::Evaluation e;
+  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins,
+                                 cur.ptr<float>(0), tx, ty, internal::Order::kHessian, 1, scratch,
+                                 e);
+  TranslationDerivatives d;
+  d.mi = e.mi;
+  d.gradient = Eigen::Vector2d(e.gradient[0], e.gradient[1]);
+  d.hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
+  return d;
+}
+
+RotationDerivatives rotation_derivatives(const cv::Mat& current, const cv::Mat& key,
+                                         const CameraIntrinsics& intrinsics, int bins) {
+  check_pair(current, key);
+  const ReferenceImage prepared(key, intrinsics, ReferenceOptions{bins, 1});
+  return prepared.rotation_derivatives(current, 0);
+}
+
+}  // namespace minav::navigation

@@ -1,0 +1,236 @@
+// Tests of the Parzen mutual information and its analytic derivatives (navigation/mi).
+#include "navigation/mi/mutual_information.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <random>
+#include <vector>
+
+#include "navigation/mi/kernels.hpp"
+#include "tests/navigation/photo_pairs.hpp"
+
+namespace minav::navigation {
+namespace {
+
+using test::make_pair;
+
+TEST(MutualInformation, SelfMiIsTheLargestAndNormalizedMiIsOne) {
+  const test::PhotoPair p = make_pair(0, 5.3, -2.1);
+  const cv::Mat& i = p.a;
+  const double self = self_mutual_information(i);
+  EXPECT_GT(self, 0.5);
+  EXPECT_DOUBLE_EQ(normalized_mutual_information(i, i), 1.0);
+  cv::Mat inverted = 255 - i;
+  cv::Mat noise(i.size(), CV_8U);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+  std::vector<cv::Mat> others = {p.b,
+                                 inverted,
+                                 noise,
+                                 cv::Mat(i.size(), CV_8U, cv::Scalar(90)),
+                                 make_pair(1, 0, 0).a,
+                                 make_pair(2, 0, 0).a,
+                                 test::make_pair(0, 1.0, 0.0, false).b};
+  for (const cv::Mat& j : others) {
+    const double mi = mutual_information(i, j);
+    EXPECT_LE(mi, self * (1.0 + 1e-12));
+    EXPECT_GE(mi, -1e-12);
+    const double nmi = normalized_mutual_information(i, j);
+    EXPECT_LE(nmi, 1.0 + 1e-12);
+    EXPECT_GE(nmi, -1e-12);
+  }
+  // The mirrored intensity carries exactly the same information (symmetric kernel).
+  EXPECT_NEAR(mutual_information(i, inverted), self, 1e-9);
+}
+
+TEST(MutualInformation, ConstantImageHasZeroInformation) {
+  const cv::Mat c(48, 64, CV_8U, cv::Scalar(128));
+  const cv::Mat j = make_pair(0, 0, 0).a(cv::Rect(0, 0, 64, 48)).clone();
+  EXPECT_NEAR(self_mutual_information(c), 0.0, 1e-12);
+  EXPECT_NEAR(mutual_information(j, c), 0.0, 1e-12);
+  EXPECT_EQ(normalized_mutual_information(c, j), 0.0);
+}
+
+TEST(MutualInformation, EdgeLevelsKeepTheirFullKernelSupport) {
+  // Half black, half white: each sample spreads 1/6, 4/6, 1/6 over three bins, including the
+  // padding bins below level 0 and above level N_c - 1, so no probability mass is lost.
+  cv::Mat img(10, 10, CV_8U, cv::Scalar(0));
+  img(cv::Rect(0, 0, 5, 10)).setTo(255);
+  const double p1 = 1.0 / 12.0;
+  const double p4 = 4.0 / 12.0;
+  const double expected = -(4.0 * p1 * std::log(p1) + 2.0 * p4 * std::log(p4));
+  EXPECT_NEAR(entropy(img, 8), expected, 1e-6);
+  EXPECT_NEAR(entropy(img, 16), expected, 1e-6);
+}
+
+TEST(MutualInformation, TablePathAndKernelPathAgree) {
+  const test::PhotoPair p = make_pair(1, 3.0, 2.0);
+  const ReferenceImage ref(p.b);
+  EXPECT_NEAR(ref.mi(p.a), mutual_information(p.a, p.b), 1e-5);
+  EXPECT_NEAR(ref.self_mi(), self_mutual_information(p.b), 1e-12);
+  EXPECT_NEAR(mutual_information_shifted(p.a, p.b, 0.0, 0.0), mutual_information(p.a, p.b), 1e-5);
+}
+
+TEST(MutualInformation, RejectsBadInput) {
+  const cv::Mat a(48, 64, CV_8U, cv::Scalar(1));
+  const cv::Mat b(48, 65, CV_8U, cv::Scalar(1));
+  const cv::Mat f(48, 64, CV_32F, cv::Scalar(1));
+  EXPECT_THROW((void)mutual_information(a, b), std::invalid_argument);
+  EXPECT_THROW((void)mutual_information(a, f), std::invalid_argument);
+  EXPECT_THROW((void)mutual_information(a, a, 1), std::invalid_argument);
+  EXPECT_THROW((void)mutual_information(a, a, 65), std::invalid_argument);
+  EXPECT_THROW(ReferenceImage(cv::Mat()), std::invalid_argument);
+  const ReferenceImage ref(a);
+  EXPECT_THROW((void)ref.rotation_derivatives(a), std::invalid_argument);  // no intrinsics
+  EXPECT_THROW((void)ref.mi(b), std::invalid_argument);
+}
+
+// ---- Derivatives against central finite differences of the MI itself ----------------------
+// The analytic derivatives are exact for the local image model v(x + d) = v + g.d + d^T H d / 2
+// with the reference's precomputed g and H. The finite differences below evaluate the MI
+// (internal::mi_of_values, double precision, built from scratch) on reference values moved by
+// that model, so they test the histogram derivatives and the chain rule of eq. (11-17).
+
+struct Relative {
+  static double err(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+};
+
+TEST(MutualInformationDerivatives, TranslationMatchesFiniteDifferences) {
+  for (size_t photo = 0; photo < 3; ++photo) {
+    // True shift (4.4, -1.6); evaluate at t = (3, -2) (integer: the current samples are pixels).
+    const test::PhotoPair p = make_pair(photo, 4.4, -1.6);
+    const ReferenceImage ref(p.b, ReferenceOptions{8, 2});
+    for (int level = 0; level < 2; ++level) {
+      const double tx = level == 0 ? 3.0 : 2.0;
+      const double ty = level == 0 ? -2.0 : -1.0;
+      const TranslationDerivatives an = ref.translation_derivatives(p.a, tx, ty, level);
+      const ReferenceImage::Level& lv = ref.level(level);
+      cv::Mat cur8 = p.a;
+      cv::Mat cur;
+      internal::scale_image(cur8, 8, cur);
+      for (int l = 0; l < level; ++l)
+        cv::pyrDown(cur, cur);
+      const int w = lv.width, h = lv.height;
+      std::vector<double> cv_(static_cast<size_t>(w) * h, 0.0);
+      std::vector<unsigned char> mask(cv_.size(), 0);
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const int sx = x - static_cast<int>(tx), sy = y - static_cast<int>(ty);
+          if (sx < 0 || sy < 0 || sx >= w || sy >= h)
+            continue;
+          cv_[static_cast<size_t>(y) * w + x] = cur.at<float>(sy, sx);
+          mask[static_cast<size_t>(y) * w + x] = 1;
+        }
+      }
+      const auto f = [&](double dx, double dy) {
+        std::vector<double> rv(cv_.size());
+        for (size_t i = 0; i < rv.size(); ++i) {
+          rv[i] = lv.v[i] + lv.gx[i] * dx + lv.gy[i] * dy +
+                  0.5 * (lv.gxx[i] * dx * dx + 2.0 * lv.gxy[i] * dx * dy + lv.gyy[i] * dy * dy);
+        }
+        return internal::mi_of_values(rv.data(), cv_.data(), mask.data(),
+                                      static_cast<int>(rv.size()), 8);
+      };
+      const double e = 1e-2;
+      const double f0 = f(0, 0);
+      EXPECT_NEAR(f0, an.mi, 1e-5);
+      const Eigen::Vector2d g((f(e, 0) - f(-e, 0)) / (2 * e), (f(0, e) - f(0, -e)) / (2 * e));
+      Eigen::Matrix2d hs;
+      hs(0, 0) = (f(e, 0) - 2 * f0 + f(-e, 0)) / (e * e);
+      hs(1, 1) = (f(0, e) - 2 * f0 + f(0, -e)) / (e * e);
+      hs(0, 1) = hs(1, 0) = (f(e, e) - f(e, -e) - f(-e, e) + f(-e, -e)) / (4 * e * e);
+      const double gerr = (g - an.gradient).norm() / an.gradient.norm();
+      const double herr = (hs - an.hessian).norm() / an.hessian.norm();
+      EXPECT_LT(gerr, 0.01) << "photo " << photo << " level " << level << " fd " << g.transpose()
+                            << " analytic " << an.gradient.transpose();
+      EXPECT_LT(herr, 0.01) << "photo " << photo << " level " << level << "\nfd\n"
+                            << hs << "\nanalytic\n"
+                            << an.hessian;
+      // At the true shift the exact Hessian is negative definite (a maximum), and so is the
+      // precomputed Hessian at alignment.
+      const double s = std::ldexp(1.0, -level);
+      const TranslationDerivatives at = ref.translation_derivatives(p.a, 4.4 * s, -1.6 * s, level);
+      EXPECT_LT(at.hessian(0, 0), 0.0) << "photo " << photo << " level " << level;
+      EXPECT_GT(at.hessian.determinant(), 0.0) << "photo " << photo << " level " << level;
+      EXPECT_LT(lv.self_translation_hessian(0, 0), 0.0);
+      EXPECT_GT(lv.self_translation_hessian.determinant(), 0.0);
+    }
+  }
+}
+
+TEST(MutualInformationDerivatives, RotationMatchesFiniteDifferences) {
+  const CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, 60.0);
+  for (size_t photo = 0; photo < 3; ++photo) {
+    const test::PhotoPair p = make_pair(photo, -3.2, 0.4);
+    const ReferenceImage ref(p.b, k, ReferenceOptions{8, 3});
+    for (int level = 0; level < 3; ++level) {
+      const RotationDerivatives an = ref.rotation_derivatives(p.a, level);
+      const ReferenceImage::Level& lv = ref.level(level);
+      const CameraIntrinsics kl = k.scaled(std::ldexp(1.0, -level));
+      cv::Mat cur;
+      internal::scale_image(p.a, 8, cur);
+      for (int l = 0; l < level; ++l)
+        cv::pyrDown(cur, cur);
+      const int w = lv.width, h = lv.height;
+      std::vector<double> cv_(static_cast<size_t>(w) * h);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          cv_[static_cast<size_t>(y) * w + x] = cur.at<float>(y, x);
+      // Key sampled at x + theta [(1 + x^2), xy] + theta^2 / 2 [2x(1 + x^2), y(1 + 2x^2)].
+      const auto f = [&](double th) {
+        std::vector<double> rv(cv_.size());
+        for (int y = 0; y < h; ++y) {
+          const double yn = (y - kl.cy) / kl.fy;
+          for (int x = 0; x < w; ++x) {
+            const double xn = (x - kl.cx) / kl.fx;
+            const size_t i = static_cast<size_t>(y) * w + x;
+            const double du = kl.fx * (th * (1 + xn * xn) + 0.5 * th * th * 2 * xn * (1 + xn * xn));
+            const double dv = kl.fy * (th * xn * yn + 0.5 * th * th * yn * (1 + 2 * xn * xn));
+            rv[i] = lv.v[i] + lv.gx[i] * du + lv.gy[i] * dv +
+                    0.5 * (lv.gxx[i] * du * du + 2.0 * lv.gxy[i] * du * dv + lv.gyy[i] * dv * dv);
+          }
+        }
+        return internal::mi_of_values(rv.data(), cv_.data(), nullptr, static_cast<int>(rv.size()),
+                                      8);
+      };
+      const double e = 1e-2 / kl.fx;  // 0.01 px at the image centre
+      const double f0 = f(0.0);
+      const double g = (f(e) - f(-e)) / (2 * e);
+      const double hs = (f(e) - 2 * f0 + f(-e)) / (e * e);
+      EXPECT_NEAR(f0, an.mi, 1e-5);
+      EXPECT_LT(Relative::err(an.gradient, g), 0.01) << "photo " << photo << " level " << level;
+      EXPECT_LT(Relative::err(an.hessian, hs), 0.01) << "photo " << photo << " level " << level;
+    }
+  }
+}
+
+TEST(MutualInformationDerivatives, TurningLeftMovesContentRight) {
+  // When the current view is the key's content moved LEFT, the robot must turn left (omega > 0,
+  // which moves content right) to realign: L > 0 and omega = -L / H > 0 with H < 0.
+  const CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, 60.0);
+  for (size_t photo = 0; photo < 3; ++photo) {
+    for (const double d : {-12.0, -6.0, -0.4, 0.4, 6.0, 12.0}) {
+      // b = a moved by -d, so the current a is the key b's content moved by d.
+      const test::PhotoPair p = make_pair(photo, -d, 0.0, false);
+      const ReferenceImage ref(p.b, k);
+      EXPECT_EQ(rotation_derivatives(p.a, p.b, k).mi, ref.rotation_derivatives(p.a, 0).mi);
+      for (int level = 0; level < 3; ++level) {
+        const RotationDerivatives r = ref.rotation_derivatives(p.a, level);
+        EXPECT_LT(r.reference_hessian, 0.0);
+        const double omega = -r.gradient / r.reference_hessian;
+        EXPECT_EQ(omega > 0.0, d < 0.0) << "photo " << photo << " d " << d << " level " << level;
+        // Within a pixel of the maximum the exact Hessian is negative too.
+        if (std::abs(d) * std::ldexp(1.0, -level) < 0.5) {
+          EXPECT_LT(r.hessian, 0.0) << "photo " << photo << " d " << d << " level " << level;
+          EXPECT_EQ(-r.gradient / r.hessian > 0.0, d < 0.0);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace minav::navigation
