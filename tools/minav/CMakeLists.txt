@@ -2,10 +2,17 @@
 add_executable(minav
   main.cpp
   drive_command.cpp
+  image_sequence.cpp
   json_output.cpp
+  localize_command.cpp
+  map_command.cpp
   render_command.cpp
   validate_command.cpp)
+  json_output.cpp
+  image_sequence.cpp
+  map_command.cpp
+  localize_command.cpp)
 target_include_directories(minav PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(minav PRIVATE minav_engine minav_navigation CLI11::CLI11
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json opencv_imgcodecs)
 minav_target(minav)
