@@ -8,10 +8,6 @@ add_executable(minav
   map_command.cpp
   render_command.cpp
   validate_command.cpp)
-  json_output.cpp
-  image_sequence.cpp
-  map_command.cpp
-  localize_command.cpp)
 target_include_directories(minav PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(minav PRIVATE minav_engine minav_navigation CLI11::CLI11
   nlohmann_json::nlohmann_json opencv_imgcodecs)
