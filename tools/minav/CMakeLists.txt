@@ -6,9 +6,13 @@ add_executable(minav
   json_output.cpp
   localize_command.cpp
   map_command.cpp
+  plotting.cpp
   render_command.cpp
+  run_clients.cpp
+  run_command.cpp
   validate_command.cpp)
 target_include_directories(minav PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(minav PRIVATE minav_engine minav_navigation CLI11::CLI11
   nlohmann_json::nlohmann_json opencv_imgcodecs)
+target_compile_definitions(minav PRIVATE MINAV_PLOT_DIR="${PROJECT_SOURCE_DIR}/tools/plot")
 minav_target(minav)

@@ -21,6 +21,7 @@ struct Command {
 Command add_drive_command(CLI::App& root);
 Command add_validate_command(CLI::App& root);
 Command add_render_command(CLI::App& root);
+Command add_run_command(CLI::App& root);
 Command add_map_command(CLI::App& root);
 Command add_localize_command(CLI::App& root);
 

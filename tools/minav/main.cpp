@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   commands.push_back(add_drive_command(root));
   commands.push_back(add_validate_command(root));
   commands.push_back(add_render_command(root));
+  commands.push_back(add_run_command(root));
   commands.push_back(add_map_command(root));
   commands.push_back(add_localize_command(root));
 

@@ -1,0 +1,346 @@
+#include "engine/scenario/runner.hpp"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "engine/physics/physics_world.hpp"
+#include "engine/render/renderer.hpp"
+#include "engine/scenario/polyline.hpp"
+#include "engine/world/walker.hpp"
+#include "engine/world/world.hpp"
+
+namespace minav::engine {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+// Adds the wall time of a scope to a counter.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), start_(Clock::now()) {}
+  ~ScopedTimer() { total_ += seconds_since(start_); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  Clock::time_point start_;
+};
+
+world::Light to_world_light(const LightConfig& config) {
+  world::Light light;
+  light.name = std::string("scenario ") + to_string(config.type);
+  light.position_m = {config.position[0], config.position[1], config.position[2]};
+  light.intensity = config.intensity;
+  switch (config.type) {
+    case LightType::kPoint:
+      light.type = world::Light::Type::kPoint;
+      break;
+    case LightType::kSpot:
+      light.type = world::Light::Type::kSpot;
+      light.direction =
+          Eigen::Vector3d(config.direction[0], config.direction[1], config.direction[2])
+              .normalized();
+      light.outer_cone_deg = config.spot_angle_deg;
+      light.inner_cone_deg = 0.75 * config.spot_angle_deg;
+      break;
+    case LightType::kDirectional:
+      throw InputError(
+          "lights: type 'directional' is not supported by the renderer (expected point or spot)");
+  }
+  return light;
+}
+
+world::WalkerSpec to_walker_spec(const WalkerConfig& config, std::size_t index) {
+  world::WalkerSpec spec;
+  spec.name = "walker " + std::to_string(index);
+  for (const Point2& p : config.waypoints) spec.waypoints_m.emplace_back(p.x, p.y);
+  spec.speed_mps = config.speed_mps;
+  spec.loop = config.loop;
+  spec.start_time_s = config.start_time_s;
+  spec.radius_m = config.radius_m;
+  spec.height_m = config.height_m;
+  return spec;
+}
+
+Eigen::Isometry3d isometry_of(const StampedPose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = pose.orientation.normalized().toRotationMatrix();
+  X.translation() = pose.position_m;
+  return X;
+}
+
+StampedPose odometry_pose(const Pose2D& odometry, double t_s) {
+  StampedPose pose;
+  pose.t_s = t_s;
+  pose.position_m = {odometry.x_m, odometry.y_m, 0.0};
+  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(odometry.yaw_rad, Eigen::Vector3d::UnitZ()));
+  return pose;
+}
+
+// One phase's simulated world: the loaded mesh, the Bullet world with the robot, the renderer and
+// the walkers' kinematic bodies.
+struct SimulatedWorld {
+  world::World world;
+  std::unique_ptr<PhysicsWorld> physics;
+  std::unique_ptr<render::Renderer> renderer;
+  std::vector<KinematicBodyId> walker_bodies;
+  Eigen::Isometry3d X_RC = Eigen::Isometry3d::Identity();
+  cv::Mat image;
+
+  SimulatedWorld(const Scenario& scenario, const std::vector<WalkerConfig>& walkers,
+                 double lighting, double emissive_scale, std::mt19937_64& rng) {
+    world::WorldOptions options;
+    for (const LightConfig& light : scenario.lights) options.lights.push_back(to_world_light(light));
+    for (std::size_t i = 0; i < walkers.size(); ++i) {
+      options.walkers.push_back(to_walker_spec(walkers[i], i));
+    }
+    world = world::load_world(scenario.world.string(), options);
+
+    PioneerParams params;
+    params.time_step_s = scenario.physics.dt_s;
+    physics = std::make_unique<PhysicsWorld>(params, rng);
+    const world::CollisionMesh& collision = world.collision;
+    if (collision.triangle_count() > 0) {
+      std::vector<std::array<std::uint32_t, 3>> triangles(collision.triangle_count());
+      for (std::size_t t = 0; t < triangles.size(); ++t) {
+        triangles[t] = {collision.indices[3 * t], collision.indices[3 * t + 1],
+                        collision.indices[3 * t + 2]};
+      }
+      physics->add_static_mesh(collision.vertices, triangles, scenario.world.string());
+    }
+    for (const world::Walker& walker : world.walkers) {
+      const Eigen::Isometry3d X_WF = world::walker_pose(walker.spec, 0.0);
+      walker_bodies.push_back(physics->add_kinematic_capsule(
+          walker.spec.radius_m, walker.spec.height_m, capsule_pose(X_WF, walker.spec.height_m)));
+    }
+
+    const CameraConfig& camera = scenario.camera;
+    render::CameraMount mount;
+    mount.height_m = camera.height_m;
+    mount.forward_m = camera.forward_m;
+    mount.pitch_deg = camera.pitch_deg;
+    X_RC = mount.X_RC();
+    renderer = std::make_unique<render::Renderer>(
+        world, render::PinholeCamera::from_hfov(camera.width, camera.height, camera.hfov_deg));
+    renderer->set_lighting_scale(lighting);
+    renderer->set_emissive_scale(emissive_scale);
+  }
+
+  // A walker's feet frame to its upright capsule's centre.
+  static Eigen::Isometry3d capsule_pose(const Eigen::Isometry3d& X_WF, double height_m) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = X_WF.translation() + Eigen::Vector3d(0.0, 0.0, 0.5 * height_m);
+    return X;
+  }
+
+  // Moves every walker to where it is at time t (reached at the end of the next step).
+  void move_walkers(double t_s) {
+    for (std::size_t i = 0; i < walker_bodies.size(); ++i) {
+      const world::WalkerSpec& spec = world.walkers[i].spec;
+      physics->set_kinematic_pose(walker_bodies[i],
+                                  capsule_pose(world::walker_pose(spec, t_s), spec.height_m));
+    }
+  }
+
+  const cv::Mat& render(double t_s) {
+    renderer->set_time(t_s);
+    renderer->render_gray_into(isometry_of(physics->ground_truth()) * X_RC, image);
+    return image;
+  }
+};
+
+// Collects trajectories, collisions and timing for one phase.
+class PhaseRecorder {
+ public:
+  PhaseRecorder(RunPhase phase, PhaseResult& result) : phase_(phase), result_(result) {}
+
+  void record_pose(const PhysicsWorld& physics) {
+    const double t = physics.time_s();
+    if (!result_.ground_truth.empty() && t < next_record_s_ - 1e-9) return;
+    result_.ground_truth.push_back(physics.ground_truth());
+    result_.odometry.push_back(odometry_pose(physics.odometry(), t));
+    next_record_s_ = static_cast<double>(result_.ground_truth.size()) * kTrajectoryPeriodS;
+  }
+
+  // Returns true at the onset of a contact.
+  bool check_collision(const PhysicsWorld& physics, int frame) {
+    const bool collided = physics.robot_collided();
+    const bool onset = collided && !was_colliding_;
+    was_colliding_ = collided;
+    if (onset) {
+      ++result_.collisions;
+      RunEvent event;
+      event.t_s = physics.time_s();
+      event.phase = phase_;
+      event.kind = RunEventKind::kCollision;
+      event.frame = frame;
+      event.detail = "chassis contact";
+      result_.events.push_back(event);
+    }
+    return onset;
+  }
+
+  void finish(const PhysicsWorld& physics, const std::string& reason, int frame) {
+    // The final pose is always part of the trajectory.
+    if (result_.ground_truth.empty() || result_.ground_truth.back().t_s < physics.time_s()) {
+      result_.ground_truth.push_back(physics.ground_truth());
+      result_.odometry.push_back(odometry_pose(physics.odometry(), physics.time_s()));
+    }
+    result_.end_reason = reason;
+    RunEvent event;
+    event.t_s = physics.time_s();
+    event.phase = phase_;
+    event.kind = RunEventKind::kEnd;
+    event.frame = frame;
+    event.detail = reason;
+    result_.events.push_back(event);
+  }
+
+ private:
+  RunPhase phase_;
+  PhaseResult& result_;
+  double next_record_s_ = 0.0;
+  bool was_colliding_ = false;
+};
+
+}  // namespace
+
+PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt19937_64& rng,
+                      const ProgressCallback& progress) {
+  const Clock::time_point start = Clock::now();
+  PhaseResult result;
+  SimulatedWorld sim(scenario, {}, scenario.teach.lighting, scenario.teach.emissive_scale, rng);
+  result.profile.setup_s = seconds_since(start);
+
+  const Polyline path(scenario.teach.waypoints);
+  const PurePursuitParams driver = PurePursuitParams::from(scenario.teach);
+  PurePursuitState driver_state;
+  const Pose2Config start_pose = teach_start_pose(scenario.teach);
+  sim.physics->spawn_robot(start_pose.x, start_pose.y, radians(start_pose.yaw_deg));
+
+  PhaseRecorder recorder(RunPhase::kTeach, result);
+  const double dt = scenario.physics.dt_s;
+  const double frame_period_s = 1.0 / scenario.teach.camera_rate_hz;
+  std::string end_reason;
+  while (end_reason.empty()) {
+    PhysicsWorld& physics = *sim.physics;
+    const double t = physics.time_s();
+    recorder.record_pose(physics);
+    if (t >= result.frames * frame_period_s - 1e-9) {
+      const cv::Mat* image = nullptr;
+      {
+        ScopedTimer timer(result.profile.render_s);
+        image = &sim.render(t);
+      }
+      {
+        ScopedTimer timer(result.profile.client_s);
+        sink.on_teach_frame(result.frames, t, *image, physics.ground_truth());
+      }
+      ++result.frames;
+      if (progress) progress(RunPhase::kTeach, result.frames, t, seconds_since(start));
+    }
+    const Pose2D gt = physics.ground_truth_2d();
+    const DriveCommand command =
+        pure_pursuit_step(driver, path, driver_state, Pose2{gt.x_m, gt.y_m, gt.yaw_rad}, dt);
+    if (driver_state.finished) {
+      end_reason = "finished";
+      break;
+    }
+    {
+      ScopedTimer timer(result.profile.physics_s);
+      physics.set_command(command.v_mps, command.omega_radps);
+      physics.step();
+    }
+    if (recorder.check_collision(physics, result.frames - 1)) end_reason = "collision";
+    if (physics.time_s() >= scenario.teach.timeout_s) end_reason = "timeout";
+  }
+  recorder.finish(*sim.physics, end_reason, result.frames - 1);
+  result.timing.sim_time_s = sim.physics->time_s();
+  result.timing.wall_time_s = seconds_since(start);
+  return result;
+}
+
+PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
+                       std::mt19937_64& rng, const ProgressCallback& progress) {
+  const Clock::time_point start = Clock::now();
+  PhaseResult result;
+  SimulatedWorld sim(scenario, scenario.repeat.walkers, scenario.repeat.lighting,
+                     scenario.repeat.emissive_scale, rng);
+  result.profile.setup_s = seconds_since(start);
+
+  const Pose2Config& start_pose = scenario.repeat.start;
+  sim.physics->spawn_robot(start_pose.x, start_pose.y, radians(start_pose.yaw_deg));
+
+  PhaseRecorder recorder(RunPhase::kRepeat, result);
+  const double dt = scenario.physics.dt_s;
+  const double frame_period_s = 1.0 / scenario.repeat.camera_rate_hz;
+  double lost_since_s = -1.0;  // < 0: not lost
+  std::string end_reason;
+  while (end_reason.empty()) {
+    PhysicsWorld& physics = *sim.physics;
+    const double t = physics.time_s();
+    recorder.record_pose(physics);
+    if (!sim.walker_bodies.empty() && t >= result.walkers.size() / sim.walker_bodies.size() *
+                                               kTrajectoryPeriodS - 1e-9) {
+      for (std::size_t i = 0; i < sim.walker_bodies.size(); ++i) {
+        const Eigen::Vector3d p = world::walker_pose(sim.world.walkers[i].spec, t).translation();
+        result.walkers.push_back({t, static_cast<int>(i), p.x(), p.y()});
+      }
+    }
+    if (t >= result.frames * frame_period_s - 1e-9) {
+      const cv::Mat* image = nullptr;
+      {
+        ScopedTimer timer(result.profile.render_s);
+        image = &sim.render(t);
+      }
+      ControllerOutput output;
+      {
+        ScopedTimer timer(result.profile.client_s);
+        output = controller.on_frame(result.frames, t, *image);
+      }
+      ++result.frames;
+      if (progress) progress(RunPhase::kRepeat, result.frames, t, seconds_since(start));
+      if (output.lost) {
+        ++result.lost_frames;
+        if (lost_since_s < 0.0) lost_since_s = t;
+      } else {
+        lost_since_s = -1.0;
+      }
+      if (output.finished) {
+        physics.set_command(0.0, 0.0);
+        end_reason = "finished";
+        break;
+      }
+      if (lost_since_s >= 0.0 && t - lost_since_s >= scenario.repeat.lost_timeout_s) {
+        end_reason = "lost";
+        break;
+      }
+      physics.set_command(output.command.v_mps, output.command.omega_radps);
+    }
+    {
+      ScopedTimer timer(result.profile.physics_s);
+      sim.move_walkers(t + dt);
+      physics.step();
+    }
+    if (recorder.check_collision(physics, result.frames - 1)) end_reason = "collision";
+    if (physics.time_s() >= scenario.repeat.timeout_s) end_reason = "timeout";
+  }
+  recorder.finish(*sim.physics, end_reason, result.frames - 1);
+  result.timing.sim_time_s = sim.physics->time_s();
+  result.timing.wall_time_s = seconds_since(start);
+  return result;
+}
+
+}  // namespace minav::engine

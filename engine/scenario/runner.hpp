@@ -1,0 +1,88 @@
+#pragma once
+// The simulated phases of a run: teach (pure pursuit on ground truth, camera frames handed to a
+// sink) and repeat (camera frames handed to a controller whose command drives the robot). Both
+// build a fresh world: the mesh loaded with assimp, the Bullet robot, the off-screen renderer.
+
+#include <functional>
+#include <opencv2/core/mat.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/io/tum.hpp"
+#include "engine/scenario/run_outputs.hpp"
+#include "engine/scenario/scenario.hpp"
+#include "engine/scenario/teach_driver.hpp"
+
+namespace minav::engine {
+
+/// Receives every camera frame of the teach phase, in order (the mapping runs here).
+class TeachFrameSink {
+ public:
+  virtual ~TeachFrameSink() = default;
+  /// `gray` is the camera image (8-bit, camera-sized; valid only during the call), `robot` the
+  /// ground-truth pose of the robot base when it was taken.
+  virtual void on_teach_frame(int frame, double t_s, const cv::Mat& gray,
+                              const StampedPose& robot) = 0;
+};
+
+/// What a controller answers to one repeat camera frame.
+struct ControllerOutput {
+  DriveCommand command;   ///< Held until the next frame.
+  bool finished = false;  ///< The controller reached its goal: the run ends.
+  bool lost = false;      ///< The controller does not know where it is (commands should be 0).
+};
+
+/// Drives the robot in the repeat phase: image and time in, velocity command out. This is the
+/// only way the simulator sees a navigation stack.
+class RepeatController {
+ public:
+  virtual ~RepeatController() = default;
+  virtual ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray) = 0;
+};
+
+/// Wall-clock time spent in each part of a phase's loop (for profiling; never part of a result
+/// that must be reproducible).
+struct PhaseProfile {
+  double physics_s = 0.0;  ///< Bullet steps, walkers, command shaping.
+  double render_s = 0.0;   ///< Rendering and readback.
+  double client_s = 0.0;   ///< The sink (mapping) or the controller (navigation).
+  double setup_s = 0.0;    ///< Loading the world, creating the GL context and uploading.
+};
+
+/// What one simulated phase produced.
+struct PhaseResult {
+  std::vector<StampedPose> ground_truth;  ///< Robot base pose, every trajectory period.
+  std::vector<StampedPose> odometry;      ///< Encoder dead reckoning at the same times.
+  int frames = 0;                         ///< Camera frames rendered.
+  PhaseTiming timing;
+  PhaseProfile profile;
+  std::string end_reason;  ///< finished | timeout | collision | lost
+  int collisions = 0;      ///< Contacts of the chassis with the world or a walker (onsets).
+  int lost_frames = 0;     ///< Frames the controller reported lost (repeat).
+  std::vector<RunEvent> events;       ///< Collisions and the end of the phase.
+  std::vector<WalkerSample> walkers;  ///< Walker positions, every trajectory period (repeat).
+};
+
+/// Reports progress: phase, frames so far, simulated and wall time of the phase.
+using ProgressCallback = std::function<void(RunPhase, int frames, double sim_s, double wall_s)>;
+
+/// Trajectories are recorded at this period of simulated time (and at the end of a phase).
+inline constexpr double kTrajectoryPeriodS = 0.05;
+
+/// The teach phase: the robot starts at the first waypoint facing the second, the pure-pursuit
+/// driver follows the waypoints at the teach speed under the teach lighting, and every camera
+/// frame (teach.camera_rate_hz) goes to `sink`. Ends when the driver finishes (end_reason
+/// "finished"), on timeout or on a collision. Throws minav::InputError when the world cannot be
+/// loaded.
+[[nodiscard]] PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink,
+                                    std::mt19937_64& rng, const ProgressCallback& progress = {});
+
+/// The repeat phase: the robot starts at repeat.start with the walkers moving, under the repeat
+/// lighting; every camera frame (repeat.camera_rate_hz) goes to `controller`, whose command is
+/// held until the next frame. Ends when the controller finishes, on timeout, on a collision, or
+/// when the controller has been lost for repeat.lost_timeout_s.
+[[nodiscard]] PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
+                                     std::mt19937_64& rng, const ProgressCallback& progress = {});
+
+}  // namespace minav::engine

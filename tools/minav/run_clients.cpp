@@ -1,0 +1,168 @@
+#include "tools/minav/run_clients.hpp"
+
+#include <chrono>
+
+namespace minav::cli {
+namespace {
+
+using navigation::NavigatorState;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+navigation::MiComparatorOptions comparator_options(const engine::Scenario& scenario) {
+  navigation::MiComparatorOptions options;
+  options.bins = scenario.navigation.bins;
+  options.levels = scenario.navigation.levels;
+  return options;
+}
+
+const char* selection_detail(navigation::SelectionReason reason) {
+  switch (reason) {
+    case navigation::SelectionReason::kFirst:
+      return "first";
+    case navigation::SelectionReason::kLowMi:
+      return "mi";
+    case navigation::SelectionReason::kLargeTransform:
+      return "shift";
+    case navigation::SelectionReason::kLast:
+      return "last";
+    case navigation::SelectionReason::kNone:
+      break;
+  }
+  return "";
+}
+
+}  // namespace
+
+navigation::CameraIntrinsics camera_intrinsics(const engine::CameraConfig& camera) {
+  return navigation::CameraIntrinsics::from_hfov(camera.width, camera.height, camera.hfov_deg);
+}
+
+navigation::MappingParameters mapping_parameters(const engine::Scenario& scenario) {
+  navigation::MappingParameters mapping;
+  mapping.nmi_threshold = scenario.navigation.mapping.min_normalized_mi;
+  mapping.max_heading_change_deg = scenario.navigation.mapping.max_shift_deg;
+  mapping.bins = scenario.navigation.bins;
+  mapping.levels = scenario.navigation.levels;
+  mapping.validate();
+  return mapping;
+}
+
+navigation::NavigatorParameters navigator_parameters(const engine::Scenario& scenario) {
+  const engine::NavigationConfig& nav = scenario.navigation;
+  navigation::NavigatorParameters parameters;
+  parameters.switching.epsilon = nav.epsilon;
+  parameters.control.lambda = nav.lambda;
+  parameters.control.h1 = nav.h1;
+  parameters.control.h2 = nav.h2;
+  parameters.control.speed_mps = scenario.repeat.speed_mps;
+  parameters.control.turn_speed_mps = scenario.repeat.turn_speed_mps;
+  parameters.control.turn_omega_threshold_radps = nav.turn_omega_radps;
+  parameters.validate();
+  return parameters;
+}
+
+MappingSink::MappingSink(const engine::Scenario& scenario)
+    : camera_(camera_intrinsics(scenario.camera)),
+      comparator_(camera_, comparator_options(scenario)),
+      selector_(mapping_parameters(scenario), camera_, comparator_) {}
+
+void MappingSink::on_teach_frame(int frame, double t_s, const cv::Mat& gray,
+                                 const engine::StampedPose& robot) {
+  const auto start = std::chrono::steady_clock::now();
+  navigation::KeyImagePose pose;
+  pose.time_s = t_s;
+  pose.x_m = robot.position_m.x();
+  pose.y_m = robot.position_m.y();
+  pose.z_m = robot.position_m.z();
+  pose.qx = robot.orientation.x();
+  pose.qy = robot.orientation.y();
+  pose.qz = robot.orientation.z();
+  pose.qw = robot.orientation.w();
+  frame_times_s_.push_back(t_s);
+  if (selector_.add_frame(gray, pose)) {
+    const navigation::SelectionRecord& record = selector_.records().back();
+    engine::RunEvent event;
+    event.t_s = t_s;
+    event.phase = engine::RunPhase::kMapping;
+    event.kind = engine::RunEventKind::kKeyImage;
+    event.frame = frame;
+    event.key_n = static_cast<int>(comparator_.reference_count()) - 1;
+    event.key_p = record.reason == navigation::SelectionReason::kFirst
+                      ? -1
+                      : static_cast<int>(record.key_reference);
+    event.mi_p = record.reason == navigation::SelectionReason::kFirst ? engine::kNoValue
+                                                                      : record.nmi;
+    event.detail = selection_detail(record.reason);
+    events_.push_back(event);
+  }
+  wall_time_s_ += seconds_since(start);
+}
+
+navigation::KeyImageMap MappingSink::finish() {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t keys_before = comparator_.reference_count();
+  navigation::KeyImageMap map = selector_.finish();
+  if (map.key_images.size() > keys_before && !frame_times_s_.empty()) {
+    engine::RunEvent event;
+    event.t_s = frame_times_s_.back();
+    event.phase = engine::RunPhase::kMapping;
+    event.kind = engine::RunEventKind::kKeyImage;
+    event.frame = static_cast<int>(frame_times_s_.size()) - 1;
+    event.key_n = static_cast<int>(map.key_images.size()) - 1;
+    event.key_p = event.key_n - 1;
+    event.detail = "last";
+    events_.push_back(event);
+  }
+  wall_time_s_ += seconds_since(start);
+  return map;
+}
+
+NavigatorController::NavigatorController(const navigation::KeyImageMap& map,
+                                         const engine::Scenario& scenario)
+    : navigator_(map, navigator_parameters(scenario)) {}
+
+engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s,
+                                                       const cv::Mat& gray) {
+  const navigation::NavigationCommand command = navigator_.step(gray, t_s);
+
+  engine::RunEvent event;
+  event.t_s = t_s;
+  event.phase = engine::RunPhase::kRepeat;
+  event.frame = frame;
+  event.key_p = command.previous;
+  event.key_n = command.next;
+  event.key_nn = command.next_next;
+  event.mi_n = command.mi_next;
+  event.mi_nn = command.mi_next_next;
+  if (!command.localization_mi.empty()) {
+    event.kind = engine::RunEventKind::kLocalized;
+    event.mi_p = command.localization_mi[static_cast<std::size_t>(command.previous)];
+    events_.push_back(event);
+    for (std::size_t k = 0; k < command.localization_mi.size(); ++k) {
+      const int key = static_cast<int>(k);
+      localization_.push_back({key, command.localization_mi[k],
+                               key == command.previous ? "P" : key == command.next ? "N" : ""});
+    }
+  }
+  if (command.switched) {
+    event.kind = engine::RunEventKind::kSwitch;
+    events_.push_back(event);
+  }
+  const bool lost = command.state == NavigatorState::kLost;
+  if (lost != (last_state_ == NavigatorState::kLost)) {
+    event.kind = lost ? engine::RunEventKind::kLost : engine::RunEventKind::kRecovered;
+    events_.push_back(event);
+  }
+  last_state_ = command.state;
+
+  engine::ControllerOutput output;
+  output.command = {command.v_mps, command.omega_radps};
+  output.finished = command.state == NavigatorState::kFinished;
+  output.lost = lost;
+  return output;
+}
+
+}  // namespace minav::cli

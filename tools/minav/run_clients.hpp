@@ -1,0 +1,74 @@
+#pragma once
+// The two places where a simulated run meets the navigation stack: the teach frames feed the
+// key-image selection (mapping), and the repeat frames feed the Navigator, whose command drives
+// the simulated robot.
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/scenario/run_outputs.hpp"
+#include "engine/scenario/runner.hpp"
+#include "engine/scenario/scenario.hpp"
+#include "navigation/memory/key_image_map.hpp"
+#include "navigation/memory/key_image_selection.hpp"
+#include "navigation/memory/mi_comparator.hpp"
+#include "navigation/navigator.hpp"
+
+namespace minav::cli {
+
+/// The navigation stack's camera for a scenario's camera block.
+[[nodiscard]] navigation::CameraIntrinsics camera_intrinsics(const engine::CameraConfig& camera);
+
+/// The navigation parameters a scenario asks for (navigation and repeat blocks).
+[[nodiscard]] navigation::MappingParameters mapping_parameters(const engine::Scenario& scenario);
+[[nodiscard]] navigation::NavigatorParameters navigator_parameters(
+    const engine::Scenario& scenario);
+
+/// Selects key images from the teach frames as they are rendered (section II.C).
+class MappingSink final : public engine::TeachFrameSink {
+ public:
+  explicit MappingSink(const engine::Scenario& scenario);
+
+  void on_teach_frame(int frame, double t_s, const cv::Mat& gray,
+                      const engine::StampedPose& robot) override;
+
+  /// Ends the sequence and returns the memory (the last frame becomes a key image).
+  [[nodiscard]] navigation::KeyImageMap finish();
+
+  /// One key_image event per selected frame (the last one is added by finish()).
+  [[nodiscard]] const std::vector<engine::RunEvent>& events() const { return events_; }
+  /// Wall time spent selecting key images.
+  [[nodiscard]] double wall_time_s() const { return wall_time_s_; }
+
+ private:
+  navigation::CameraIntrinsics camera_;
+  navigation::MiComparator comparator_;
+  navigation::KeyImageSelector selector_;
+  std::vector<engine::RunEvent> events_;
+  std::vector<double> frame_times_s_;
+  double wall_time_s_ = 0.0;
+};
+
+/// Drives the repeat with the Navigator and records what it decides (events.csv).
+class NavigatorController final : public engine::RepeatController {
+ public:
+  NavigatorController(const navigation::KeyImageMap& map, const engine::Scenario& scenario);
+
+  engine::ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray) override;
+
+  [[nodiscard]] const std::vector<engine::RunEvent>& events() const { return events_; }
+  /// The registered MI of the first frame with every key image, and the chosen I_P, I_N.
+  [[nodiscard]] const std::vector<engine::LocalizationScore>& localization() const {
+    return localization_;
+  }
+
+ private:
+  navigation::Navigator navigator_;
+  std::vector<engine::RunEvent> events_;
+  std::vector<engine::LocalizationScore> localization_;
+  navigation::NavigatorState last_state_ = navigation::NavigatorState::kLocalizing;
+};
+
+}  // namespace minav::cli

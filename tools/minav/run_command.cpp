@@ -1,0 +1,207 @@
+// minav run SCENARIO.yaml: teach the path in the simulator, select the key images, repeat the
+// path in closed loop with the navigation stack, score the lateral drift, write the run folder
+// and its plots. Exit code 0 when the run passed its thresholds, 1 when it failed them.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "engine/io/tum.hpp"
+#include "engine/scenario/drift.hpp"
+#include "engine/scenario/run_outputs.hpp"
+#include "engine/scenario/runner.hpp"
+#include "engine/scenario/scenario_io.hpp"
+#include "navigation/memory/map_io.hpp"
+#include "tools/minav/command.hpp"
+#include "tools/minav/plotting.hpp"
+#include "tools/minav/run_clients.hpp"
+
+namespace minav::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunOptions {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string out;
+  bool no_plots = false;
+  bool quiet = false;
+};
+
+// A progress line on stderr, redrawn in place, only when stderr is a terminal.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO) == 1) {}
+  ~ProgressLine() { done(); }
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+
+  engine::ProgressCallback callback() {
+    if (!enabled_) return {};
+    return [this](engine::RunPhase phase, int frames, double sim_s, double wall_s) {
+      std::fprintf(stderr, "\r%-7s frames %6d   simulated %8.1f s   wall %7.1f s   (%.1fx)  ",
+                   engine::to_string(phase), frames, sim_s, wall_s,
+                   wall_s > 0.0 ? sim_s / wall_s : 0.0);
+      shown_ = true;
+    };
+  }
+
+  void done() {
+    if (shown_) std::fputc('\n', stderr);
+    shown_ = false;
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+};
+
+std::vector<engine::KeyImageRecord> key_image_records(const navigation::KeyImageMap& map) {
+  std::vector<engine::KeyImageRecord> records;
+  for (std::size_t k = 0; k < map.key_images.size(); ++k) {
+    const navigation::KeyImage& key = map.key_images[k];
+    engine::KeyImageRecord record;
+    record.index = static_cast<int>(k);
+    record.frame = static_cast<int>(key.source_frame);
+    if (key.pose) {
+      record.t_s = key.pose->time_s;
+      record.pose.x = key.pose->x_m;
+      record.pose.y = key.pose->y_m;
+      const Eigen::Quaterniond q(key.pose->qw, key.pose->qx, key.pose->qy, key.pose->qz);
+      record.pose.yaw_rad = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
+                                       1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "keyimages/key_%04zu.png", k);
+    record.image = name;
+    records.push_back(record);
+  }
+  return records;
+}
+
+void append(std::vector<engine::RunEvent>& to, const std::vector<engine::RunEvent>& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
+
+int run_scenario(const RunOptions& options) {
+  // Everything that can be wrong with the input is checked before anything is written.
+  std::vector<engine::ScenarioOverride> overrides;
+  for (const std::string& text : options.sets) overrides.push_back(engine::parse_override(text));
+  const engine::Scenario scenario = engine::load_scenario(options.scenario, overrides);
+  engine::check_scenario_files(scenario);
+  (void)mapping_parameters(scenario);
+  (void)navigator_parameters(scenario);
+  const fs::path out = options.out.empty() ? fs::path("runs") / scenario.name : fs::path(options.out);
+  std::error_code error;
+  fs::create_directories(out, error);
+  if (error) throw InputError(where_what(out.string(), "cannot create the run folder: " + error.message()));
+  engine::write_resolved_scenario(out / "scenario.resolved.yaml", scenario);
+
+  std::mt19937_64 rng(scenario.seed);
+  ProgressLine progress(!options.quiet);
+
+  // Teach, with the key-image selection running on every frame.
+  MappingSink mapping(scenario);
+  engine::PhaseResult teach = engine::run_teach(scenario, mapping, rng, progress.callback());
+  progress.done();
+  engine::write_tum(out / "teach.tum", teach.ground_truth);
+  engine::write_tum(out / "teach_odom.tum", teach.odometry);
+
+  engine::RunMetrics metrics;
+  metrics.scenario = scenario.name;
+  metrics.seed = scenario.seed;
+  metrics.thresholds = scenario.pass;
+  metrics.teach_frames = teach.frames;
+  metrics.teach.sim_time_s = teach.timing.sim_time_s;
+  metrics.teach.wall_time_s = teach.timing.wall_time_s - mapping.wall_time_s();
+  std::vector<engine::RunEvent> events = teach.events;
+
+  engine::PhaseResult repeat;
+  if (teach.end_reason == "finished") {
+    const auto mapping_start = std::chrono::steady_clock::now();
+    const navigation::KeyImageMap map = mapping.finish();
+    navigation::save_map(map, out / "keyimages");
+    metrics.key_images = static_cast<int>(map.key_images.size());
+    engine::write_keyimages_csv(out / "keyimages.csv", key_image_records(map));
+    metrics.mapping.wall_time_s =
+        mapping.wall_time_s() +
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - mapping_start).count();
+    append(events, mapping.events());
+
+    NavigatorController controller(map, scenario);
+    repeat = engine::run_repeat(scenario, controller, rng, progress.callback());
+    progress.done();
+    append(events, controller.events());
+    append(events, repeat.events);
+    engine::write_localization_csv(out / "localization.csv", controller.localization());
+  } else {
+    metrics.failures.push_back("the teach phase ended on " + teach.end_reason +
+                               " before the end of the taught path");
+  }
+
+  engine::write_tum(out / "repeat.tum", repeat.ground_truth);
+  engine::write_tum(out / "repeat_odom.tum", repeat.odometry);
+  engine::write_walkers_csv(out / "walkers.csv", repeat.walkers);
+  engine::write_events_csv(out / "events.csv", events);
+
+  metrics.end_reason = teach.end_reason == "finished" ? repeat.end_reason : "teach " + teach.end_reason;
+  metrics.repeat_frames = repeat.frames;
+  metrics.repeat = repeat.timing;
+  metrics.collisions = teach.collisions + repeat.collisions;
+  metrics.lost_frames = repeat.lost_frames;
+  if (!repeat.ground_truth.empty()) {
+    const engine::DriftResult drift = engine::score_lateral_drift(
+        teach.ground_truth, repeat.ground_truth, engine::drift_options(scenario.pass));
+    engine::write_drift_csv(out / "drift.csv", drift.samples);
+    metrics.lateral_drift = drift.stats;
+    metrics.reached_end = drift.reached_end;
+    const engine::PassVerdict verdict = engine::judge_run(scenario.pass, drift, metrics.collisions);
+    metrics.passed = verdict.passed && metrics.failures.empty();
+    metrics.failures.insert(metrics.failures.end(), verdict.failures.begin(),
+                            verdict.failures.end());
+  }
+  if (repeat.end_reason != "finished" && !repeat.end_reason.empty() && metrics.passed &&
+      scenario.pass.reach_end) {
+    metrics.passed = false;
+    metrics.failures.push_back("the repeat ended on " + repeat.end_reason);
+  }
+  engine::write_metrics_json(out / "metrics.json", metrics);
+
+  if (!options.no_plots) plot_run(out);
+
+  std::fprintf(stderr, "minav run: %s %s: max |lateral drift| %.3f m, rms %.3f m, %d key images, "
+                       "end: %s; wrote %s\n",
+               scenario.name.c_str(), metrics.passed ? "passed" : "FAILED",
+               metrics.lateral_drift.max_m, metrics.lateral_drift.rms_m, metrics.key_images,
+               metrics.end_reason.c_str(), out.string().c_str());
+  for (const std::string& failure : metrics.failures) {
+    std::fprintf(stderr, "  - %s\n", failure.c_str());
+  }
+  return metrics.passed ? kExitOk : kExitFailed;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& root) {
+  CLI::App* app = root.add_subcommand(
+      "run", "Teach a scenario's path, map it, repeat it in closed loop and score the drift");
+  auto options = std::make_shared<RunOptions>();
+  app->add_option("scenario", options->scenario, "scenario file (YAML)")->required();
+  app->add_option("--set", options->sets, "override a field: key.path=value (repeatable)")
+      ->take_all();
+  app->add_option("--out", options->out, "run folder (default: runs/<scenario name>)");
+  app->add_flag("--no-plots", options->no_plots, "do not draw the plots");
+  app->add_flag("--quiet", options->quiet, "no progress line");
+  app->footer(
+      "Exit code 0: the run passed its thresholds; 1: it ran and failed them; 2: bad input.");
+  return Command{app, [options]() { return run_scenario(*options); }};
+}
+
+}  // namespace minav::cli
