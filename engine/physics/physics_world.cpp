@@ -519,6 +519,7 @@ RobotState PhysicsWorld::robot_state() const {
   s.wheel_targets_radps = r.wheel_targets_radps;
   s.wheel_speeds_radps = {r.body->getJointVel(kLinkLeftWheel),
                           r.body->getJointVel(kLinkRightWheel)};
+  s.caster_swivel_rad = wrap_angle(r.body->getJointPos(kLinkSwivel));
   s.ticks_left = r.encoder_left.ticks(p.encoder_ticks_per_rev);
   s.ticks_right = r.encoder_right.ticks(p.encoder_ticks_per_rev);
   s.collided = r.collided;

@@ -38,6 +38,8 @@ struct RobotState {
   WheelPair wheel_targets_radps;
   /// True wheel rotation speeds (rad/s), positive rolling forward.
   WheelPair wheel_speeds_radps;
+  /// Angle of the caster's swivel about z from trailing straight behind (left positive).
+  double caster_swivel_rad = 0.0;
   /// Encoder tick counts since the spawn.
   std::int64_t ticks_left = 0;
   std::int64_t ticks_right = 0;

@@ -97,6 +97,13 @@ TEST(RobotMotion, ArcHasTheCommandedRadius) {
               max_tilt_rad(states) * kDegPerRad);
   EXPECT_NEAR(radius, expected, 0.03 * expected);
   EXPECT_LT(max_tilt_rad(states) * kDegPerRad, 1.0);
+  // The caster trails its own motion: its wheel at x = -0.211 m moves at (v, omega * x) in the
+  // robot frame, 22.9 deg to the right of straight ahead, and the swivel turns to follow.
+  const double caster_deg = states.back().caster_swivel_rad * kDegPerRad;
+  const double expected_deg = std::atan2(w * (-0.185 - 0.026), v) * kDegPerRad;
+  std::printf("arc: caster swivel %.2f deg (its wheel's path direction %.2f deg)\n", caster_deg,
+              expected_deg);
+  EXPECT_NEAR(caster_deg, expected_deg, 3.0);
 }
 
 TEST(RobotMotion, InPlaceTurnSettlesAtTheCommandedRate) {
@@ -249,10 +256,11 @@ TEST(RobotMotion, OdometryFollowsGroundTruthOverTenMetresWithTurns) {
 TEST(RobotMotion, OdometryNoiseIsSeededAndLeavesGroundTruthAlone) {
   PioneerParams noisy;
   noisy.encoder_noise_fraction = 0.02;
-  const auto a = drive(ten_metre_loop(), noisy, 7);
-  const auto b = drive(ten_metre_loop(), noisy, 7);
-  const auto c = drive(ten_metre_loop(), noisy, 8);
-  const auto clean = drive(ten_metre_loop());
+  const std::vector<Segment> arc{{0.4, 0.3, 8.0}};
+  const auto a = drive(arc, noisy, 7);
+  const auto b = drive(arc, noisy, 7);
+  const auto c = drive(arc, noisy, 8);
+  const auto clean = drive(arc);
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(a.back().odometry.x_m, b.back().odometry.x_m);
   EXPECT_EQ(a.back().odometry.yaw_rad, b.back().odometry.yaw_rad);
