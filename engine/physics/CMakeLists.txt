@@ -1,5 +1,10 @@
-#Sources of engine / physics / (target_sources(minav_engine PRIVATE...)).
-#The simulated Pioneer 3 - DX in double - precision Bullet; Bullet stays private(pimpl).
-target_sources(
-    minav_engine PRIVATE pioneer_params.cpp drive_model.cpp odometry.cpp physics_world.cpp)
-    target_link_libraries(minav_engine PRIVATE minav_bullet)
+# Sources of engine/physics/ (target_sources(minav_engine PRIVATE ...)).
+# The simulated Pioneer 3-DX in double-precision Bullet; Bullet stays private (pimpl: no public
+# header includes a Bullet header).
+target_sources(minav_engine PRIVATE
+  pioneer_params.cpp
+  drive_model.cpp
+  odometry.cpp
+  pioneer_robot.cpp
+  physics_world.cpp)
+target_link_libraries(minav_engine PRIVATE minav_bullet)

@@ -37,6 +37,7 @@ void validate(const PioneerParams& p) {
   positive("chassis_bottom_z_m", p.chassis_bottom_z_m);
   require(std::isfinite(p.chassis_top_z_m) && p.chassis_top_z_m > p.chassis_bottom_z_m,
           "chassis_top_z_m", p.chassis_top_z_m, "above chassis_bottom_z_m");
+  non_negative("chassis_friction", p.chassis_friction);
   require(std::isfinite(p.chassis_center_x_m), "chassis_center_x_m", p.chassis_center_x_m,
           "a finite value");
 
@@ -54,6 +55,7 @@ void validate(const PioneerParams& p) {
           "caster_swivel_z_m", p.caster_swivel_z_m, "above the caster wheel's centre");
   non_negative("caster_trail_m", p.caster_trail_m);
   positive("caster_wheel_radius_m", p.caster_wheel_radius_m);
+  positive("caster_wheel_width_m", p.caster_wheel_width_m);
   positive("caster_swivel_mass_kg", p.caster_swivel_mass_kg);
   positive("caster_wheel_mass_kg", p.caster_wheel_mass_kg);
   non_negative("caster_friction", p.caster_friction);
@@ -68,6 +70,10 @@ void validate(const PioneerParams& p) {
   positive("max_yaw_decel_radps2", p.max_yaw_decel_radps2);
   positive("max_wheel_rim_speed_mps", p.max_wheel_rim_speed_mps);
   positive("motor_time_constant_s", p.motor_time_constant_s);
+  require(std::isfinite(p.wheel_servo_angle_gain) && p.wheel_servo_angle_gain >= 0.0 &&
+              p.wheel_servo_angle_gain <= 1.0,
+          "wheel_servo_angle_gain", p.wheel_servo_angle_gain, "0 <= gain <= 1");
+  non_negative("wheel_servo_window_rad", p.wheel_servo_window_rad);
 
   require(p.encoder_ticks_per_rev >= 1, "encoder_ticks_per_rev", p.encoder_ticks_per_rev, ">= 1");
   non_negative("encoder_noise_fraction", p.encoder_noise_fraction);

@@ -39,6 +39,10 @@ struct PioneerParams {
   double chassis_bottom_z_m = 0.06;
   /// Centre of the box (and centre of mass) behind the axle (URDF: chassis at x = -0.045 m).
   double chassis_center_x_m = -0.045;
+  /// Friction of the body against walls, furniture and people (estimate). Bullet multiplies the
+  /// coefficients of the two bodies in contact; the floor, the static meshes and the kinematic
+  /// bodies have 1, so each robot coefficient here is the coefficient of the pair.
+  double chassis_friction = 0.5;
 
   // --- Drive wheels ---------------------------------------------------------------------------
   /// Tyre radius (datasheet: 195 mm diameter).
@@ -68,6 +72,8 @@ struct PioneerParams {
   double caster_trail_m = 0.026;
   /// Caster wheel radius (URDF: 0.0375 m).
   double caster_wheel_radius_m = 0.0375;
+  /// Width of the caster wheel (URDF-like; inertia only, the contact is a point).
+  double caster_wheel_width_m = 0.03;
   /// Masses of the swivel fork and of the caster wheel (estimates).
   double caster_swivel_mass_kg = 0.1;
   double caster_wheel_mass_kg = 0.1;
@@ -100,6 +106,13 @@ struct PioneerParams {
   /// velocity motor servos to: the speed loop of a geared DC motor (estimate, "a few tenths of a
   /// second").
   double motor_time_constant_s = 0.2;
+  /// The wheel servo (a btMultiBodyJointMotor per wheel) tracks the speed target and its
+  /// integral, a PI speed loop: this fraction of the angle error is corrected per step (estimate;
+  /// stiff enough to hold a parked robot, soft enough not to ring).
+  double wheel_servo_angle_gain = 0.2;
+  /// Anti-windup: the servo's reference angle stays within this of the wheel's angle (5 mm of
+  /// tyre), so a blocked wheel does not store a jump for later.
+  double wheel_servo_window_rad = 0.05;
 
   // --- Encoders and odometry ------------------------------------------------------------------
   /// Encoder resolution per wheel revolution (issue 2: 500 ticks). The real robot has 500-tick
