@@ -105,6 +105,13 @@ TEST(PhysicsWorld, ChassisHittingAWallIsReported) {
   // The chassis front is 0.455 / 2 - 0.045 = 0.1825 m ahead of the axle.
   ASSERT_GT(hit_at_x, 0.0) << "no collision reported";
   EXPECT_NEAR(hit_at_x + 0.1825, 1.0, 0.01);
+  // Pushing on: the wall holds, the tyres slip, the robot stays upright and the contact stays.
+  for (int i = 0; i < 240 * 3; ++i) {
+    world.step();
+    ASSERT_TRUE(world.robot_collided()) << "at t = " << world.time_s();
+    ASSERT_LT(world.ground_truth_2d().x_m + 0.1825, 1.005);
+    ASSERT_LT(tilt_rad(world.robot_state()), 0.02);
+  }
 }
 
 TEST(PhysicsWorld, NoCollisionReportedInTheOpen) {

@@ -208,6 +208,22 @@ TEST(RobotMotion, AccelerationStaysWithinTheConfiguredLimits) {
   EXPECT_GT(w.up, p.max_yaw_accel_radps2 * 0.9);
 }
 
+TEST(RobotMotion, TorqueLimitBoundsTheAcceleration) {
+  PioneerParams weak;
+  weak.wheel_max_torque_nm = 0.05;
+  const auto states = drive({{0.3, 0.0, 8.0}}, weak);
+  const AccelFigures a = extreme_accel(states, false, weak.time_step_s);
+  // Two wheels pushing the whole robot: a <= 2 tau / (r m) (the wheels' own inertia takes more).
+  const double mass_kg = weak.chassis_mass_kg + 2 * weak.wheel_mass_kg +
+                         weak.caster_swivel_mass_kg + weak.caster_wheel_mass_kg;
+  const double bound = 2.0 * weak.wheel_max_torque_nm / (weak.wheel_radius_m * mass_kg);
+  std::printf("torque limit %.2f N m: largest accel %.4f m/s^2 (bound %.4f), final speed %.4f\n",
+              weak.wheel_max_torque_nm, a.up, bound, states.back().velocity.v_mps);
+  EXPECT_LE(a.up, bound * 1.02);
+  EXPECT_GT(a.up, bound * 0.5);
+  EXPECT_NEAR(states.back().velocity.v_mps, 0.3, 0.003);  // cruising needs little torque
+}
+
 // A loop of about 10 m with four left turns, starting and ending at rest.
 std::vector<Segment> ten_metre_loop() {
   std::vector<Segment> segments;
