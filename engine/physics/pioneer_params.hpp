@@ -102,9 +102,9 @@ struct PioneerParams {
   double max_wheel_rim_speed_mps = 1.2;
 
   // --- Motor model ----------------------------------------------------------------------------
-  /// Time constant of the first-order lag between a wheel's speed target and the target its
-  /// velocity motor servos to: the speed loop of a geared DC motor (estimate, "a few tenths of a
-  /// second").
+  /// Time constant of the drive's first-order response to a command change (the speed loops of
+  /// geared DC motors; estimate, "a few tenths of a second"). Applied to (v, omega) in
+  /// CommandShaper, before the acceleration limits.
   double motor_time_constant_s = 0.2;
   /// The wheel servo (a btMultiBodyJointMotor per wheel) tracks the speed target and its
   /// integral, a PI speed loop: this fraction of the angle error is corrected per step (estimate;
@@ -115,9 +115,9 @@ struct PioneerParams {
   double wheel_servo_window_rad = 0.05;
 
   // --- Encoders and odometry ------------------------------------------------------------------
-  /// Encoder resolution per wheel revolution (issue 2: 500 ticks). The real robot has 500-tick
-  /// encoders on the motor shaft behind its gearbox, so 500 per wheel revolution is coarser than
-  /// the real robot: a conservative choice for odometry.
+  /// Encoder resolution per wheel revolution (issue 2: 500 ticks). The datasheet's 500-tick
+  /// encoders count motor-shaft turns ahead of the gearbox, so the real robot resolves a wheel
+  /// revolution more finely: 500 per wheel revolution is a conservative choice for odometry.
   int encoder_ticks_per_rev = 500;
   /// Standard deviation of a multiplicative noise on each step's measured wheel rotation
   /// (slip and encoder error, as a fraction of the rotation). 0 = off; when on, the caller's RNG
