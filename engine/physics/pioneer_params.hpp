@@ -39,6 +39,10 @@ struct PioneerParams {
   double chassis_bottom_z_m = 0.06;
   /// Centre of the box (and centre of mass) behind the axle (URDF: chassis at x = -0.045 m).
   double chassis_center_x_m = -0.045;
+  /// Friction of the body against walls, furniture and people (estimate). Bullet multiplies the
+  /// coefficients of the two bodies in contact; the floor, the static meshes and the kinematic
+  /// bodies have 1, so each robot coefficient here is the coefficient of the pair.
+  double chassis_friction = 0.5;
 
   // --- Drive wheels ---------------------------------------------------------------------------
   /// Tyre radius (datasheet: 195 mm diameter).
@@ -68,6 +72,8 @@ struct PioneerParams {
   double caster_trail_m = 0.026;
   /// Caster wheel radius (URDF: 0.0375 m).
   double caster_wheel_radius_m = 0.0375;
+  /// Width of the caster wheel (URDF-like; inertia only, the contact is a point).
+  double caster_wheel_width_m = 0.03;
   /// Masses of the swivel fork and of the caster wheel (estimates).
   double caster_swivel_mass_kg = 0.1;
   double caster_wheel_mass_kg = 0.1;
@@ -96,15 +102,22 @@ struct PioneerParams {
   double max_wheel_rim_speed_mps = 1.2;
 
   // --- Motor model ----------------------------------------------------------------------------
-  /// Time constant of the first-order lag between a wheel's speed target and the target its
-  /// velocity motor servos to: the speed loop of a geared DC motor (estimate, "a few tenths of a
-  /// second").
+  /// Time constant of the drive's first-order response to a command change (the speed loops of
+  /// geared DC motors; estimate, "a few tenths of a second"). Applied to (v, omega) in
+  /// CommandShaper, before the acceleration limits.
   double motor_time_constant_s = 0.2;
+  /// The wheel servo (a btMultiBodyJointMotor per wheel) tracks the speed target and its
+  /// integral, a PI speed loop: this fraction of the angle error is corrected per step (estimate;
+  /// stiff enough to hold a parked robot, soft enough not to ring).
+  double wheel_servo_angle_gain = 0.2;
+  /// Anti-windup: the servo's reference angle stays within this of the wheel's angle (5 mm of
+  /// tyre), so a blocked wheel does not store a jump for later.
+  double wheel_servo_window_rad = 0.05;
 
   // --- Encoders and odometry ------------------------------------------------------------------
-  /// Encoder resolution per wheel revolution (issue 2: 500 ticks). The real robot has 500-tick
-  /// encoders on the motor shaft behind its gearbox, so 500 per wheel revolution is coarser than
-  /// the real robot: a conservative choice for odometry.
+  /// Encoder resolution per wheel revolution (issue 2: 500 ticks). The datasheet's 500-tick
+  /// encoders count motor-shaft turns ahead of the gearbox, so the real robot resolves a wheel
+  /// revolution more finely: 500 per wheel revolution is a conservative choice for odometry.
   int encoder_ticks_per_rev = 500;
   /// Standard deviation of a multiplicative noise on each step's measured wheel rotation
   /// (slip and encoder error, as a fraction of the rotation). 0 = off; when on, the caller's RNG

@@ -97,6 +97,13 @@ TEST(RobotMotion, ArcHasTheCommandedRadius) {
               max_tilt_rad(states) * kDegPerRad);
   EXPECT_NEAR(radius, expected, 0.03 * expected);
   EXPECT_LT(max_tilt_rad(states) * kDegPerRad, 1.0);
+  // The caster trails its own motion: its wheel at x = -0.211 m moves at (v, omega * x) in the
+  // robot frame, 22.9 deg to the right of straight ahead, and the swivel turns to follow.
+  const double caster_deg = states.back().caster_swivel_rad * kDegPerRad;
+  const double expected_deg = std::atan2(w * (-0.185 - 0.026), v) * kDegPerRad;
+  std::printf("arc: caster swivel %.2f deg (its wheel's path direction %.2f deg)\n", caster_deg,
+              expected_deg);
+  EXPECT_NEAR(caster_deg, expected_deg, 3.0);
 }
 
 TEST(RobotMotion, InPlaceTurnSettlesAtTheCommandedRate) {
@@ -201,6 +208,22 @@ TEST(RobotMotion, AccelerationStaysWithinTheConfiguredLimits) {
   EXPECT_GT(w.up, p.max_yaw_accel_radps2 * 0.9);
 }
 
+TEST(RobotMotion, TorqueLimitBoundsTheAcceleration) {
+  PioneerParams weak;
+  weak.wheel_max_torque_nm = 0.05;
+  const auto states = drive({{0.3, 0.0, 8.0}}, weak);
+  const AccelFigures a = extreme_accel(states, false, weak.time_step_s);
+  // Two wheels pushing the whole robot: a <= 2 tau / (r m) (the wheels' own inertia takes more).
+  const double mass_kg = weak.chassis_mass_kg + 2 * weak.wheel_mass_kg +
+                         weak.caster_swivel_mass_kg + weak.caster_wheel_mass_kg;
+  const double bound = 2.0 * weak.wheel_max_torque_nm / (weak.wheel_radius_m * mass_kg);
+  std::printf("torque limit %.2f N m: largest accel %.4f m/s^2 (bound %.4f), final speed %.4f\n",
+              weak.wheel_max_torque_nm, a.up, bound, states.back().velocity.v_mps);
+  EXPECT_LE(a.up, bound * 1.02);
+  EXPECT_GT(a.up, bound * 0.5);
+  EXPECT_NEAR(states.back().velocity.v_mps, 0.3, 0.003);  // cruising needs little torque
+}
+
 // A loop of about 10 m with four left turns, starting and ending at rest.
 std::vector<Segment> ten_metre_loop() {
   std::vector<Segment> segments;
@@ -249,10 +272,11 @@ TEST(RobotMotion, OdometryFollowsGroundTruthOverTenMetresWithTurns) {
 TEST(RobotMotion, OdometryNoiseIsSeededAndLeavesGroundTruthAlone) {
   PioneerParams noisy;
   noisy.encoder_noise_fraction = 0.02;
-  const auto a = drive(ten_metre_loop(), noisy, 7);
-  const auto b = drive(ten_metre_loop(), noisy, 7);
-  const auto c = drive(ten_metre_loop(), noisy, 8);
-  const auto clean = drive(ten_metre_loop());
+  const std::vector<Segment> arc{{0.4, 0.3, 8.0}};
+  const auto a = drive(arc, noisy, 7);
+  const auto b = drive(arc, noisy, 7);
+  const auto c = drive(arc, noisy, 8);
+  const auto clean = drive(arc);
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(a.back().odometry.x_m, b.back().odometry.x_m);
   EXPECT_EQ(a.back().odometry.yaw_rad, b.back().odometry.yaw_rad);
