@@ -7,5 +7,6 @@ target_sources(minav_engine PRIVATE
   polyline.cpp
   drift.cpp
   teach_driver.cpp
-  run_outputs.cpp)
+  run_outputs.cpp
+  run_plan.cpp)
 target_link_libraries(minav_engine PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
