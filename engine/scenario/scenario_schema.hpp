@@ -221,7 +221,8 @@ struct Schema<PhysicsConfig> {
   static constexpr bool kIsMapping = true;
   template <class V, class P>
   static void describe(V& v, P& p) {
-    v.field("dt_s", p.dt_s, doc("fixed physics step [s]").above(0).at_most(1.0 / 240.0));
+    v.field("dt_s", p.dt_s,
+            doc("fixed physics step [s] (at most 1/240 s)").above(0).at_most(1.0 / 240.0));
   }
 };
 
@@ -251,7 +252,10 @@ struct Schema<PassConfig> {
             doc("largest RMS lateral drift allowed [m]").above(0).at_most(0.15));
     v.field("reach_end", p.reach_end, doc("whether the run must reach the taught end"));
     v.field("end_tolerance_m", p.end_tolerance_m,
-            doc("reached = final position this close to the taught end [m]").above(0).at_most(2));
+            doc("end reached = a position matched this near the taught length comes this close to "
+                "the taught end [m]")
+                .above(0)
+                .at_most(2));
     v.field("max_collisions", p.max_collisions, doc("collisions allowed").at_least(0));
   }
 };

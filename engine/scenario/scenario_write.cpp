@@ -242,9 +242,19 @@ std::vector<ScenarioFieldDoc> scenario_fields() {
 std::string scenario_fields_markdown() {
   std::ostringstream out;
   out << "| field | type | default | meaning |\n|---|---|---|---|\n";
+  // A '|' inside a cell would end it.
+  auto cell = [](const std::string& text) {
+    std::string escaped;
+    for (char c : text) {
+      if (c == '|')
+        escaped += '\\';
+      escaped += c;
+    }
+    return escaped;
+  };
   for (const ScenarioFieldDoc& row : scenario_fields()) {
-    out << "| `" << row.path << "` | " << row.type << " | " << row.default_value << " | "
-        << row.meaning << " |\n";
+    out << "| `" << row.path << "` | " << cell(row.type) << " | " << cell(row.default_value)
+        << " | " << cell(row.meaning) << " |\n";
   }
   return out.str();
 }
