@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <vector>
+
+#include "engine/scenario/scenario_io.hpp"
 
 namespace {
 
@@ -162,6 +165,30 @@ TEST(TeachDriver, ParamsComeFromTheTeachConfig) {
   EXPECT_EQ(p.lookahead_m, 0.5);
   EXPECT_EQ(p.goal_tolerance_m, 0.04);
   EXPECT_EQ(p.corner_speed_mps, teach.corner_speed_mps);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(TeachDriver, DrivesEveryShippedScenarioPath) {
+  const auto dir = std::filesystem::path(MINAV_SOURCE_DIR) / "scenarios";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml")
+      continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    const minav::engine::Scenario s = minav::engine::load_scenario(entry.path());
+    const auto params = PurePursuitParams::from(s.teach);
+    const auto start = minav::engine::teach_start_pose(s.teach);
+    const Drive d = drive(params, s.teach.waypoints,
+                          {start.x, start.y, start.yaw_deg * std::numbers::pi / 180.0},
+                          s.physics.dt_s, s.teach.timeout_s);
+    EXPECT_TRUE(d.finished);
+    EXPECT_LT(max_deviation(d, s.teach.waypoints), 0.05);
+    ++count;
+  }
+  EXPECT_GE(count, 5);
 }
 
 }  // namespace
