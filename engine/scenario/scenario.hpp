@@ -122,7 +122,7 @@ struct PassConfig {
   double max_lateral_drift_m = 0.07;  ///< Largest |lateral drift| allowed (at most 0.15).
   double rms_lateral_drift_m = 0.05;  ///< Largest RMS lateral drift allowed.
   bool reach_end = true;              ///< Whether the run must reach the taught end.
-  double end_tolerance_m = 0.3;       ///< "Reached" = final position this close to the end.
+  double end_tolerance_m = 0.3;       ///< End reached within this distance (see DriftOptions).
   int max_collisions = 0;             ///< Collisions allowed.
   bool operator==(const PassConfig&) const = default;
 };
