@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <vector>
@@ -185,7 +186,10 @@ TEST(TeachDriver, DrivesEveryShippedScenarioPath) {
                           {start.x, start.y, start.yaw_deg * std::numbers::pi / 180.0},
                           s.physics.dt_s, s.teach.timeout_s);
     EXPECT_TRUE(d.finished);
-    EXPECT_LT(max_deviation(d, s.teach.waypoints), 0.05);
+    const double deviation = max_deviation(d, s.teach.waypoints);
+    EXPECT_LT(deviation, 0.05);
+    std::printf("  %-18s path %5.2f m, teach %5.1f s simulated, max deviation %.3f m\n",
+                s.name.c_str(), Polyline(s.teach.waypoints).length_m(), d.time_s, deviation);
     ++count;
   }
   EXPECT_GE(count, 5);
