@@ -8,5 +8,6 @@ target_sources(minav_engine PRIVATE
   drift.cpp
   teach_driver.cpp
   run_outputs.cpp
+  run_plan.cpp
   runner.cpp)
 target_link_libraries(minav_engine PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
