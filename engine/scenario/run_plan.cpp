@@ -29,7 +29,7 @@ std::int64_t FrameClock::steps_for(double time_s) const {
 
 std::filesystem::path RunPaths::key_image_file(int index) {
   char name[32];
-  std::snprintf(name, sizeof name, "%04d.png", index);
+  std::snprintf(name, sizeof name, "key_%04d.png", index);
   return std::filesystem::path("keyimages") / name;
 }
 

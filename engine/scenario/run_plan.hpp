@@ -51,7 +51,8 @@ struct RunPaths {
   [[nodiscard]] std::filesystem::path localization() const { return dir / "localization.csv"; }
   [[nodiscard]] std::filesystem::path walkers() const { return dir / "walkers.csv"; }
   [[nodiscard]] std::filesystem::path drift() const { return dir / "drift.csv"; }
-  /// keyimages/0007.png for key image 7 (relative to the run folder, as in keyimages.csv).
+  /// keyimages/key_0007.png for key image 7 (relative to the run folder, as in keyimages.csv; the
+  /// names the map folder of navigation/memory uses).
   [[nodiscard]] static std::filesystem::path key_image_file(int index);
 };
 

@@ -1,5 +1,6 @@
 #include "engine/scenario/runner.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "engine/physics/physics_world.hpp"
 #include "engine/render/renderer.hpp"
 #include "engine/scenario/polyline.hpp"
+#include "engine/scenario/run_plan.hpp"
 #include "engine/world/walker.hpp"
 #include "engine/world/world.hpp"
 
@@ -23,7 +25,9 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+double radians(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
 
 // Adds the wall time of a scope to a counter.
 class ScopedTimer {
@@ -65,7 +69,8 @@ world::Light to_world_light(const LightConfig& config) {
 world::WalkerSpec to_walker_spec(const WalkerConfig& config, std::size_t index) {
   world::WalkerSpec spec;
   spec.name = "walker " + std::to_string(index);
-  for (const Point2& p : config.waypoints) spec.waypoints_m.emplace_back(p.x, p.y);
+  for (const Point2& p : config.waypoints)
+    spec.waypoints_m.emplace_back(p.x, p.y);
   spec.speed_mps = config.speed_mps;
   spec.loop = config.loop;
   spec.start_time_s = config.start_time_s;
@@ -85,7 +90,8 @@ StampedPose odometry_pose(const Pose2D& odometry, double t_s) {
   StampedPose pose;
   pose.t_s = t_s;
   pose.position_m = {odometry.x_m, odometry.y_m, 0.0};
-  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(odometry.yaw_rad, Eigen::Vector3d::UnitZ()));
+  pose.orientation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(odometry.yaw_rad, Eigen::Vector3d::UnitZ()));
   return pose;
 }
 
@@ -102,7 +108,8 @@ struct SimulatedWorld {
   SimulatedWorld(const Scenario& scenario, const std::vector<WalkerConfig>& walkers,
                  double lighting, double emissive_scale, std::mt19937_64& rng) {
     world::WorldOptions options;
-    for (const LightConfig& light : scenario.lights) options.lights.push_back(to_world_light(light));
+    for (const LightConfig& light : scenario.lights)
+      options.lights.push_back(to_world_light(light));
     for (std::size_t i = 0; i < walkers.size(); ++i) {
       options.walkers.push_back(to_walker_spec(walkers[i], i));
     }
@@ -164,14 +171,21 @@ struct SimulatedWorld {
 // Collects trajectories, collisions and timing for one phase.
 class PhaseRecorder {
  public:
-  PhaseRecorder(RunPhase phase, PhaseResult& result) : phase_(phase), result_(result) {}
+  PhaseRecorder(RunPhase phase, PhaseResult& result, double dt_s)
+      : phase_(phase),
+        result_(result),
+        record_every_(std::max<std::int64_t>(1, std::llround(kTrajectoryPeriodS / dt_s))) {}
+
+  // Whether this step is one where trajectories are sampled.
+  [[nodiscard]] bool is_record_step(const PhysicsWorld& physics) const {
+    return physics.step_count() % record_every_ == 0;
+  }
 
   void record_pose(const PhysicsWorld& physics) {
-    const double t = physics.time_s();
-    if (!result_.ground_truth.empty() && t < next_record_s_ - 1e-9) return;
+    if (!is_record_step(physics))
+      return;
     result_.ground_truth.push_back(physics.ground_truth());
-    result_.odometry.push_back(odometry_pose(physics.odometry(), t));
-    next_record_s_ = static_cast<double>(result_.ground_truth.size()) * kTrajectoryPeriodS;
+    result_.odometry.push_back(odometry_pose(physics.odometry(), physics.time_s()));
   }
 
   // Returns true at the onset of a contact.
@@ -211,7 +225,7 @@ class PhaseRecorder {
  private:
   RunPhase phase_;
   PhaseResult& result_;
-  double next_record_s_ = 0.0;
+  std::int64_t record_every_;
   bool was_colliding_ = false;
 };
 
@@ -230,15 +244,16 @@ PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt199
   const Pose2Config start_pose = teach_start_pose(scenario.teach);
   sim.physics->spawn_robot(start_pose.x, start_pose.y, radians(start_pose.yaw_deg));
 
-  PhaseRecorder recorder(RunPhase::kTeach, result);
+  PhaseRecorder recorder(RunPhase::kTeach, result, scenario.physics.dt_s);
   const double dt = scenario.physics.dt_s;
-  const double frame_period_s = 1.0 / scenario.teach.camera_rate_hz;
+  const FrameClock camera_clock(dt, scenario.teach.camera_rate_hz);
+  const std::int64_t step_budget = camera_clock.steps_for(scenario.teach.timeout_s);
   std::string end_reason;
   while (end_reason.empty()) {
     PhysicsWorld& physics = *sim.physics;
     const double t = physics.time_s();
     recorder.record_pose(physics);
-    if (t >= result.frames * frame_period_s - 1e-9) {
+    if (camera_clock.is_frame_step(physics.step_count())) {
       const cv::Mat* image = nullptr;
       {
         ScopedTimer timer(result.profile.render_s);
@@ -249,7 +264,8 @@ PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt199
         sink.on_teach_frame(result.frames, t, *image, physics.ground_truth());
       }
       ++result.frames;
-      if (progress) progress(RunPhase::kTeach, result.frames, t, seconds_since(start));
+      if (progress)
+        progress(RunPhase::kTeach, result.frames, t, seconds_since(start));
     }
     const Pose2D gt = physics.ground_truth_2d();
     const DriveCommand command =
@@ -263,8 +279,10 @@ PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt199
       physics.set_command(command.v_mps, command.omega_radps);
       physics.step();
     }
-    if (recorder.check_collision(physics, result.frames - 1)) end_reason = "collision";
-    if (physics.time_s() >= scenario.teach.timeout_s) end_reason = "timeout";
+    if (recorder.check_collision(physics, result.frames - 1))
+      end_reason = "collision";
+    if (physics.step_count() >= step_budget)
+      end_reason = "timeout";
   }
   recorder.finish(*sim.physics, end_reason, result.frames - 1);
   result.timing.sim_time_s = sim.physics->time_s();
@@ -272,8 +290,8 @@ PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt199
   return result;
 }
 
-PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
-                       std::mt19937_64& rng, const ProgressCallback& progress) {
+PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller, std::mt19937_64& rng,
+                       const ProgressCallback& progress) {
   const Clock::time_point start = Clock::now();
   PhaseResult result;
   SimulatedWorld sim(scenario, scenario.repeat.walkers, scenario.repeat.lighting,
@@ -283,23 +301,23 @@ PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
   const Pose2Config& start_pose = scenario.repeat.start;
   sim.physics->spawn_robot(start_pose.x, start_pose.y, radians(start_pose.yaw_deg));
 
-  PhaseRecorder recorder(RunPhase::kRepeat, result);
+  PhaseRecorder recorder(RunPhase::kRepeat, result, scenario.physics.dt_s);
   const double dt = scenario.physics.dt_s;
-  const double frame_period_s = 1.0 / scenario.repeat.camera_rate_hz;
+  const FrameClock camera_clock(dt, scenario.repeat.camera_rate_hz);
+  const std::int64_t step_budget = camera_clock.steps_for(scenario.repeat.timeout_s);
   double lost_since_s = -1.0;  // < 0: not lost
   std::string end_reason;
   while (end_reason.empty()) {
     PhysicsWorld& physics = *sim.physics;
     const double t = physics.time_s();
     recorder.record_pose(physics);
-    if (!sim.walker_bodies.empty() && t >= result.walkers.size() / sim.walker_bodies.size() *
-                                               kTrajectoryPeriodS - 1e-9) {
+    if (recorder.is_record_step(physics)) {
       for (std::size_t i = 0; i < sim.walker_bodies.size(); ++i) {
         const Eigen::Vector3d p = world::walker_pose(sim.world.walkers[i].spec, t).translation();
         result.walkers.push_back({t, static_cast<int>(i), p.x(), p.y()});
       }
     }
-    if (t >= result.frames * frame_period_s - 1e-9) {
+    if (camera_clock.is_frame_step(physics.step_count())) {
       const cv::Mat* image = nullptr;
       {
         ScopedTimer timer(result.profile.render_s);
@@ -311,10 +329,12 @@ PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
         output = controller.on_frame(result.frames, t, *image);
       }
       ++result.frames;
-      if (progress) progress(RunPhase::kRepeat, result.frames, t, seconds_since(start));
+      if (progress)
+        progress(RunPhase::kRepeat, result.frames, t, seconds_since(start));
       if (output.lost) {
         ++result.lost_frames;
-        if (lost_since_s < 0.0) lost_since_s = t;
+        if (lost_since_s < 0.0)
+          lost_since_s = t;
       } else {
         lost_since_s = -1.0;
       }
@@ -334,8 +354,10 @@ PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
       sim.move_walkers(t + dt);
       physics.step();
     }
-    if (recorder.check_collision(physics, result.frames - 1)) end_reason = "collision";
-    if (physics.time_s() >= scenario.repeat.timeout_s) end_reason = "timeout";
+    if (recorder.check_collision(physics, result.frames - 1))
+      end_reason = "collision";
+    if (physics.step_count() >= step_budget)
+      end_reason = "timeout";
   }
   recorder.finish(*sim.physics, end_reason, result.frames - 1);
   result.timing.sim_time_s = sim.physics->time_s();

@@ -57,10 +57,10 @@ struct PhaseResult {
   int frames = 0;                         ///< Camera frames rendered.
   PhaseTiming timing;
   PhaseProfile profile;
-  std::string end_reason;  ///< finished | timeout | collision | lost
-  int collisions = 0;      ///< Contacts of the chassis with the world or a walker (onsets).
-  int lost_frames = 0;     ///< Frames the controller reported lost (repeat).
-  std::vector<RunEvent> events;       ///< Collisions and the end of the phase.
+  std::string end_reason;        ///< finished | timeout | collision | lost
+  int collisions = 0;            ///< Contacts of the chassis with the world or a walker (onsets).
+  int lost_frames = 0;           ///< Frames the controller reported lost (repeat).
+  std::vector<RunEvent> events;  ///< Collisions and the end of the phase.
   std::vector<WalkerSample> walkers;  ///< Walker positions, every trajectory period (repeat).
 };
 

@@ -17,7 +17,8 @@ std::string python_interpreter() {
     return chosen;
   }
   // Debian's interpreter is the one with python3-matplotlib; a pyenv python3 may lack it.
-  if (access("/usr/bin/python3", X_OK) == 0) return "/usr/bin/python3";
+  if (access("/usr/bin/python3", X_OK) == 0)
+    return "/usr/bin/python3";
   return "python3";
 }
 
@@ -47,8 +48,8 @@ bool plot_run(const std::filesystem::path& run_dir) {
   }
   int status = 0;
   if (waitpid(child, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    log::warning("plots: " + python + " " + script + " " + dir +
-                 " failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+    log::warning("plots: " + python + " " + script + " " + dir + " failed (exit status " +
+                 std::to_string(WEXITSTATUS(status)) + ")");
     return false;
   }
   return true;

@@ -93,8 +93,8 @@ void MappingSink::on_teach_frame(int frame, double t_s, const cv::Mat& gray,
     event.key_p = record.reason == navigation::SelectionReason::kFirst
                       ? -1
                       : static_cast<int>(record.key_reference);
-    event.mi_p = record.reason == navigation::SelectionReason::kFirst ? engine::kNoValue
-                                                                      : record.nmi;
+    event.mi_p =
+        record.reason == navigation::SelectionReason::kFirst ? engine::kNoValue : record.nmi;
     event.detail = selection_detail(record.reason);
     events_.push_back(event);
   }
@@ -124,8 +124,7 @@ NavigatorController::NavigatorController(const navigation::KeyImageMap& map,
                                          const engine::Scenario& scenario)
     : navigator_(map, navigator_parameters(scenario)) {}
 
-engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s,
-                                                       const cv::Mat& gray) {
+engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s, const cv::Mat& gray) {
   const navigation::NavigationCommand command = navigator_.step(gray, t_s);
 
   engine::RunEvent event;
@@ -144,7 +143,9 @@ engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s,
     for (std::size_t k = 0; k < command.localization_mi.size(); ++k) {
       const int key = static_cast<int>(k);
       localization_.push_back({key, command.localization_mi[k],
-                               key == command.previous ? "P" : key == command.next ? "N" : ""});
+                               key == command.previous ? "P"
+                               : key == command.next   ? "N"
+                                                       : ""});
     }
   }
   if (command.switched) {

@@ -15,6 +15,7 @@
 #include "engine/io/tum.hpp"
 #include "engine/scenario/drift.hpp"
 #include "engine/scenario/run_outputs.hpp"
+#include "engine/scenario/run_plan.hpp"
 #include "engine/scenario/runner.hpp"
 #include "engine/scenario/scenario_io.hpp"
 #include "navigation/memory/map_io.hpp"
@@ -44,7 +45,8 @@ class ProgressLine {
   ProgressLine& operator=(const ProgressLine&) = delete;
 
   engine::ProgressCallback callback() {
-    if (!enabled_) return {};
+    if (!enabled_)
+      return {};
     return [this](engine::RunPhase phase, int frames, double sim_s, double wall_s) {
       std::fprintf(stderr, "\r%-7s frames %6d   simulated %8.1f s   wall %7.1f s   (%.1fx)  ",
                    engine::to_string(phase), frames, sim_s, wall_s,
@@ -54,7 +56,8 @@ class ProgressLine {
   }
 
   void done() {
-    if (shown_) std::fputc('\n', stderr);
+    if (shown_)
+      std::fputc('\n', stderr);
     shown_ = false;
   }
 
@@ -78,9 +81,7 @@ std::vector<engine::KeyImageRecord> key_image_records(const navigation::KeyImage
       record.pose.yaw_rad = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
                                        1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
     }
-    char name[64];
-    std::snprintf(name, sizeof name, "keyimages/key_%04zu.png", k);
-    record.image = name;
+    record.image = engine::RunPaths::key_image_file(static_cast<int>(k)).string();
     records.push_back(record);
   }
   return records;
@@ -93,43 +94,40 @@ void append(std::vector<engine::RunEvent>& to, const std::vector<engine::RunEven
 int run_scenario(const RunOptions& options) {
   // Everything that can be wrong with the input is checked before anything is written.
   std::vector<engine::ScenarioOverride> overrides;
-  for (const std::string& text : options.sets) overrides.push_back(engine::parse_override(text));
+  for (const std::string& text : options.sets)
+    overrides.push_back(engine::parse_override(text));
   const engine::Scenario scenario = engine::load_scenario(options.scenario, overrides);
   engine::check_scenario_files(scenario);
   (void)mapping_parameters(scenario);
   (void)navigator_parameters(scenario);
-  const fs::path out = options.out.empty() ? fs::path("runs") / scenario.name : fs::path(options.out);
+  const engine::RunPaths out = engine::run_paths(scenario, options.out);
   std::error_code error;
-  fs::create_directories(out, error);
-  if (error) throw InputError(where_what(out.string(), "cannot create the run folder: " + error.message()));
-  engine::write_resolved_scenario(out / "scenario.resolved.yaml", scenario);
+  fs::create_directories(out.dir, error);
+  if (error) {
+    throw InputError(
+        where_what(out.dir.string(), "cannot create the run folder: " + error.message()));
+  }
+  engine::write_resolved_scenario(out.resolved_scenario(), scenario);
 
   std::mt19937_64 rng(scenario.seed);
   ProgressLine progress(!options.quiet);
 
   // Teach, with the key-image selection running on every frame.
   MappingSink mapping(scenario);
-  engine::PhaseResult teach = engine::run_teach(scenario, mapping, rng, progress.callback());
+  const engine::PhaseResult teach = engine::run_teach(scenario, mapping, rng, progress.callback());
   progress.done();
-  engine::write_tum(out / "teach.tum", teach.ground_truth);
-  engine::write_tum(out / "teach_odom.tum", teach.odometry);
-
-  engine::RunMetrics metrics;
-  metrics.scenario = scenario.name;
-  metrics.seed = scenario.seed;
-  metrics.thresholds = scenario.pass;
-  metrics.teach_frames = teach.frames;
-  metrics.teach.sim_time_s = teach.timing.sim_time_s;
-  metrics.teach.wall_time_s = teach.timing.wall_time_s - mapping.wall_time_s();
+  engine::write_tum(out.teach_tum(), teach.ground_truth);
   std::vector<engine::RunEvent> events = teach.events;
 
+  engine::RunMetrics metrics;
   engine::PhaseResult repeat;
+  std::vector<std::string> run_failures;
   if (teach.end_reason == "finished") {
     const auto mapping_start = std::chrono::steady_clock::now();
     const navigation::KeyImageMap map = mapping.finish();
-    navigation::save_map(map, out / "keyimages");
+    navigation::save_map(map, out.keyimages_dir());
+    engine::write_keyimages_csv(out.keyimages_csv(), key_image_records(map));
     metrics.key_images = static_cast<int>(map.key_images.size());
-    engine::write_keyimages_csv(out / "keyimages.csv", key_image_records(map));
     metrics.mapping.wall_time_s =
         mapping.wall_time_s() +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - mapping_start).count();
@@ -140,47 +138,53 @@ int run_scenario(const RunOptions& options) {
     progress.done();
     append(events, controller.events());
     append(events, repeat.events);
-    engine::write_localization_csv(out / "localization.csv", controller.localization());
+    engine::write_localization_csv(out.localization(), controller.localization());
+    if (repeat.end_reason != "finished") {
+      run_failures.push_back("the repeat ended on " + repeat.end_reason +
+                             " before the navigator reached the end of the memory");
+    }
   } else {
-    metrics.failures.push_back("the teach phase ended on " + teach.end_reason +
-                               " before the end of the taught path");
+    run_failures.push_back("the teach phase ended on " + teach.end_reason +
+                           " before the end of the taught path");
   }
+  engine::write_tum(out.repeat_tum(), repeat.ground_truth);
+  engine::write_tum(out.repeat_odom_tum(), repeat.odometry);
+  engine::write_walkers_csv(out.walkers(), repeat.walkers);
+  engine::write_events_csv(out.events(), events);
 
-  engine::write_tum(out / "repeat.tum", repeat.ground_truth);
-  engine::write_tum(out / "repeat_odom.tum", repeat.odometry);
-  engine::write_walkers_csv(out / "walkers.csv", repeat.walkers);
-  engine::write_events_csv(out / "events.csv", events);
-
-  metrics.end_reason = teach.end_reason == "finished" ? repeat.end_reason : "teach " + teach.end_reason;
-  metrics.repeat_frames = repeat.frames;
-  metrics.repeat = repeat.timing;
-  metrics.collisions = teach.collisions + repeat.collisions;
-  metrics.lost_frames = repeat.lost_frames;
+  const int collisions = teach.collisions + repeat.collisions;
   if (!repeat.ground_truth.empty()) {
-    const engine::DriftResult drift = engine::score_lateral_drift(
-        teach.ground_truth, repeat.ground_truth, engine::drift_options(scenario.pass));
-    engine::write_drift_csv(out / "drift.csv", drift.samples);
-    metrics.lateral_drift = drift.stats;
-    metrics.reached_end = drift.reached_end;
-    const engine::PassVerdict verdict = engine::judge_run(scenario.pass, drift, metrics.collisions);
-    metrics.passed = verdict.passed && metrics.failures.empty();
-    metrics.failures.insert(metrics.failures.end(), verdict.failures.begin(),
-                            verdict.failures.end());
+    const engine::RunScore score =
+        engine::score_run(scenario, teach.ground_truth, repeat.ground_truth, collisions);
+    engine::write_drift_csv(out.drift(), score.drift.samples);
+    engine::fill_metrics(metrics, scenario, score, collisions);
+  } else {
+    engine::fill_metrics(metrics, scenario, engine::RunScore{}, collisions);
   }
-  if (repeat.end_reason != "finished" && !repeat.end_reason.empty() && metrics.passed &&
-      scenario.pass.reach_end) {
+  // A run that did not end where the navigator says it has arrived fails whatever its drift.
+  if (!run_failures.empty()) {
     metrics.passed = false;
-    metrics.failures.push_back("the repeat ended on " + repeat.end_reason);
+    metrics.failures.insert(metrics.failures.begin(), run_failures.begin(), run_failures.end());
   }
-  engine::write_metrics_json(out / "metrics.json", metrics);
+  metrics.end_reason =
+      teach.end_reason == "finished" ? repeat.end_reason : "teach " + teach.end_reason;
+  metrics.teach_frames = teach.frames;
+  metrics.repeat_frames = repeat.frames;
+  metrics.lost_frames = repeat.lost_frames;
+  metrics.teach.sim_time_s = teach.timing.sim_time_s;
+  metrics.teach.wall_time_s = teach.timing.wall_time_s - mapping.wall_time_s();
+  metrics.repeat = repeat.timing;
+  engine::write_metrics_json(out.metrics(), metrics);
 
-  if (!options.no_plots) plot_run(out);
+  if (!options.no_plots)
+    plot_run(out.dir);
 
-  std::fprintf(stderr, "minav run: %s %s: max |lateral drift| %.3f m, rms %.3f m, %d key images, "
-                       "end: %s; wrote %s\n",
+  std::fprintf(stderr,
+               "minav run: %s %s: max |lateral drift| %.3f m, rms %.3f m, %d key images, "
+               "end: %s; wrote %s\n",
                scenario.name.c_str(), metrics.passed ? "passed" : "FAILED",
                metrics.lateral_drift.max_m, metrics.lateral_drift.rms_m, metrics.key_images,
-               metrics.end_reason.c_str(), out.string().c_str());
+               metrics.end_reason.c_str(), out.dir.string().c_str());
   for (const std::string& failure : metrics.failures) {
     std::fprintf(stderr, "  - %s\n", failure.c_str());
   }

@@ -44,7 +44,7 @@ TEST(RunPaths, DefaultFolderAndFileNames) {
   EXPECT_EQ(p.dir, std::filesystem::path("runs/room"));
   EXPECT_EQ(p.metrics(), std::filesystem::path("runs/room/metrics.json"));
   EXPECT_EQ(run_paths(s, "/tmp/x").repeat_tum(), std::filesystem::path("/tmp/x/repeat.tum"));
-  EXPECT_EQ(RunPaths::key_image_file(7), std::filesystem::path("keyimages/0007.png"));
+  EXPECT_EQ(RunPaths::key_image_file(7), std::filesystem::path("keyimages/key_0007.png"));
 }
 
 TEST(ScoreRun, UsesThePassBlockOfTheScenario) {
