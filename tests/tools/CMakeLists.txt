@@ -16,7 +16,7 @@ function(minav_validate_test name code)
     list(APPEND defs "-DEXPECT_STDERR=${ARG_STDERR}")
   endif()
   add_test(NAME cli.validate.${name}
-    COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/validate_cli.cmake
+    COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.validate.${name} PROPERTIES LABELS unit)
 endfunction()
@@ -29,3 +29,26 @@ minav_validate_test(bad_set 2 ARGS scenarios/room.yaml --set repeat.speed_mps=fa
 minav_validate_test(missing_world 2 ARGS tests/tools/data/missing_world.yaml --check-files
   STDERR "scenario 'missing_world': world file .*tests/tools/data/nowhere.glb does not exist")
 minav_validate_test(fields 0 ARGS --fields STDOUT "\\| `repeat.lost_timeout_s` \\| number")
+
+# minav run refuses bad input with exit 2 before it writes anything.
+set(_run_out ${CMAKE_CURRENT_BINARY_DIR}/refused_run)
+foreach(_case unknown_key missing_world bad_set)
+  if(_case STREQUAL unknown_key)
+    set(_args tests/tools/data/typo.yaml)
+    set(_stderr "tests/tools/data/typo.yaml:6:3: unknown key 'sped_mps' in repeat")
+  elseif(_case STREQUAL missing_world)
+    set(_args tests/tools/data/missing_world.yaml)
+    set(_stderr "world file .*nowhere.glb does not exist")
+  else()
+    set(_args scenarios/room.yaml --set camera.width=ten)
+    set(_stderr "--set camera.width: expected an integer")
+  endif()
+  list(APPEND _args --out ${_run_out}/${_case})
+  list(JOIN _args "|" _joined)
+  add_test(NAME cli.run.refuses_${_case}
+    COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DSUBCOMMAND=run "-DARGS=${_joined}"
+      -DEXPECT_CODE=2 "-DEXPECT_STDERR=${_stderr}" -DEXPECT_ABSENT=${_run_out}/${_case}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.run.refuses_${_case} PROPERTIES LABELS unit)
+endforeach()
