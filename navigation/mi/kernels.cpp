@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/core/base.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -36,6 +37,16 @@ inline void add_4x4(float* grid, int n, int a0, int b0, const float (&u)[4][S], 
   }
 }
 
+// Cubic convolution weights (Keys, a = -0.5) of the taps -1, 0, 1, 2 for a fraction t in [0, 1).
+inline void cubic_weights(float t, float* w) {
+  const float t2 = t * t;
+  const float t3 = t2 * t;
+  w[0] = -0.5f * t3 + t2 - 0.5f * t;
+  w[1] = 1.5f * t3 - 2.5f * t2 + 1.0f;
+  w[2] = -1.5f * t3 + 2.0f * t2 + 0.5f * t;
+  w[3] = 0.5f * t3 - 0.5f * t2;
+}
+
 void flush(HistogramScratch& scratch, size_t size) {
   for (size_t i = 0; i < size; ++i) {
     scratch.total[i] += scratch.row[i];
@@ -46,45 +57,71 @@ void flush(HistogramScratch& scratch, size_t size) {
 // The translation kernel for a given number of values per cell: 1 (value), 3 (gradient) or 6
 // (Hessian) with K = 2.
 template <int S>
-void translation_kernel(const ReferenceImage::Level& ref, int bins, const float* cur, double tx,
-                        double ty, int row_step, HistogramScratch& scratch, double& count) {
+void translation_kernel(const ReferenceImage::Level& ref, int bins, const PaddedImage& cur,
+                        double tx, double ty, int row_step, HistogramScratch& scratch,
+                        double& count) {
   const int w = ref.width;
   const int h = ref.height;
   const int n = padded(bins);
-  // Sample position x - t = x + ix + ax with integer ix and ax in [0, 1): constant bilinear
-  // weights over the whole image for a translation.
+  const ptrdiff_t stride = cur.stride();
+  // Sample position s = x - t = x + ix + ax with integer ix and ax in [0, 1): the interpolation
+  // weights are the same over the whole image for a translation. Cubic convolution (Keys,
+  // a = -0.5) rather than bilinear: bilinear blurs by an amount that depends on the fraction,
+  // which biases the MI maximum toward integer shifts (the classic interpolation artifact).
   const double fxs = std::floor(-tx);
   const double fys = std::floor(-ty);
   const int ix = static_cast<int>(fxs);
   const int iy = static_cast<int>(fys);
   const float ax = static_cast<float>(-tx - fxs);
   const float ay = static_cast<float>(-ty - fys);
-  const int x_lo = std::max(0, -ix);
-  const int x_hi = std::min(w - 1, (ax == 0.0f ? w - 1 : w - 2) - ix);
-  const int y_lo = std::max(0, -iy);
-  const int y_hi = std::min(h - 1, (ay == 0.0f ? h - 1 : h - 2) - iy);
+  float wx[4], wy[4];
+  cubic_weights(ax, wx);
+  cubic_weights(ay, wy);
+  // Samples with s in (-kTaperPx, size - 1 + kTaperPx) count, with the border weight: the sample
+  // domain then changes continuously with t (a hard domain edge makes MI jump each time t crosses
+  // an integer, and those jumps pin the maximum to integer shifts).
+  const int x_lo = std::max(0, static_cast<int>(std::floor(-kTaperPx - ix - ax)) + 1);
+  const int x_hi = std::min(w - 1, static_cast<int>(std::ceil(w - 1 + kTaperPx - ix - ax)) - 1);
+  const int y_lo = std::max(0, static_cast<int>(std::floor(-kTaperPx - iy - ay)) + 1);
+  const int y_hi = std::min(h - 1, static_cast<int>(std::ceil(h - 1 + kTaperPx - iy - ay)) - 1);
   const size_t grid = static_cast<size_t>(n) * n * S;
   count = 0.0;
   if (x_lo > x_hi || y_lo > y_hi)
     return;
-  const float w00 = (1.0f - ax) * (1.0f - ay);
-  const float w01 = ax * (1.0f - ay);
-  const float w10 = (1.0f - ax) * ay;
-  const float w11 = ax * ay;
-  const int dx1 = ax == 0.0f ? 0 : 1;
-  const int dy1 = ay == 0.0f ? 0 : w;
+  // Interior columns (border weight 1): s in [0, w - 1].
+  const int xi_lo = std::max(x_lo, ax == 0.0f ? -ix : -ix + 1);
+  const int xi_hi = std::min(x_hi, w - 1 - ix - (ax == 0.0f ? 0 : 1));
+  const float vmax = static_cast<float>(bins - 1);
   for (int y = y_lo; y <= y_hi; y += row_step) {
-    const float* c0 = cur + static_cast<ptrdiff_t>(y + iy) * w + ix;
+    const float wrow = border_weight(static_cast<float>(y + iy) + ay, h);
+    const float* r0 = cur.origin() + static_cast<ptrdiff_t>(y + iy - 1) * stride + ix - 1;
+    const float* r1 = r0 + stride;
+    const float* r2 = r1 + stride;
+    const float* r3 = r2 + stride;
     const size_t row = static_cast<size_t>(y) * w;
     const float* v = ref.v.data() + row;
+    double row_count = 0.0;
     for (int x = x_lo; x <= x_hi; ++x) {
-      const float* c = c0 + x;
-      const float cv = w00 * c[0] + w01 * c[dx1] + w10 * c[dy1] + w11 * c[dy1 + dx1];
+      float cv = 0.0f;
+      for (int k = 0; k < 4; ++k) {
+        cv +=
+            wx[k] * (wy[0] * r0[x + k] + wy[1] * r1[x + k] + wy[2] * r2[x + k] + wy[3] * r3[x + k]);
+      }
+      cv = std::clamp(cv, 0.0f, vmax);  // cubic convolution may overshoot
       int b0;
       float fb;
       split_clamped(cv, bins, b0, fb);
       float wb[4];
       bspline_weights(fb, wb);
+      float weight = wrow;
+      if (x < xi_lo || x > xi_hi) {
+        weight *= border_weight(static_cast<float>(x + ix) + ax, w);
+      }
+      if (weight != 1.0f) {
+        for (float& q : wb)
+          q *= weight;
+      }
+      row_count += weight;
       int a0;
       float fa;
       split_clamped(v[x], bins, a0, fa);
@@ -114,7 +151,7 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const float*
       }
       add_4x4<S>(scratch.row.data(), n, a0, b0, u, wb);
     }
-    count += x_hi - x_lo + 1;
+    count += row_count;
     flush(scratch, grid);
   }
 }
@@ -201,9 +238,21 @@ void mi_from_histograms(const double* total, int n, int stride, int K, int order
   }
 }
 
-void evaluate_translation(const ReferenceImage::Level& ref, int bins, const float* cur, double tx,
-                          double ty, Order order, int row_step, HistogramScratch& scratch,
-                          Evaluation& out) {
+float border_weight(float s, int size) {
+  float d = std::min(s, static_cast<float>(size - 1) - s);  // distance inside the image
+  if (d >= 0.0f)
+    return 1.0f;
+  const float u = std::max(0.0f, 1.0f + d / kTaperPx);
+  return u * u * (3.0f - 2.0f * u);  // smoothstep: C1 in t
+}
+
+void pad_image(const cv::Mat& scaled, PaddedImage& out) {
+  cv::copyMakeBorder(scaled, out.buffer, kPadPx, kPadPx, kPadPx, kPadPx, cv::BORDER_REPLICATE);
+}
+
+void evaluate_translation(const ReferenceImage::Level& ref, int bins, const PaddedImage& cur,
+                          double tx, double ty, Order order, int row_step,
+                          HistogramScratch& scratch, Evaluation& out) {
   const int n = padded(bins);
   const int stride = order == Order::kValue ? 1 : (order == Order::kGradient ? 3 : 6);
   scratch.ensure(bins, stride);
@@ -273,8 +322,7 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
                      out.hessian);
 }
 
-double mi_of_values(const double* ref, const double* cur, const unsigned char* mask, int n,
-                    int bins) {
+double mi_of_values(const double* ref, const double* cur, const double* weight, int n, int bins) {
   const int np = padded(bins);
   std::vector<double> hist(static_cast<size_t>(np) * np, 0.0);
   double count = 0.0;
@@ -283,7 +331,8 @@ double mi_of_values(const double* ref, const double* cur, const unsigned char* m
     f = v - b;
   };
   for (int i = 0; i < n; ++i) {
-    if (mask != nullptr && mask[i] == 0)
+    const double q = weight != nullptr ? weight[i] : 1.0;
+    if (q == 0.0)
       continue;
     int a0, b0;
     double fa, fb;
@@ -294,10 +343,10 @@ double mi_of_values(const double* ref, const double* cur, const unsigned char* m
     bspline_weights(fb, wb);
     for (int a = 0; a < 4; ++a) {
       for (int b = 0; b < 4; ++b) {
-        hist[static_cast<size_t>(a0 + a) * np + static_cast<size_t>(b0 + b)] += wa[a] * wb[b];
+        hist[static_cast<size_t>(a0 + a) * np + static_cast<size_t>(b0 + b)] += q * wa[a] * wb[b];
       }
     }
-    count += 1.0;
+    count += q;
   }
   return mi_from_joint(hist.data(), np, count);
 }

@@ -28,14 +28,35 @@ struct Evaluation {
 /// What an evaluation computes.
 enum class Order { kValue = 0, kGradient = 1, kHessian = 2 };
 
-/// MI of `ref` (a prepared level) against a current image `cur` of the same size, given as scaled
-/// intensities (float, row-major, v in [0, bins - 1]), the current content moved by (tx, ty)
-/// pixels of that level (sampled bilinearly at x - t). With order > kValue also the derivatives
-/// w.r.t. delta of MI(cur(x - t), ref(x + delta)) at delta = 0. `row_step` > 1 uses every
-/// row_step-th row only (a subsampled, cheaper evaluation).
-void evaluate_translation(const ReferenceImage::Level& ref, int bins, const float* cur, double tx,
-                          double ty, Order order, int row_step, HistogramScratch& scratch,
-                          Evaluation& out);
+/// Width of the soft border, in pixels of a level: a sample whose position s in the current image
+/// lies outside [0, size - 1] by d < kTaperPx still counts, with weight smoothstep(1 - d /
+/// kTaperPx) (its taps read the replicated border). So the MI of a shifted image varies
+/// continuously with the shift, and at integer shifts only true pixels count.
+inline constexpr float kTaperPx = 3.0f;
+/// Replicated border around a current image, enough for the taps of the soft border.
+inline constexpr int kPadPx = 6;
+
+/// Border weight of a sample at coordinate s of an axis with `size` pixels (1 inside).
+float border_weight(float s, int size);
+
+/// A scaled current image with kPadPx of replicated border on each side.
+struct PaddedImage {
+  cv::Mat buffer;  ///< CV_32F, (rows + 2 pad) x (cols + 2 pad).
+  [[nodiscard]] const float* origin() const { return buffer.ptr<float>(kPadPx) + kPadPx; }
+  [[nodiscard]] ptrdiff_t stride() const { return static_cast<ptrdiff_t>(buffer.step1()); }
+};
+
+/// Pads a scaled (CV_32F) image by kPadPx with replicated borders (reuses out's buffer).
+void pad_image(const cv::Mat& scaled, PaddedImage& out);
+
+/// MI of `ref` (a prepared level) against a current image `cur` of the same size (scaled
+/// intensities, padded), the current content moved by (tx, ty) pixels of that level: sampled at
+/// x - t by cubic convolution, samples weighted by border_weight(). With order > kValue also the
+/// derivatives w.r.t. delta of MI(cur(x - t), ref(x + delta)) at delta = 0 (the change of the
+/// sample domain is not differentiated). `row_step` > 1 uses every row_step-th row only.
+void evaluate_translation(const ReferenceImage::Level& ref, int bins, const PaddedImage& cur,
+                          double tx, double ty, Order order, int row_step,
+                          HistogramScratch& scratch, Evaluation& out);
 
 /// MI of `ref` against `cur` (scaled intensities, same size) and its derivatives w.r.t. the
 /// robot rotation theta with the key warped by -theta (eq. 22-23; see mutual_information.hpp).
@@ -43,11 +64,10 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const floa
 void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur, double fx,
                        double fy, HistogramScratch& scratch, Evaluation& out);
 
-/// MI of two scaled-intensity arrays (n samples; a sample counts where mask is null or nonzero).
-/// Used by the finite-difference tests as "the MI itself", with no image model.
+/// MI of two scaled-intensity arrays of n samples, sample i weighted by weight[i] (all 1 when
+/// weight is null). Used by the finite-difference tests as "the MI itself", with no image model.
 /// Computed in double precision from scratch (no tables, no float partial sums).
-double mi_of_values(const double* ref, const double* cur, const unsigned char* mask, int n,
-                    int bins);
+double mi_of_values(const double* ref, const double* cur, const double* weight, int n, int bins);
 
 /// Converts an 8-bit image to scaled float intensities v = I (bins - 1) / 255 (eq. 7).
 void scale_image(const cv::Mat& gray8, int bins, cv::Mat& scaled);

@@ -123,8 +123,22 @@ double mutual_information(const cv::Mat& current, const cv::Mat& reference, int 
 double mutual_information_shifted(const cv::Mat& current, const cv::Mat& reference, double tx,
                                   double ty, int bins) {
   check_pair(current, reference);
-  const ReferenceImage prepared(reference, ReferenceOptions{bins, 1});
-  return prepared.mi(current, tx, ty, 0);
+  internal::check_bins(bins);
+  // Only the scaled reference intensities are needed for a value.
+  ReferenceImage::Level level;
+  cv::Mat ref_scaled, cur_scaled;
+  internal::scale_image(reference, bins, ref_scaled);
+  internal::scale_image(current, bins, cur_scaled);
+  level.width = reference.cols;
+  level.height = reference.rows;
+  level.v.assign(ref_scaled.ptr<float>(0), ref_scaled.ptr<float>(0) + ref_scaled.total());
+  internal::HistogramScratch scratch;
+  internal::Evaluation e;
+  internal::PaddedImage padded_cur;
+  internal::pad_image(cur_scaled, padded_cur);
+  internal::evaluate_translation(level, bins, padded_cur, tx, ty, internal::Order::kValue, 1,
+                                 scratch, e);
+  return e.mi;
 }
 
 double self_mutual_information(const cv::Mat& image, int bins) {
@@ -216,8 +230,10 @@ void ReferenceImage::build(const cv::Mat& reference) {
     // the fallback of the Newton steps where the exact Hessian is not (far from the maximum).
     internal::HistogramScratch scratch;
     internal::Evaluation e;
-    internal::evaluate_translation(level, options_.bins, level.v.data(), 0.0, 0.0,
-                                   internal::Order::kHessian, 1, scratch, e);
+    internal::PaddedImage self;
+    internal::pad_image(scaled, self);
+    internal::evaluate_translation(level, options_.bins, self, 0.0, 0.0, internal::Order::kHessian,
+                                   1, scratch, e);
     level.self_translation_hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
     if (has_intrinsics_) {
       const CameraIntrinsics k = level_intrinsics(intrinsics_, l);
@@ -284,8 +300,10 @@ double ReferenceImage::mi(const cv::Mat& current, double tx, double ty, int leve
   const cv::Mat cur = current_at_level(current, *this, level);
   internal::HistogramScratch scratch;
   internal::Evaluation e;
-  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins,
-                                 cur.ptr<float>(0), tx, ty, internal::Order::kValue, 1, scratch, e);
+  internal::PaddedImage padded_cur;
+  internal::pad_image(cur, padded_cur);
+  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins, padded_cur, tx,
+                                 ty, internal::Order::kValue, 1, scratch, e);
   return e.mi;
 }
 
@@ -311,9 +329,10 @@ TranslationDerivatives ReferenceImage::translation_derivatives(const cv::Mat& cu
   const cv::Mat cur = current_at_level(current, *this, level);
   internal::HistogramScratch scratch;
   internal::Evaluation e;
-  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins,
-                                 cur.ptr<float>(0), tx, ty, internal::Order::kHessian, 1, scratch,
-                                 e);
+  internal::PaddedImage padded_cur;
+  internal::pad_image(cur, padded_cur);
+  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins, padded_cur, tx,
+                                 ty, internal::Order::kHessian, 1, scratch, e);
   TranslationDerivatives d;
   d.mi = e.mi;
   d.gradient = Eigen::Vector2d(e.gradient[0], e.gradient[1]);

@@ -36,7 +36,7 @@ inline constexpr int kDefaultBins = 8;
                                         int bins = kDefaultBins);
 
 /// MI of `current` translated by (tx, ty) pixels against `reference`: the current image is
-/// sampled at x - t with bilinear interpolation, i.e. its content moved by +t (right, down), and
+/// sampled at x - t by cubic convolution (Keys), i.e. its content moved by +t (right, down), and
 /// only pixels whose sample lies inside the current image count (normalization by valid samples).
 /// With the registration sign convention, MI is maximal at the t returned by
 /// register_translation(current, reference).

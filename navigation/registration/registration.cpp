@@ -25,30 +25,41 @@ constexpr double kMaxStepPx = 2.0;
 void build_pyramid(const cv::Mat& current, int bins, int levels, RegistrationWorkspace& ws) {
   if (static_cast<int>(ws.pyramid.size()) < levels)
     ws.pyramid.resize(static_cast<size_t>(levels));
+  if (static_cast<int>(ws.padded.size()) < levels)
+    ws.padded.resize(static_cast<size_t>(levels));
   internal::scale_image(current, bins, ws.pyramid[0]);
   for (int l = 1; l < levels; ++l) {
     cv::pyrDown(ws.pyramid[static_cast<size_t>(l - 1)], ws.pyramid[static_cast<size_t>(l)]);
   }
+  for (int l = 0; l < levels; ++l) {
+    internal::pad_image(ws.pyramid[static_cast<size_t>(l)], ws.padded[static_cast<size_t>(l)]);
+  }
 }
 
-// Damped Newton step for maximizing MI: solve (A + mu I) d = g with A = -H. The exact Hessian
-// is used where it is negative definite (near the maximum: fast final convergence); farther away
-// MI is convex along the cusp-like flanks of its peak and the Hessian at alignment `fallback`
-// (negative definite, precomputed on the reference) takes its place.
-Eigen::Vector2d newton_step(const Evaluation& e, const Eigen::Matrix2d& fallback, double lambda) {
+// The exact Hessian, when it is negative definite (near the maximum).
+bool exact_is_concave(const Evaluation& e) {
+  return -e.hessian[0] > 0.0 && e.hessian[0] * e.hessian[3] - e.hessian[1] * e.hessian[2] > 0.0;
+}
+
+// Ascent step d = (A + lambda max_eig I)^-1 g * gain with A positive definite: A = -H (exact
+// Newton) where H is negative definite; farther from the maximum MI is convex along the
+// cusp-like flanks of its peak, and the Hessian at alignment `fallback` (negative definite,
+// precomputed on the reference) sets the direction and metric while `gain` adapts the length.
+Eigen::Vector2d ascent_step(const Evaluation& e, const Eigen::Matrix2d& fallback, bool exact,
+                            double lambda, double gain) {
   Eigen::Matrix2d a;
-  a << -e.hessian[0], -e.hessian[1], -e.hessian[2], -e.hessian[3];
-  if (!(a(0, 0) > 0.0 && a.determinant() > 0.0))
+  if (exact) {
+    a << -e.hessian[0], -e.hessian[1], -e.hessian[2], -e.hessian[3];
+  } else {
     a = -fallback;
+  }
   const Eigen::Vector2d g(e.gradient[0], e.gradient[1]);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(a);
-  const double max_eig = std::max(std::abs(eig.eigenvalues()(1)), 1e-12);
-  // Eigenvalues floored to a fraction of the largest: a non-concave direction becomes a short
-  // gradient step instead of a step toward a saddle.
+  const double max_eig = std::max(std::abs(eig.eigenvalues()(1)), 1e-300);
   Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(1e-3 * max_eig);
   ev.array() += lambda * max_eig;
   const Eigen::Matrix2d& v = eig.eigenvectors();
-  Eigen::Vector2d d = v * (v.transpose() * g).cwiseQuotient(ev);
+  Eigen::Vector2d d = gain * (v * (v.transpose() * g).cwiseQuotient(ev));
   const double norm = d.norm();
   if (norm > kMaxStepPx)
     d *= kMaxStepPx / norm;
@@ -126,7 +137,7 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     const int rx = static_cast<int>(std::ceil(options.search_x_px / s));
     const int ry = static_cast<int>(std::ceil(options.search_y_px / s));
     const ReferenceImage::Level& lvl = reference.level(search_level);
-    const float* cur = ws.pyramid[static_cast<size_t>(search_level)].ptr<float>(0);
+    const internal::PaddedImage& cur = ws.padded[static_cast<size_t>(search_level)];
     const double cx = std::round(tx / s);
     const double cy = std::round(ty / s);
     double best = -1.0;
@@ -154,17 +165,22 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
   for (int l = top; l >= 0; --l) {
     const double s = std::ldexp(1.0, l);
     const ReferenceImage::Level& lvl = reference.level(l);
-    const float* cur = ws.pyramid[static_cast<size_t>(l)].ptr<float>(0);
+    const internal::PaddedImage& cur = ws.padded[static_cast<size_t>(l)];
     double lx = tx / s;
     double ly = ty / s;
     internal::evaluate_translation(lvl, options.bins, cur, lx, ly, Order::kHessian, 1, ws.scratch,
                                    e);
-    double lambda = 0.0;
+    double lambda = 0.0;  // Levenberg-Marquardt damping of the exact Newton step
+    double gain = 1.0;    // length factor of the fallback step
     bool converged = false;
     int it = 0;
     while (it < options.max_iterations) {
-      const Eigen::Vector2d d = newton_step(e, lvl.self_translation_hessian, lambda);
+      const bool exact = exact_is_concave(e);
+      const Eigen::Vector2d d =
+          ascent_step(e, lvl.self_translation_hessian, exact, exact ? lambda : 0.0, gain);
       ++it;
+      // A Newton step this short means the maximum is reached; a fallback step this short, after
+      // rejections shrank it, means no nearby point has a larger MI.
       if (d.norm() * s < options.tolerance_px) {
         converged = true;
         break;
@@ -177,9 +193,15 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
         ly += d(1);
         e = trial;
         lambda *= 0.25;
+        if (!exact)
+          gain = std::min(2.0 * gain, 64.0);
       } else {
-        // MI went down: reject the step and damp more (toward a short gradient step).
-        lambda = std::max(4.0 * lambda, 0.5);
+        // MI went down: reject the step, damp / shorten.
+        if (exact) {
+          lambda = std::max(4.0 * lambda, 0.5);
+        } else {
+          gain *= 0.25;
+        }
       }
     }
     result.iterations += it;

@@ -65,8 +65,9 @@ class RegistrationWorkspace {
   RegistrationWorkspace() = default;
 
   // Implementation detail: buffers sized on first use and reused.
-  std::vector<cv::Mat> pyramid;        ///< Scaled float pyramid of the current image.
-  internal::HistogramScratch scratch;  ///< Joint and derivative histograms.
+  std::vector<cv::Mat> pyramid;               ///< Scaled float pyramid of the current image.
+  std::vector<internal::PaddedImage> padded;  ///< The same levels with a replicated border.
+  internal::HistogramScratch scratch;         ///< Joint and derivative histograms.
 };
 
 /// Registers `current` (8-bit gray, same size as the reference) to a prepared `reference`.

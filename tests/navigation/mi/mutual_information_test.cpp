@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <random>
@@ -114,15 +115,17 @@ TEST(MutualInformationDerivatives, TranslationMatchesFiniteDifferences) {
       for (int l = 0; l < level; ++l)
         cv::pyrDown(cur, cur);
       const int w = lv.width, h = lv.height;
+      // Current samples at s = x - t (integer t: pixels; the replicated border and the soft border
+      // weights of the kernel outside the image).
       std::vector<double> cv_(static_cast<size_t>(w) * h, 0.0);
-      std::vector<unsigned char> mask(cv_.size(), 0);
+      std::vector<double> weight(cv_.size(), 0.0);
       for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
           const int sx = x - static_cast<int>(tx), sy = y - static_cast<int>(ty);
-          if (sx < 0 || sy < 0 || sx >= w || sy >= h)
-            continue;
-          cv_[static_cast<size_t>(y) * w + x] = cur.at<float>(sy, sx);
-          mask[static_cast<size_t>(y) * w + x] = 1;
+          const size_t i = static_cast<size_t>(y) * w + x;
+          weight[i] = internal::border_weight(static_cast<float>(sx), w) *
+                      internal::border_weight(static_cast<float>(sy), h);
+          cv_[i] = cur.at<float>(std::clamp(sy, 0, h - 1), std::clamp(sx, 0, w - 1));
         }
       }
       const auto f = [&](double dx, double dy) {
@@ -131,7 +134,7 @@ TEST(MutualInformationDerivatives, TranslationMatchesFiniteDifferences) {
           rv[i] = lv.v[i] + lv.gx[i] * dx + lv.gy[i] * dy +
                   0.5 * (lv.gxx[i] * dx * dx + 2.0 * lv.gxy[i] * dx * dy + lv.gyy[i] * dy * dy);
         }
-        return internal::mi_of_values(rv.data(), cv_.data(), mask.data(),
+        return internal::mi_of_values(rv.data(), cv_.data(), weight.data(),
                                       static_cast<int>(rv.size()), 8);
       };
       const double e = 1e-2;

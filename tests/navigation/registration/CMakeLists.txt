@@ -1,1 +1,2 @@
-
+minav_add_test(navigation_registration_test SOURCES registration_test.cpp LIBS minav_navigation
+  opencv_imgcodecs)
