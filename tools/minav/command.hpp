@@ -19,5 +19,6 @@ struct Command {
 
 // Each subcommand lives in its own file and registers itself on the root app.
 // Command add_drive_command(CLI::App& root);
+Command add_register_command(CLI::App& root);
 
 }  // namespace minav::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
 
   std::vector<Command> commands;
   // commands.push_back(add_drive_command(root));
+  commands.push_back(add_register_command(root));
 
   try {
     root.parse(argc, argv);
