@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/core/base.hpp>
 #include <stdexcept>
@@ -18,23 +20,10 @@ constexpr double kMinProbability = 1e-12;
 // for values a rounding error outside [0, bins - 1]; the fraction then continues the same
 // polynomial piece, which keeps values and derivatives consistent.
 inline void split_clamped(float v, int bins, int& b, float& f) {
-  b = static_cast<int>(std::floor(v));
-  b = std::clamp(b, 0, bins - 1);
+  // Truncation then clamping equals floor then clamping (no libm call in the pixel loops).
+  b = static_cast<int>(v);
+  b = b < 0 ? 0 : (b > bins - 1 ? bins - 1 : b);
   f = v - static_cast<float>(b);
-}
-
-// Adds the outer product of 4 reference vectors u[a][0..S) and 4 current weights w[b] into the
-// padded grid at (a0 + a, b0 + b): the 4 x 4 Parzen support of one sample pair (eq. 13-15).
-template <int S>
-inline void add_4x4(float* grid, int n, int a0, int b0, const float (&u)[4][S], const float* w) {
-  for (int a = 0; a < 4; ++a) {
-    float* cell = grid + (static_cast<ptrdiff_t>(a0 + a) * n + b0) * S;
-    for (int b = 0; b < 4; ++b) {
-      const float wb = w[b];
-      for (int s = 0; s < S; ++s)
-        cell[b * S + s] += u[a][s] * wb;
-    }
-  }
 }
 
 // Cubic convolution weights (Keys, a = -0.5) of the taps -1, 0, 1, 2 for a fraction t in [0, 1).
@@ -47,22 +36,66 @@ inline void cubic_weights(float t, float* w) {
   w[3] = 0.5f * t3 - 0.5f * t2;
 }
 
-void flush(HistogramScratch& scratch, size_t size) {
-  for (size_t i = 0; i < size; ++i) {
-    scratch.total[i] += scratch.row[i];
-    scratch.row[i] = 0.0f;
+// Per-pixel accumulation by (reference gray code, current base bin): each pixel adds its 4
+// current weights times M per-pixel values (sample weight, gradients, ...) to one table row of
+// 4 * M floats; the reference's 4 Parzen weights and their derivatives, which depend only on its
+// code, are applied once per table cell afterwards (expand_*). That replaces 4 x 4 x S products
+// per pixel by 4 x M, and uses exact tables for 8-bit references.
+template <int M>
+struct Aggregator {
+  float* t;
+  double* td;
+  int bins;
+  size_t size;
+  inline void add(int code, int b0, const float* wb, const float* p) {
+    float* cell = t + (static_cast<size_t>(code) * bins + static_cast<size_t>(b0)) * (4 * M);
+    // m-major cells (4 current bins contiguous per value): one 4-wide multiply-add per value.
+    for (int m = 0; m < M; ++m) {
+      for (int b = 0; b < 4; ++b)
+        cell[m * 4 + b] += p[m] * wb[b];
+    }
   }
+  // Float partial sums are moved to double every few rows (keeps the sums exact to ~1e-7).
+  void flush() {
+    for (size_t i = 0; i < size; ++i) {
+      td[i] += t[i];
+      t[i] = 0.0f;
+    }
+  }
+};
+
+// Reference Parzen weights per gray code c (v = c (bins - 1) / 255).
+struct CodeTable {
+  int a0[256];
+  double w[256][4], d[256][4], d2[256][4];
+  explicit CodeTable(int bins) {
+    const double scale = static_cast<double>(bins - 1) / 255.0;
+    for (int c = 0; c < 256; ++c) {
+      const double v = c * scale;
+      a0[c] = std::clamp(static_cast<int>(std::floor(v)), 0, bins - 1);
+      bspline_weights_d2(v - a0[c], w[c], d[c], d2[c]);
+    }
+  }
+};
+
+const CodeTable& code_table(int bins) {
+  static thread_local std::vector<std::unique_ptr<CodeTable>> tables(65);
+  auto& t = tables[static_cast<size_t>(bins)];
+  if (!t)
+    t = std::make_unique<CodeTable>(bins);
+  return *t;
 }
 
-// The translation kernel for a given number of values per cell: 1 (value), 3 (gradient) or 6
-// (Hessian) with K = 2.
-template <int S>
+constexpr int kFlushRows = 32;
+
+// Translation, K = 2. M = 1 (value), 3 (gradient), 9 (Hessian): per pixel
+// [q, q gx, q gy, q gx^2, q gx gy, q gy^2, q gxx, q gxy, q gyy], q the sample weight.
+template <int M>
 void translation_kernel(const ReferenceImage::Level& ref, int bins, const PaddedImage& cur,
                         double tx, double ty, int row_step, HistogramScratch& scratch,
                         double& count) {
   const int w = ref.width;
   const int h = ref.height;
-  const int n = padded(bins);
   const ptrdiff_t stride = cur.stride();
   // Sample position s = x - t = x + ix + ax with integer ix and ax in [0, 1): the interpolation
   // weights are the same over the whole image for a translation. Cubic convolution (Keys,
@@ -84,7 +117,6 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
   const int x_hi = std::min(w - 1, static_cast<int>(std::ceil(w - 1 + kTaperPx - ix - ax)) - 1);
   const int y_lo = std::max(0, static_cast<int>(std::floor(-kTaperPx - iy - ay)) + 1);
   const int y_hi = std::min(h - 1, static_cast<int>(std::ceil(h - 1 + kTaperPx - iy - ay)) - 1);
-  const size_t grid = static_cast<size_t>(n) * n * S;
   count = 0.0;
   if (x_lo > x_hi || y_lo > y_hi)
     return;
@@ -92,80 +124,135 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
   const int xi_lo = std::max(x_lo, ax == 0.0f ? -ix : -ix + 1);
   const int xi_hi = std::min(x_hi, w - 1 - ix - (ax == 0.0f ? 0 : 1));
   const float vmax = static_cast<float>(bins - 1);
+  Aggregator<M> agg{scratch.table.data(), scratch.table_d.data(), bins,
+                    static_cast<size_t>(256) * bins * 4 * M};
+  // Column border weights (constant over the call) and the interpolated row, in vectorizable
+  // passes before the scatter loop.
+  if (scratch.column_weight.size() < static_cast<size_t>(w)) {
+    scratch.column_weight.resize(static_cast<size_t>(w));
+    scratch.row_values.resize(static_cast<size_t>(w));
+    scratch.row_bins.resize(static_cast<size_t>(w));
+    scratch.row_weights.resize(static_cast<size_t>(w) * 4);
+  }
+  float* colw = scratch.column_weight.data();
+  for (int x = x_lo; x <= x_hi; ++x) {
+    colw[x] = (x < xi_lo || x > xi_hi) ? border_weight(static_cast<float>(x + ix) + ax, w) : 1.0f;
+  }
+  float* rowv = scratch.row_values.data();
+  int rows = 0;
   for (int y = y_lo; y <= y_hi; y += row_step) {
     const float wrow = border_weight(static_cast<float>(y + iy) + ay, h);
     const float* r0 = cur.origin() + static_cast<ptrdiff_t>(y + iy - 1) * stride + ix - 1;
     const float* r1 = r0 + stride;
     const float* r2 = r1 + stride;
     const float* r3 = r2 + stride;
-    const size_t row = static_cast<size_t>(y) * w;
-    const float* v = ref.v.data() + row;
-    double row_count = 0.0;
     for (int x = x_lo; x <= x_hi; ++x) {
-      float cv = 0.0f;
-      for (int k = 0; k < 4; ++k) {
-        cv +=
-            wx[k] * (wy[0] * r0[x + k] + wy[1] * r1[x + k] + wy[2] * r2[x + k] + wy[3] * r3[x + k]);
-      }
-      cv = std::clamp(cv, 0.0f, vmax);  // cubic convolution may overshoot
-      int b0;
-      float fb;
-      split_clamped(cv, bins, b0, fb);
-      float wb[4];
-      bspline_weights(fb, wb);
-      float weight = wrow;
-      if (x < xi_lo || x > xi_hi) {
-        weight *= border_weight(static_cast<float>(x + ix) + ax, w);
-      }
-      if (weight != 1.0f) {
-        for (float& q : wb)
-          q *= weight;
-      }
-      row_count += weight;
-      int a0;
-      float fa;
-      split_clamped(v[x], bins, a0, fa);
-      float u[4][S];
-      if constexpr (S == 1) {
-        float wa[4];
-        bspline_weights(fa, wa);
-        for (int a = 0; a < 4; ++a)
-          u[a][0] = wa[a];
-      } else {
-        float wa[4], da[4], d2a[4];
-        bspline_weights_d2(fa, wa, da, d2a);
+      const float c0 = wy[0] * r0[x] + wy[1] * r1[x] + wy[2] * r2[x] + wy[3] * r3[x];
+      const float c1 =
+          wy[0] * r0[x + 1] + wy[1] * r1[x + 1] + wy[2] * r2[x + 1] + wy[3] * r3[x + 1];
+      const float c2 =
+          wy[0] * r0[x + 2] + wy[1] * r1[x + 2] + wy[2] * r2[x + 2] + wy[3] * r3[x + 2];
+      const float c3 =
+          wy[0] * r0[x + 3] + wy[1] * r1[x + 3] + wy[2] * r2[x + 3] + wy[3] * r3[x + 3];
+      // cubic convolution may overshoot: clamp to the scaled range
+      rowv[x] = std::min(std::max(wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3, 0.0f), vmax);
+    }
+    const size_t row = static_cast<size_t>(y) * w;
+    const uint8_t* code = ref.code.data() + row;
+    double row_count = 0.0;
+    // Current base bins and B-spline weights of the row (vectorizable).
+    int* rb = scratch.row_bins.data();
+    float* rw = scratch.row_weights.data();
+    for (int x = x_lo; x <= x_hi; ++x) {
+      int b = static_cast<int>(rowv[x]);
+      b = b > bins - 1 ? bins - 1 : b;
+      const float f = rowv[x] - static_cast<float>(b);
+      rb[x] = b;
+      const float f2 = f * f, f3 = f2 * f, g = 1.0f - f;
+      rw[4 * x + 0] = g * g * g * (1.0f / 6.0f);
+      rw[4 * x + 1] = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
+      rw[4 * x + 2] = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
+      rw[4 * x + 3] = f3 * (1.0f / 6.0f);
+    }
+    for (int x = x_lo; x <= x_hi; ++x) {
+      const int b0 = rb[x];
+      const float* wb = rw + 4 * x;
+      const float q = wrow * colw[x];
+      row_count += q;
+      float p[M];
+      p[0] = q;
+      if constexpr (M > 1) {
         const size_t i = row + static_cast<size_t>(x);
         const float jx = ref.gx[i];
         const float jy = ref.gy[i];
-        for (int a = 0; a < 4; ++a) {
-          u[a][0] = wa[a];
-          u[a][1] = da[a] * jx;
-          u[a][2] = da[a] * jy;
-          if constexpr (S == 6) {
-            // d2 phi / d delta2 = phi'' J J^T + phi' (Hessian of v), eq. (17) with L = I.
-            u[a][3] = d2a[a] * jx * jx + da[a] * ref.gxx[i];
-            u[a][4] = d2a[a] * jx * jy + da[a] * ref.gxy[i];
-            u[a][5] = d2a[a] * jy * jy + da[a] * ref.gyy[i];
+        p[1] = q * jx;
+        p[2] = q * jy;
+        if constexpr (M > 3) {
+          p[3] = p[1] * jx;
+          p[4] = p[1] * jy;
+          p[5] = p[2] * jy;
+          p[6] = q * ref.gxx[i];
+          p[7] = q * ref.gxy[i];
+          p[8] = q * ref.gyy[i];
+        }
+      }
+      agg.add(code[x], b0, wb, p);
+    }
+    count += row_count;
+    if (++rows % kFlushRows == 0)
+      agg.flush();
+  }
+  agg.flush();
+}
+
+// Spreads the (code, current bin) table over the padded joint histogram and its derivative
+// histograms (eq. 13-17): h += w_a T0, dh_k += phi'_a T_k, d2h_kl += phi''_a T_kl + phi'_a T_Hkl.
+template <int M>
+void expand_translation(int bins, const double* td, double* total) {
+  constexpr int S = M == 1 ? 1 : (M == 3 ? 3 : 6);
+  const int n = padded(bins);
+  const CodeTable& ct = code_table(bins);
+  for (int c = 0; c < 256; ++c) {
+    for (int b0 = 0; b0 < bins; ++b0) {
+      const double* cell = td + (static_cast<size_t>(c) * bins + static_cast<size_t>(b0)) * (4 * M);
+      if (cell[0] == 0.0 && cell[1] == 0.0 && cell[2] == 0.0 && cell[3] == 0.0)
+        continue;
+      for (int a = 0; a < 4; ++a) {
+        const double wa = ct.w[c][a], da = ct.d[c][a], d2a = ct.d2[c][a];
+        double* out = total + (static_cast<size_t>(ct.a0[c] + a) * n + static_cast<size_t>(b0)) * S;
+        for (int b = 0; b < 4; ++b) {
+          const auto t = [&](int m) { return cell[m * 4 + b]; };
+          double* o = out + b * S;
+          o[0] += wa * t(0);
+          if constexpr (M > 1) {
+            o[1] += da * t(1);
+            o[2] += da * t(2);
+          }
+          if constexpr (M > 3) {
+            o[3] += d2a * t(3) + da * t(6);
+            o[4] += d2a * t(4) + da * t(7);
+            o[5] += d2a * t(5) + da * t(8);
           }
         }
       }
-      add_4x4<S>(scratch.row.data(), n, a0, b0, u, wb);
     }
-    count += row_count;
-    flush(scratch, grid);
   }
 }
 
 }  // namespace
 
-void HistogramScratch::ensure(int bins, int stride) {
+void HistogramScratch::ensure(int bins, int stride, int values) {
   const size_t size = static_cast<size_t>(padded(bins)) * padded(bins) * stride;
-  if (row.size() < size)
-    row.resize(size);
   if (total.size() < size)
     total.resize(size);
-  std::fill(row.begin(), row.begin() + static_cast<ptrdiff_t>(size), 0.0f);
   std::fill(total.begin(), total.begin() + static_cast<ptrdiff_t>(size), 0.0);
+  const size_t tsize = static_cast<size_t>(256) * bins * 4 * values;
+  if (table.size() < tsize)
+    table.resize(tsize);
+  if (table_d.size() < tsize)
+    table_d.resize(tsize);
+  std::fill(table.begin(), table.begin() + static_cast<ptrdiff_t>(tsize), 0.0f);
+  std::fill(table_d.begin(), table_d.begin() + static_cast<ptrdiff_t>(tsize), 0.0);
 }
 
 double mi_from_joint(const double* h, int n, double count) {
@@ -255,17 +342,22 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const Padd
                           HistogramScratch& scratch, Evaluation& out) {
   const int n = padded(bins);
   const int stride = order == Order::kValue ? 1 : (order == Order::kGradient ? 3 : 6);
-  scratch.ensure(bins, stride);
   double count = 0.0;
   switch (order) {
     case Order::kValue:
+      scratch.ensure(bins, stride, 1);
       translation_kernel<1>(ref, bins, cur, tx, ty, row_step, scratch, count);
+      expand_translation<1>(bins, scratch.table_d.data(), scratch.total.data());
       break;
     case Order::kGradient:
+      scratch.ensure(bins, stride, 3);
       translation_kernel<3>(ref, bins, cur, tx, ty, row_step, scratch, count);
+      expand_translation<3>(bins, scratch.table_d.data(), scratch.total.data());
       break;
     case Order::kHessian:
-      translation_kernel<6>(ref, bins, cur, tx, ty, row_step, scratch, count);
+      scratch.ensure(bins, stride, 9);
+      translation_kernel<9>(ref, bins, cur, tx, ty, row_step, scratch, count);
+      expand_translation<9>(bins, scratch.table_d.data(), scratch.total.data());
       break;
   }
   out = Evaluation{};
@@ -276,12 +368,14 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const Padd
 
 void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur, double fx,
                        double fy, HistogramScratch& scratch, Evaluation& out) {
+  constexpr int M = 4;  // per pixel [1, J, J^2, second derivative]
   constexpr int S = 3;
   const int n = padded(bins);
   const int w = ref.width;
   const int h = ref.height;
-  scratch.ensure(bins, S);
-  const size_t grid = static_cast<size_t>(n) * n * S;
+  scratch.ensure(bins, S, M);
+  Aggregator<M> agg{scratch.table.data(), scratch.table_d.data(), bins,
+                    static_cast<size_t>(256) * bins * 4 * M};
   const float ffx = static_cast<float>(fx);
   const float ffy = static_cast<float>(fy);
   for (int y = 0; y < h; ++y) {
@@ -296,30 +390,45 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
       const float dy = ffy * (xn * yn);
       const float hx = ffx * (2.0f * xn * (1.0f + xn * xn));
       const float hy = ffy * (yn * (1.0f + 2.0f * xn * xn));
-      const float j = ref.gx[i] * dx + ref.gy[i] * dy;
+      const float gx = ref.gx[i];
+      const float gy = ref.gy[i];
+      const float j = gx * dx + gy * dy;  // eq. (16): grad v . L
       const float second = dx * dx * ref.gxx[i] + 2.0f * dx * dy * ref.gxy[i] +
-                           dy * dy * ref.gyy[i] + ref.gx[i] * hx + ref.gy[i] * hy;
-      int a0, b0;
-      float fa, fb;
-      split_clamped(ref.v[i], bins, a0, fa);
+                           dy * dy * ref.gyy[i] + gx * hx + gy * hy;  // eq. (17)
+      int b0;
+      float fb;
       split_clamped(cur[i], bins, b0, fb);
-      float wa[4], da[4], d2a[4], wb[4];
-      bspline_weights_d2(fa, wa, da, d2a);
+      float wb[4];
       bspline_weights(fb, wb);
-      float u[4][S];
-      for (int a = 0; a < 4; ++a) {
-        u[a][0] = wa[a];
-        u[a][1] = da[a] * j;                        // eq. (16)
-        u[a][2] = d2a[a] * j * j + da[a] * second;  // eq. (17)
-      }
-      add_4x4<S>(scratch.row.data(), n, a0, b0, u, wb);
+      const float p[M] = {1.0f, j, j * j, second};
+      agg.add(ref.code[i], b0, wb, p);
     }
-    flush(scratch, grid);
+    if ((y + 1) % kFlushRows == 0)
+      agg.flush();
+  }
+  agg.flush();
+  // Spread: h += w_a T0, dh += phi'_a T1, d2h += phi''_a T2 + phi'_a T3.
+  const CodeTable& ct = code_table(bins);
+  const double* td = scratch.table_d.data();
+  double* total = scratch.total.data();
+  for (int c = 0; c < 256; ++c) {
+    for (int b0 = 0; b0 < bins; ++b0) {
+      const double* cell = td + (static_cast<size_t>(c) * bins + static_cast<size_t>(b0)) * (4 * M);
+      if (cell[0] == 0.0 && cell[1] == 0.0 && cell[2] == 0.0 && cell[3] == 0.0)
+        continue;
+      for (int a = 0; a < 4; ++a) {
+        double* o = total + (static_cast<size_t>(ct.a0[c] + a) * n + static_cast<size_t>(b0)) * S;
+        for (int b = 0; b < 4; ++b) {
+          o[b * S + 0] += ct.w[c][a] * cell[0 * 4 + b];
+          o[b * S + 1] += ct.d[c][a] * cell[1 * 4 + b];
+          o[b * S + 2] += ct.d2[c][a] * cell[2 * 4 + b] + ct.d[c][a] * cell[3 * 4 + b];
+        }
+      }
+    }
   }
   out = Evaluation{};
   out.count = static_cast<double>(w) * h;
-  mi_from_histograms(scratch.total.data(), n, S, 1, 2, out.count, out.mi, out.gradient,
-                     out.hessian);
+  mi_from_histograms(total, n, S, 1, 2, out.count, out.mi, out.gradient, out.hessian);
 }
 
 double mi_of_values(const double* ref, const double* cur, const double* weight, int n, int bins) {

@@ -12,9 +12,16 @@ namespace minav::navigation::internal {
 
 /// Histogram buffers reused across evaluations (sized once for a number of bins).
 struct HistogramScratch {
-  std::vector<float> row;     ///< Per-row float partial sums (cells x stride).
-  std::vector<double> total;  ///< Double totals.
-  void ensure(int bins, int stride);
+  std::vector<float> table;          ///< (reference code, current bin) table, float partial sums.
+  std::vector<double> table_d;       ///< The same table, double totals.
+  std::vector<double> total;         ///< Padded joint histogram and derivatives (cells x stride).
+  std::vector<float> column_weight;  ///< Border weight per column.
+  std::vector<float> row_values;     ///< Interpolated current row.
+  std::vector<int> row_bins;         ///< Its base bins.
+  std::vector<float> row_weights;    ///< Its 4 B-spline weights per pixel.
+  /// Sizes (first use only) and zeroes the buffers for `stride` values per histogram cell and
+  /// `values` per table entry.
+  void ensure(int bins, int stride, int values);
 };
 
 /// Result of one evaluation with K = 2 parameters (translation) or K = 1 (rotation).

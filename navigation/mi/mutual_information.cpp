@@ -79,6 +79,14 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
   return internal::mi_from_joint(hist.data(), n, static_cast<double>(current.rows) * current.cols);
 }
 
+void make_codes(ReferenceImage::Level& level, int bins) {
+  const float to_code = 255.0f / static_cast<float>(bins - 1);
+  level.code.resize(level.v.size());
+  for (size_t i = 0; i < level.v.size(); ++i) {
+    level.code[i] = static_cast<uint8_t>(std::clamp(std::lround(level.v[i] * to_code), 0L, 255L));
+  }
+}
+
 // Central differences with the border replicated (clamped indices).
 void derivatives(ReferenceImage::Level& level) {
   const int w = level.width;
@@ -132,6 +140,7 @@ double mutual_information_shifted(const cv::Mat& current, const cv::Mat& referen
   level.width = reference.cols;
   level.height = reference.rows;
   level.v.assign(ref_scaled.ptr<float>(0), ref_scaled.ptr<float>(0) + ref_scaled.total());
+  make_codes(level, bins);
   internal::HistogramScratch scratch;
   internal::Evaluation e;
   internal::PaddedImage padded_cur;
@@ -225,6 +234,7 @@ void ReferenceImage::build(const cv::Mat& reference) {
     level.width = scaled.cols;
     level.height = scaled.rows;
     level.v.assign(scaled.ptr<float>(0), scaled.ptr<float>(0) + scaled.total());
+    make_codes(level, options_.bins);
     derivatives(level);
     // The Hessian at alignment, d2 MI(ref, ref(x + delta)) / d delta2 at 0: negative definite,
     // the fallback of the Newton steps where the exact Hessian is not (far from the maximum).

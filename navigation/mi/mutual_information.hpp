@@ -19,6 +19,7 @@
 //   hessian < 0 (the caller must check the sign of hessian).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -132,7 +133,10 @@ class ReferenceImage {
   struct Level {
     int width = 0;
     int height = 0;
-    std::vector<float> v;              ///< Scaled intensity in [0, bins - 1].
+    std::vector<float> v;  ///< Scaled intensity in [0, bins - 1] (derivatives).
+    /// Gray code of each pixel: v rounded to the nearest of 256 levels, c = v 255 / (bins - 1)
+    /// (exact at level 0 for an 8-bit image); the histograms use it.
+    std::vector<uint8_t> code;
     std::vector<float> gx, gy;         ///< dv/du, dv/dv (central differences, pixels).
     std::vector<float> gxx, gxy, gyy;  ///< Second derivatives of v.
     std::vector<float> xn, yn;         ///< Normalized coordinates per column / row (intrinsics).

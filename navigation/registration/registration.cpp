@@ -41,19 +41,14 @@ bool exact_is_concave(const Evaluation& e) {
   return -e.hessian[0] > 0.0 && e.hessian[0] * e.hessian[3] - e.hessian[1] * e.hessian[2] > 0.0;
 }
 
-// Ascent step d = (A + lambda max_eig I)^-1 g * gain with A positive definite: A = -H (exact
-// Newton) where H is negative definite; farther from the maximum MI is convex along the
-// cusp-like flanks of its peak, and the Hessian at alignment `fallback` (negative definite,
-// precomputed on the reference) sets the direction and metric while `gain` adapts the length.
-Eigen::Vector2d ascent_step(const Evaluation& e, const Eigen::Matrix2d& fallback, bool exact,
-                            double lambda, double gain) {
-  Eigen::Matrix2d a;
-  if (exact) {
-    a << -e.hessian[0], -e.hessian[1], -e.hessian[2], -e.hessian[3];
-  } else {
-    a = -fallback;
-  }
-  const Eigen::Vector2d g(e.gradient[0], e.gradient[1]);
+// Ascent step d = gain (A + lambda max_eig I)^-1 g with A = -hessian positive definite: the
+// exact Newton step where the exact Hessian is negative definite (near the maximum); farther away
+// MI is convex along the cusp-like flanks of its peak, and the Hessian at alignment (negative
+// definite, precomputed on the reference) sets the direction and metric while `gain` adapts the
+// length. Steps are capped at kMaxStepPx.
+Eigen::Vector2d ascent_step(const Eigen::Vector2d& g, const Eigen::Matrix2d& hessian, double lambda,
+                            double gain) {
+  const Eigen::Matrix2d a = -hessian;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(a);
   const double max_eig = std::max(std::abs(eig.eigenvalues()(1)), 1e-300);
   Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(1e-3 * max_eig);
@@ -174,19 +169,26 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     double gain = 1.0;    // length factor of the fallback step
     bool converged = false;
     int it = 0;
+    // The exact Hessian is computed once per level, at its starting point, and kept for the
+    // following steps (it changes little over the sub-pixel steps of one level; a full-resolution
+    // Hessian costs twice a gradient). Trial points only need MI and its gradient.
+    Eigen::Matrix2d hessian;
+    hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
+    const bool exact = exact_is_concave(e);
+    if (!exact)
+      hessian = lvl.self_translation_hessian;
     while (it < options.max_iterations) {
-      const bool exact = exact_is_concave(e);
-      const Eigen::Vector2d d =
-          ascent_step(e, lvl.self_translation_hessian, exact, exact ? lambda : 0.0, gain);
+      const Eigen::Vector2d d = ascent_step(Eigen::Vector2d(e.gradient[0], e.gradient[1]), hessian,
+                                            exact ? lambda : 0.0, exact ? 1.0 : gain);
       ++it;
-      // A Newton step this short means the maximum is reached; a fallback step this short, after
-      // rejections shrank it, means no nearby point has a larger MI.
+      // A step this short means the maximum is reached (or, after rejections shrank it, that no
+      // nearby point has a larger MI).
       if (d.norm() * s < options.tolerance_px) {
         converged = true;
         break;
       }
       Evaluation trial;
-      internal::evaluate_translation(lvl, options.bins, cur, lx + d(0), ly + d(1), Order::kHessian,
+      internal::evaluate_translation(lvl, options.bins, cur, lx + d(0), ly + d(1), Order::kGradient,
                                      1, ws.scratch, trial);
       if (trial.mi >= e.mi) {
         lx += d(0);

@@ -131,7 +131,7 @@ TEST(MutualInformationDerivatives, TranslationMatchesFiniteDifferences) {
       const auto f = [&](double dx, double dy) {
         std::vector<double> rv(cv_.size());
         for (size_t i = 0; i < rv.size(); ++i) {
-          rv[i] = lv.v[i] + lv.gx[i] * dx + lv.gy[i] * dy +
+          rv[i] = lv.code[i] * (7.0 / 255.0) + lv.gx[i] * dx + lv.gy[i] * dy +
                   0.5 * (lv.gxx[i] * dx * dx + 2.0 * lv.gxy[i] * dx * dy + lv.gyy[i] * dy * dy);
         }
         return internal::mi_of_values(rv.data(), cv_.data(), weight.data(),
@@ -192,7 +192,7 @@ TEST(MutualInformationDerivatives, RotationMatchesFiniteDifferences) {
             const size_t i = static_cast<size_t>(y) * w + x;
             const double du = kl.fx * (th * (1 + xn * xn) + 0.5 * th * th * 2 * xn * (1 + xn * xn));
             const double dv = kl.fy * (th * xn * yn + 0.5 * th * th * yn * (1 + 2 * xn * xn));
-            rv[i] = lv.v[i] + lv.gx[i] * du + lv.gy[i] * dv +
+            rv[i] = lv.code[i] * (7.0 / 255.0) + lv.gx[i] * du + lv.gy[i] * dv +
                     0.5 * (lv.gxx[i] * du * du + 2.0 * lv.gxy[i] * du * dv + lv.gyy[i] * dv * dv);
           }
         }
