@@ -86,7 +86,7 @@ const CodeTable& code_table(int bins) {
   return *t;
 }
 
-constexpr int kFlushRows = 32;
+constexpr int kFlushRows = 64;
 
 // Translation, K = 2. M = 1 (value), 3 (gradient), 9 (Hessian): per pixel
 // [q, q gx, q gy, q gx^2, q gx gy, q gy^2, q gxx, q gxy, q gyy], q the sample weight.
@@ -376,32 +376,37 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
   scratch.ensure(bins, S, M);
   Aggregator<M> agg{scratch.table.data(), scratch.table_d.data(), bins,
                     static_cast<size_t>(256) * bins * 4 * M};
-  const float ffx = static_cast<float>(fx);
-  const float ffy = static_cast<float>(fy);
+  (void)fx;
+  (void)fy;
+  if (scratch.row_bins.size() < static_cast<size_t>(w)) {
+    scratch.row_bins.resize(static_cast<size_t>(w));
+    scratch.row_weights.resize(static_cast<size_t>(w) * 4);
+  }
+  int* rb = scratch.row_bins.data();
+  float* rw = scratch.row_weights.data();
+  const float vmax = static_cast<float>(bins - 1);
   for (int y = 0; y < h; ++y) {
     const size_t row = static_cast<size_t>(y) * w;
-    const float yn = ref.yn[static_cast<size_t>(y)];
+    // Current base bins and B-spline weights of the row (vectorizable).
     for (int x = 0; x < w; ++x) {
-      const size_t i = row + static_cast<size_t>(x);
-      const float xn = ref.xn[static_cast<size_t>(x)];
-      // The key is sampled at w_{-theta}(x) = x - theta L + theta^2 / 2 H (eq. 22-23 with
-      // L = [-(1 + x^2), -xy], H = [2x(1 + x^2), y(1 + 2x^2)]), in pixels of this level.
-      const float dx = ffx * (1.0f + xn * xn);
-      const float dy = ffy * (xn * yn);
-      const float hx = ffx * (2.0f * xn * (1.0f + xn * xn));
-      const float hy = ffy * (yn * (1.0f + 2.0f * xn * xn));
-      const float gx = ref.gx[i];
-      const float gy = ref.gy[i];
-      const float j = gx * dx + gy * dy;  // eq. (16): grad v . L
-      const float second = dx * dx * ref.gxx[i] + 2.0f * dx * dy * ref.gxy[i] +
-                           dy * dy * ref.gyy[i] + gx * hx + gy * hy;  // eq. (17)
-      int b0;
-      float fb;
-      split_clamped(cur[i], bins, b0, fb);
-      float wb[4];
-      bspline_weights(fb, wb);
-      const float p[M] = {1.0f, j, j * j, second};
-      agg.add(ref.code[i], b0, wb, p);
+      const float v = std::min(std::max(cur[row + static_cast<size_t>(x)], 0.0f), vmax);
+      int b = static_cast<int>(v);
+      b = b > bins - 1 ? bins - 1 : b;
+      const float f = v - static_cast<float>(b);
+      rb[x] = b;
+      const float f2 = f * f, f3 = f2 * f, g = 1.0f - f;
+      rw[4 * x + 0] = g * g * g * (1.0f / 6.0f);
+      rw[4 * x + 1] = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
+      rw[4 * x + 2] = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
+      rw[4 * x + 3] = f3 * (1.0f / 6.0f);
+    }
+    const float* rj = ref.rot_j.data() + row;
+    const float* rs = ref.rot_s.data() + row;
+    const uint8_t* code = ref.code.data() + row;
+    for (int x = 0; x < w; ++x) {
+      const float j = rj[x];
+      const float p[M] = {1.0f, j, j * j, rs[x]};
+      agg.add(code[x], rb[x], rw + 4 * x, p);
     }
     if ((y + 1) % kFlushRows == 0)
       agg.flush();

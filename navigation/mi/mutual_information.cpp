@@ -102,16 +102,35 @@ void derivatives(ReferenceImage::Level& level) {
     y = std::clamp(y, 0, h - 1);
     return level.v[static_cast<size_t>(y) * w + x];
   };
+  const auto clamped = [&](int x, int y) {
+    const size_t i = static_cast<size_t>(y) * w + x;
+    const float c = at(x, y);
+    level.gx[i] = 0.5f * (at(x + 1, y) - at(x - 1, y));
+    level.gy[i] = 0.5f * (at(x, y + 1) - at(x, y - 1));
+    level.gxx[i] = at(x + 1, y) - 2.0f * c + at(x - 1, y);
+    level.gyy[i] = at(x, y + 1) - 2.0f * c + at(x, y - 1);
+    level.gxy[i] =
+        0.25f * (at(x + 1, y + 1) - at(x - 1, y + 1) - at(x + 1, y - 1) + at(x - 1, y - 1));
+  };
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      const float c = at(x, y);
-      level.gx[i] = 0.5f * (at(x + 1, y) - at(x - 1, y));
-      level.gy[i] = 0.5f * (at(x, y + 1) - at(x, y - 1));
-      level.gxx[i] = at(x + 1, y) - 2.0f * c + at(x - 1, y);
-      level.gyy[i] = at(x, y + 1) - 2.0f * c + at(x, y - 1);
-      level.gxy[i] =
-          0.25f * (at(x + 1, y + 1) - at(x - 1, y + 1) - at(x + 1, y - 1) + at(x - 1, y - 1));
+    if (y == 0 || y == h - 1 || w < 3) {
+      for (int x = 0; x < w; ++x)
+        clamped(x, y);
+      continue;
+    }
+    clamped(0, y);
+    clamped(w - 1, y);
+    // Interior: the same differences without clamping (vectorizable).
+    const float* up = level.v.data() + static_cast<size_t>(y - 1) * w;
+    const float* row = up + w;
+    const float* dn = row + w;
+    const size_t o = static_cast<size_t>(y) * w;
+    for (int x = 1; x < w - 1; ++x) {
+      level.gx[o + x] = 0.5f * (row[x + 1] - row[x - 1]);
+      level.gy[o + x] = 0.5f * (dn[x] - up[x]);
+      level.gxx[o + x] = row[x + 1] - 2.0f * row[x] + row[x - 1];
+      level.gyy[o + x] = dn[x] - 2.0f * row[x] + up[x];
+      level.gxy[o + x] = 0.25f * (dn[x + 1] - dn[x - 1] - up[x + 1] + up[x - 1]);
     }
   }
 }
@@ -254,6 +273,26 @@ void ReferenceImage::build(const cv::Mat& reference) {
       }
       for (int y = 0; y < level.height; ++y) {
         level.yn[static_cast<size_t>(y)] = static_cast<float>((y - k.cy) / k.fy);
+      }
+      // The key is sampled at w_{-theta}(x) = x - theta L + theta^2 / 2 H (eq. 22-23 with
+      // L = [-(1 + x^2), -xy], H = [2x(1 + x^2), y(1 + 2x^2)]), here in pixels of this level.
+      level.rot_j.resize(level.v.size());
+      level.rot_s.resize(level.v.size());
+      for (int y = 0; y < level.height; ++y) {
+        const double yn = level.yn[static_cast<size_t>(y)];
+        for (int x = 0; x < level.width; ++x) {
+          const double xn = level.xn[static_cast<size_t>(x)];
+          const size_t i = static_cast<size_t>(y) * level.width + static_cast<size_t>(x);
+          const double dx = k.fx * (1.0 + xn * xn);
+          const double dy = k.fy * (xn * yn);
+          const double hx = k.fx * (2.0 * xn * (1.0 + xn * xn));
+          const double hy = k.fy * (yn * (1.0 + 2.0 * xn * xn));
+          const double gx = level.gx[i], gy = level.gy[i];
+          level.rot_j[i] = static_cast<float>(gx * dx + gy * dy);  // eq. (16)
+          level.rot_s[i] =
+              static_cast<float>(dx * dx * level.gxx[i] + 2.0 * dx * dy * level.gxy[i] +
+                                 dy * dy * level.gyy[i] + gx * hx + gy * hy);  // (17)
+        }
       }
       internal::evaluate_rotation(level, options_.bins, level.v.data(), k.fx, k.fy, scratch, e);
       level.self_rotation_hessian = e.hessian[0];

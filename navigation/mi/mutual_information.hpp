@@ -140,6 +140,9 @@ class ReferenceImage {
     std::vector<float> gx, gy;         ///< dv/du, dv/dv (central differences, pixels).
     std::vector<float> gxx, gxy, gyy;  ///< Second derivatives of v.
     std::vector<float> xn, yn;         ///< Normalized coordinates per column / row (intrinsics).
+    /// Per pixel dv/dtheta = grad v . L and d2v/dtheta2 = L^T (Hessian of v) L + grad v . H
+    /// (eq. 16-17 with L, H of eq. 22-23 in pixels of this level; intrinsics only).
+    std::vector<float> rot_j, rot_s;
     /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of this level).
     Eigen::Matrix2d self_translation_hessian = Eigen::Matrix2d::Zero();
     /// Hessian at alignment w.r.t. theta (needs intrinsics), see RotationDerivatives.

@@ -33,3 +33,10 @@ if(MINAV_VISP_INCLUDE_DIR AND MINAV_VISP_TT_MI_LIBRARY AND MINAV_VISP_TT_LIBRARY
 else()
   message(STATUS "ViSP tt_mi not found: bench_mi_visp skipped")
 endif()
+
+# bench_mi_domain: convergence domain of the registration per pyramid depth (prints a table).
+add_executable(bench_mi_domain mi_convergence_domain.cpp)
+target_include_directories(bench_mi_domain PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_mi_domain PRIVATE MINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_mi_domain PRIVATE minav_navigation opencv_imgcodecs)
+minav_target(bench_mi_domain)
