@@ -20,6 +20,9 @@ using internal::Order;
 // badly conditioned Hessian from throwing the estimate out of the basin.
 constexpr double kMaxStepPx = 2.0;
 
+// Convergence tolerance at the coarse levels, in pixels of the level.
+constexpr double kCoarseTolerancePx = 0.05;
+
 // Builds the scaled float pyramid of the current image into the workspace (no reallocation when
 // the sizes repeat).
 void build_pyramid(const cv::Mat& current, int bins, int levels, RegistrationWorkspace& ws) {
@@ -165,6 +168,10 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     double ly = ty / s;
     internal::evaluate_translation(lvl, options.bins, cur, lx, ly, Order::kHessian, 1, ws.scratch,
                                    e);
+    // Coarse levels only need to hand the next level a start well inside its basin: a twentieth
+    // of a pixel of that level; the final tolerance applies at full resolution.
+    const double level_tolerance =
+        l == 0 ? options.tolerance_px : std::max(options.tolerance_px / s, kCoarseTolerancePx);
     double lambda = 0.0;  // Levenberg-Marquardt damping of the exact Newton step
     double gain = 1.0;    // length factor of the fallback step
     bool converged = false;
@@ -183,7 +190,7 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
       ++it;
       // A step this short means the maximum is reached (or, after rejections shrank it, that no
       // nearby point has a larger MI).
-      if (d.norm() * s < options.tolerance_px) {
+      if (d.norm() < level_tolerance) {
         converged = true;
         break;
       }
