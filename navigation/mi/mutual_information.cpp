@@ -79,6 +79,14 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
   return internal::mi_from_joint(hist.data(), n, static_cast<double>(current.rows) * current.cols);
 }
 
+void make_codes(ReferenceImage::Level& level, int bins) {
+  const float to_code = 255.0f / static_cast<float>(bins - 1);
+  level.code.resize(level.v.size());
+  for (size_t i = 0; i < level.v.size(); ++i) {
+    level.code[i] = static_cast<uint8_t>(std::clamp(std::lround(level.v[i] * to_code), 0L, 255L));
+  }
+}
+
 // Central differences with the border replicated (clamped indices).
 void derivatives(ReferenceImage::Level& level) {
   const int w = level.width;
@@ -94,16 +102,35 @@ void derivatives(ReferenceImage::Level& level) {
     y = std::clamp(y, 0, h - 1);
     return level.v[static_cast<size_t>(y) * w + x];
   };
+  const auto clamped = [&](int x, int y) {
+    const size_t i = static_cast<size_t>(y) * w + x;
+    const float c = at(x, y);
+    level.gx[i] = 0.5f * (at(x + 1, y) - at(x - 1, y));
+    level.gy[i] = 0.5f * (at(x, y + 1) - at(x, y - 1));
+    level.gxx[i] = at(x + 1, y) - 2.0f * c + at(x - 1, y);
+    level.gyy[i] = at(x, y + 1) - 2.0f * c + at(x, y - 1);
+    level.gxy[i] =
+        0.25f * (at(x + 1, y + 1) - at(x - 1, y + 1) - at(x + 1, y - 1) + at(x - 1, y - 1));
+  };
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const size_t i = static_cast<size_t>(y) * w + x;
-      const float c = at(x, y);
-      level.gx[i] = 0.5f * (at(x + 1, y) - at(x - 1, y));
-      level.gy[i] = 0.5f * (at(x, y + 1) - at(x, y - 1));
-      level.gxx[i] = at(x + 1, y) - 2.0f * c + at(x - 1, y);
-      level.gyy[i] = at(x, y + 1) - 2.0f * c + at(x, y - 1);
-      level.gxy[i] =
-          0.25f * (at(x + 1, y + 1) - at(x - 1, y + 1) - at(x + 1, y - 1) + at(x - 1, y - 1));
+    if (y == 0 || y == h - 1 || w < 3) {
+      for (int x = 0; x < w; ++x)
+        clamped(x, y);
+      continue;
+    }
+    clamped(0, y);
+    clamped(w - 1, y);
+    // Interior: the same differences without clamping (vectorizable).
+    const float* up = level.v.data() + static_cast<size_t>(y - 1) * w;
+    const float* row = up + w;
+    const float* dn = row + w;
+    const size_t o = static_cast<size_t>(y) * w;
+    for (int x = 1; x < w - 1; ++x) {
+      level.gx[o + x] = 0.5f * (row[x + 1] - row[x - 1]);
+      level.gy[o + x] = 0.5f * (dn[x] - up[x]);
+      level.gxx[o + x] = row[x + 1] - 2.0f * row[x] + row[x - 1];
+      level.gyy[o + x] = dn[x] - 2.0f * row[x] + up[x];
+      level.gxy[o + x] = 0.25f * (dn[x + 1] - dn[x - 1] - up[x + 1] + up[x - 1]);
     }
   }
 }
@@ -123,8 +150,23 @@ double mutual_information(const cv::Mat& current, const cv::Mat& reference, int 
 double mutual_information_shifted(const cv::Mat& current, const cv::Mat& reference, double tx,
                                   double ty, int bins) {
   check_pair(current, reference);
-  const ReferenceImage prepared(reference, ReferenceOptions{bins, 1});
-  return prepared.mi(current, tx, ty, 0);
+  internal::check_bins(bins);
+  // Only the scaled reference intensities are needed for a value.
+  ReferenceImage::Level level;
+  cv::Mat ref_scaled, cur_scaled;
+  internal::scale_image(reference, bins, ref_scaled);
+  internal::scale_image(current, bins, cur_scaled);
+  level.width = reference.cols;
+  level.height = reference.rows;
+  level.v.assign(ref_scaled.ptr<float>(0), ref_scaled.ptr<float>(0) + ref_scaled.total());
+  make_codes(level, bins);
+  internal::HistogramScratch scratch;
+  internal::Evaluation e;
+  internal::PaddedImage padded_cur;
+  internal::pad_image(cur_scaled, padded_cur);
+  internal::evaluate_translation(level, bins, padded_cur, tx, ty, internal::Order::kValue, 1,
+                                 scratch, e);
+  return e.mi;
 }
 
 double self_mutual_information(const cv::Mat& image, int bins) {
@@ -211,13 +253,16 @@ void ReferenceImage::build(const cv::Mat& reference) {
     level.width = scaled.cols;
     level.height = scaled.rows;
     level.v.assign(scaled.ptr<float>(0), scaled.ptr<float>(0) + scaled.total());
+    make_codes(level, options_.bins);
     derivatives(level);
     // The Hessian at alignment, d2 MI(ref, ref(x + delta)) / d delta2 at 0: negative definite,
     // the fallback of the Newton steps where the exact Hessian is not (far from the maximum).
     internal::HistogramScratch scratch;
     internal::Evaluation e;
-    internal::evaluate_translation(level, options_.bins, level.v.data(), 0.0, 0.0,
-                                   internal::Order::kHessian, 1, scratch, e);
+    internal::PaddedImage self;
+    internal::pad_image(scaled, self);
+    internal::evaluate_translation(level, options_.bins, self, 0.0, 0.0, internal::Order::kHessian,
+                                   1, scratch, e);
     level.self_translation_hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
     if (has_intrinsics_) {
       const CameraIntrinsics k = level_intrinsics(intrinsics_, l);
@@ -228,6 +273,26 @@ void ReferenceImage::build(const cv::Mat& reference) {
       }
       for (int y = 0; y < level.height; ++y) {
         level.yn[static_cast<size_t>(y)] = static_cast<float>((y - k.cy) / k.fy);
+      }
+      // The key is sampled at w_{-theta}(x) = x - theta L + theta^2 / 2 H (eq. 22-23 with
+      // L = [-(1 + x^2), -xy], H = [2x(1 + x^2), y(1 + 2x^2)]), here in pixels of this level.
+      level.rot_j.resize(level.v.size());
+      level.rot_s.resize(level.v.size());
+      for (int y = 0; y < level.height; ++y) {
+        const double yn = level.yn[static_cast<size_t>(y)];
+        for (int x = 0; x < level.width; ++x) {
+          const double xn = level.xn[static_cast<size_t>(x)];
+          const size_t i = static_cast<size_t>(y) * level.width + static_cast<size_t>(x);
+          const double dx = k.fx * (1.0 + xn * xn);
+          const double dy = k.fy * (xn * yn);
+          const double hx = k.fx * (2.0 * xn * (1.0 + xn * xn));
+          const double hy = k.fy * (yn * (1.0 + 2.0 * xn * xn));
+          const double gx = level.gx[i], gy = level.gy[i];
+          level.rot_j[i] = static_cast<float>(gx * dx + gy * dy);  // eq. (16)
+          level.rot_s[i] =
+              static_cast<float>(dx * dx * level.gxx[i] + 2.0 * dx * dy * level.gxy[i] +
+                                 dy * dy * level.gyy[i] + gx * hx + gy * hy);  // (17)
+        }
       }
       internal::evaluate_rotation(level, options_.bins, level.v.data(), k.fx, k.fy, scratch, e);
       level.self_rotation_hessian = e.hessian[0];
@@ -284,8 +349,10 @@ double ReferenceImage::mi(const cv::Mat& current, double tx, double ty, int leve
   const cv::Mat cur = current_at_level(current, *this, level);
   internal::HistogramScratch scratch;
   internal::Evaluation e;
-  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins,
-                                 cur.ptr<float>(0), tx, ty, internal::Order::kValue, 1, scratch, e);
+  internal::PaddedImage padded_cur;
+  internal::pad_image(cur, padded_cur);
+  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins, padded_cur, tx,
+                                 ty, internal::Order::kValue, 1, scratch, e);
   return e.mi;
 }
 
@@ -311,9 +378,10 @@ TranslationDerivatives ReferenceImage::translation_derivatives(const cv::Mat& cu
   const cv::Mat cur = current_at_level(current, *this, level);
   internal::HistogramScratch scratch;
   internal::Evaluation e;
-  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins,
-                                 cur.ptr<float>(0), tx, ty, internal::Order::kHessian, 1, scratch,
-                                 e);
+  internal::PaddedImage padded_cur;
+  internal::pad_image(cur, padded_cur);
+  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins, padded_cur, tx,
+                                 ty, internal::Order::kHessian, 1, scratch, e);
   TranslationDerivatives d;
   d.mi = e.mi;
   d.gradient = Eigen::Vector2d(e.gradient[0], e.gradient[1]);

@@ -19,6 +19,7 @@
 //   hessian < 0 (the caller must check the sign of hessian).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -36,7 +37,7 @@ inline constexpr int kDefaultBins = 8;
                                         int bins = kDefaultBins);
 
 /// MI of `current` translated by (tx, ty) pixels against `reference`: the current image is
-/// sampled at x - t with bilinear interpolation, i.e. its content moved by +t (right, down), and
+/// sampled at x - t by cubic convolution (Keys), i.e. its content moved by +t (right, down), and
 /// only pixels whose sample lies inside the current image count (normalization by valid samples).
 /// With the registration sign convention, MI is maximal at the t returned by
 /// register_translation(current, reference).
@@ -132,10 +133,16 @@ class ReferenceImage {
   struct Level {
     int width = 0;
     int height = 0;
-    std::vector<float> v;              ///< Scaled intensity in [0, bins - 1].
+    std::vector<float> v;  ///< Scaled intensity in [0, bins - 1] (derivatives).
+    /// Gray code of each pixel: v rounded to the nearest of 256 levels, c = v 255 / (bins - 1)
+    /// (exact at level 0 for an 8-bit image); the histograms use it.
+    std::vector<uint8_t> code;
     std::vector<float> gx, gy;         ///< dv/du, dv/dv (central differences, pixels).
     std::vector<float> gxx, gxy, gyy;  ///< Second derivatives of v.
     std::vector<float> xn, yn;         ///< Normalized coordinates per column / row (intrinsics).
+    /// Per pixel dv/dtheta = grad v . L and d2v/dtheta2 = L^T (Hessian of v) L + grad v . H
+    /// (eq. 16-17 with L, H of eq. 22-23 in pixels of this level; intrinsics only).
+    std::vector<float> rot_j, rot_s;
     /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of this level).
     Eigen::Matrix2d self_translation_hessian = Eigen::Matrix2d::Zero();
     /// Hessian at alignment w.r.t. theta (needs intrinsics), see RotationDerivatives.

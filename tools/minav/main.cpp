@@ -15,11 +15,12 @@ int main(int argc, char** argv) {
 
   std::vector<Command> commands;
   commands.push_back(add_drive_command(root));
-  commands.push_back(add_validate_command(root));
   commands.push_back(add_render_command(root));
-  commands.push_back(add_run_command(root));
+  commands.push_back(add_register_command(root));
   commands.push_back(add_map_command(root));
   commands.push_back(add_localize_command(root));
+  commands.push_back(add_run_command(root));
+  commands.push_back(add_validate_command(root));
 
   try {
     root.parse(argc, argv);
