@@ -14,6 +14,8 @@ namespace minav::render::internal {
   X(PFNGLENABLEPROC, Enable)                                   \
   X(PFNGLDISABLEPROC, Disable)                                 \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                             \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                             \
+  X(PFNGLCOLORMASKPROC, ColorMask)                             \
   X(PFNGLCULLFACEPROC, CullFace)                               \
   X(PFNGLFRONTFACEPROC, FrontFace)                             \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                         \

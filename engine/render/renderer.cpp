@@ -1,5 +1,6 @@
 #include "engine/render/renderer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -7,6 +8,7 @@
 #include <string>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/log.hpp"
 #include "engine/render/gl_api.hpp"
@@ -28,8 +30,8 @@ struct GpuMesh {
 };
 
 struct GpuMaterial {
-  GLuint base_texture = 0;
-  GLuint emissive_texture = 0;
+  GLuint base_texture[2] = {0, 0};  // colour, gray
+  GLuint emissive_texture[2] = {0, 0};
   Eigen::Vector3f base_color{1, 1, 1};
   Eigen::Vector3f emissive{0, 0, 0};
   bool emissive_on = false;
@@ -65,7 +67,7 @@ struct Renderer::Impl {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   };
   std::vector<GpuWalker> walkers;
-  GLuint white_texture = 0;
+  GLuint white_texture[2] = {0, 0};
 
   // Light uniforms, packed once.
   int num_lights = 0;
@@ -144,16 +146,29 @@ struct Renderer::Impl {
     return programs.emplace(key, p).first->second;
   }
 
-  GLuint upload_texture(const cv::Mat& rgb) {
+  // Gray renders sample single-channel luminance textures (0.299 R + 0.587 G + 0.114 B, the
+  // same weights as the output conversion; exact for white lights), colour renders RGBA8: both
+  // are llvmpipe's fast sampling formats, unlike RGB8.
+  GLuint upload_texture(const cv::Mat& rgb, bool gray) {
     GLuint t = 0;
     gl.GenTextures(1, &t);
     gl.BindTexture(GL_TEXTURE_2D, t);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     // Image row 0 is the top; OpenGL's t = 0 is the bottom row (assimp flips glTF's v to match).
+    cv::Mat flipped;
+    cv::flip(rgb, flipped, 0);
     cv::Mat data;
-    cv::flip(rgb, data, 0);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, data.cols, data.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                  data.data);
+    if (gray) {
+      cv::cvtColor(flipped, data, cv::COLOR_RGB2GRAY);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, data.cols, data.rows, 0, GL_RED, GL_UNSIGNED_BYTE,
+                    data.data);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_G, GL_RED);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_B, GL_RED);
+    } else {
+      cv::cvtColor(flipped, data, cv::COLOR_RGB2RGBA);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, data.cols, data.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    data.data);
+    }
     gl.GenerateMipmap(GL_TEXTURE_2D);
     gl.TexParameteri(
         GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
@@ -170,10 +185,14 @@ struct Renderer::Impl {
       g.base_color = m.base_color;
       g.emissive = m.emissive;
       g.emissive_on = m.is_emissive();
-      g.base_texture =
-          m.base_color_texture.empty() ? white_texture : upload_texture(m.base_color_texture);
-      g.emissive_texture =
-          m.emissive_texture.empty() ? white_texture : upload_texture(m.emissive_texture);
+      for (int gray = 0; gray < 2; ++gray) {
+        g.base_texture[gray] = m.base_color_texture.empty()
+                                   ? white_texture[gray]
+                                   : upload_texture(m.base_color_texture, gray == 1);
+        g.emissive_texture[gray] = m.emissive_texture.empty()
+                                       ? white_texture[gray]
+                                       : upload_texture(m.emissive_texture, gray == 1);
+      }
       materials.push_back(g);
     }
   }
@@ -311,12 +330,12 @@ struct Renderer::Impl {
         gl.UniformMatrix4fv(p->model, 1, GL_FALSE, model.data());
         gl.Uniform3f(p->base_color, mat.base_color.x(), mat.base_color.y(), mat.base_color.z());
         gl.ActiveTexture(GL_TEXTURE0);
-        gl.BindTexture(GL_TEXTURE_2D, mat.base_texture);
+        gl.BindTexture(GL_TEXTURE_2D, mat.base_texture[gray ? 1 : 0]);
         if (pass == 1) {
           const Eigen::Vector3f e = mat.emissive * static_cast<float>(emissive_scale);
           gl.Uniform3f(p->emissive, e.x(), e.y(), e.z());
           gl.ActiveTexture(GL_TEXTURE1);
-          gl.BindTexture(GL_TEXTURE_2D, mat.emissive_texture);
+          gl.BindTexture(GL_TEXTURE_2D, mat.emissive_texture[gray ? 1 : 0]);
         }
         gl.BindVertexArray(m.vao);
         gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
@@ -364,7 +383,8 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
                   reinterpret_cast<const char*>(r.gl.GetString(GL_VERSION));
   r.projection = projection_matrix(camera, options.near_m, options.far_m);
   const cv::Mat white(1, 1, CV_8UC3, cv::Scalar(255, 255, 255));
-  r.white_texture = r.upload_texture(white);
+  r.white_texture[0] = r.upload_texture(white, false);
+  r.white_texture[1] = r.upload_texture(white, true);
   r.add_materials(world.materials);
   for (const world::Mesh& m : world.meshes)
     r.meshes.push_back(r.upload_mesh(m, 0));

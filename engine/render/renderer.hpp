@@ -22,8 +22,9 @@ struct RenderOptions {
   double far_m = 200.0;
   /// Lighting evaluated per fragment instead of per vertex (slower, smoother on big triangles).
   bool per_fragment_lighting = false;
-  /// Trilinear texture filtering (GL_LINEAR_MIPMAP_LINEAR); off: GL_LINEAR_MIPMAP_NEAREST.
-  bool trilinear_filtering = true;
+  /// Trilinear texture filtering (GL_LINEAR_MIPMAP_LINEAR); off (default, faster on llvmpipe):
+  /// bilinear within the nearest mipmap level (GL_LINEAR_MIPMAP_NEAREST).
+  bool trilinear_filtering = false;
   /// Background value where nothing is drawn (0..1).
   double background = 0.0;
 };

@@ -79,6 +79,9 @@ struct WorldOptions {
   std::vector<std::string> collision_exclude_names{"floor"};
   /// Triangles entirely below this height also stay out of the collision (floor geometry).
   double collision_floor_z_m = 0.01;
+  /// Triangle edges longer than this are split for rendering (per-vertex lighting needs
+  /// vertices about this close); 0 keeps the file's triangles. Collision keeps the originals.
+  double max_render_edge_m = 0.75;
   /// Walkers to add (people walking along polylines).
   std::vector<WalkerSpec> walkers;
 };

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "engine/world/person_mesh.hpp"
+#include "engine/world/subdivide.hpp"
 #include "engine/world/world.hpp"
 
 namespace minav::world {
@@ -82,6 +83,7 @@ class Loader {
         continue;
       buckets_[m].material = static_cast<int>(m);
       buckets_[m].name = world_.materials[m].name;
+      internal::subdivide_long_edges(buckets_[m], options_.max_render_edge_m);
       world_.meshes.push_back(std::move(buckets_[m]));
     }
     if (world_.meshes.empty())

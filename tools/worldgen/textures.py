@@ -238,7 +238,10 @@ def outdoor(rng, size=(1024, 512)):
 
 
 def brick(size=512):
-    return photo("brick.png", (size, size))
+    """The brick photo turned to horizontal courses, brightened towards a mean of about 140."""
+    a = np.rot90(photo("brick.png", (size, size))).astype(float)
+    a = 140.0 + (a - a.mean()) * 1.3
+    return np.clip(a * np.array([1.05, 0.92, 0.85]), 0, 255).astype(np.uint8)
 
 
 def painted_low_texture(rng, size=256, color=(200, 198, 190)):

@@ -188,7 +188,8 @@ class World:
 
     def ceiling_lights(self, points, h, intensity):
         fix = self.mat("light_fixture", color=(0.1, 0.1, 0.1), emissive=(0.95, 0.95, 0.9))
-        for i, (x, y) in enumerate(points):
+        # Light names must be unique: the loader finds each light's node by name.
+        for i, (x, y) in enumerate(points, start=len(self.b.lights)):
             # Downward spots with a wide cone: the ceiling itself gets only the ambient term
             # instead of saturated rings around each fixture.
             self.b.light(f"ceiling_light_{i}", (x, y, h - 0.05), intensity, kind="spot",
@@ -319,7 +320,7 @@ def corridor(out):
     w.content.append("low-texture stretch x∈[16.5,23]: both walls plain paint, no doors or "
                      "boards (the floor tiles continue)")
     w.content.append("end walls: brick; poster at x=0; door and poster at x=30")
-    w.ceiling_lights([(x, 0.0) for x in np.arange(1.5, L, 3.0)], H, 2.5)
+    w.ceiling_lights([(x, 0.0) for x in [0.7, *np.arange(1.5, L, 3.0), L - 0.7]], H, 2.5)
     return w.write(out, f"{L:g} m (x) × {2 * Y:g} m (y) × {H:g} m, x∈[0,{L:g}], "
                    f"y∈[-{Y:g},{Y:g}]", "straight along the centre line, yaw 0, 28 m",
                    [(1.0, 0.0), (29.0, 0.0)])
@@ -377,10 +378,11 @@ def corridor_windows(out):
     for x in (8.0, 16.0, 24.0):
         w.notice_board("y", -Y, +1, x)
     w.shelf(29.0, -Y, 30.2, -Y + 0.35, 1.2, "+y")
-    w.ceiling_lights([(x, 0.0) for x in np.arange(1.5, L, 3.0)], H, 2.5)
+    # Along the corridor, plus one close to each end wall so that the ends are not dim.
+    w.ceiling_lights([(x, 0.0) for x in [0.7, *np.arange(2.0, L, 3.0), L - 0.7]], H, 2.5)
     return w.write(out, f"{L:g} m (x) × {2 * Y:g} m (y) × {H:g} m, x∈[0,{L:g}], "
-                   f"y∈[-{Y:g},{Y:g}]", "straight along the centre line, yaw 0, 29 m",
-                   [(1.0, 0.0), (30.0, 0.0)],
+                   f"y∈[-{Y:g},{Y:g}]", "straight along the centre line, yaw 0, 28.5 m",
+                   [(1.0, 0.0), (29.5, 0.0)],
                    "The outdoor view is emissive: the lighting scale dims the corridor but "
                    "not the view (set the emissive scale separately).")
 
@@ -430,7 +432,8 @@ def room_corridor(out):
     w.monitor(2.3, 4.5, +1)
     w.crate(5.2, 0.1, 5.8, 0.6, 0.5)
     # Corridor.
-    w.door("x", -8.0, +1, 7.1)
+    w.door("x", -8.0, +1, 7.6)
+    w.poster("moon.png", "x", -8.0, +1, 6.6, w=0.5, h=0.5)
     w.poster("rocket.jpg", "x", 8.0, -1, 7.1, w=0.6, h=0.8)
     for x in (-5.5, -1.0, 3.5):
         w.door("y", 8.2, -1, x)
@@ -441,12 +444,12 @@ def room_corridor(out):
     w.poster("hubble_deep_field.jpg", "y", 8.2, -1, 1.2, w=0.8, h=0.7)
     w.poster("camera.png", "y", 8.2, -1, 6.0, w=0.6, h=0.6)
     w.ceiling_lights([(1.5, 1.5), (4.5, 1.5), (1.5, 4.5), (4.5, 4.5)], H, 3.2)
-    w.ceiling_lights([(x, 7.1) for x in (-6.5, -3.5, -0.5, 2.5, 5.5)], H, 2.5)
+    w.ceiling_lights([(x, 7.1) for x in (-7.3, -4.5, -1.5, 1.5, 4.5, 7.3)], H, 2.5)
     return w.write(out, "room 6 m × 6 m (x∈[0,6], y∈[0,6]) opening onto a corridor 16 m × 2.2 m "
                    "(x∈[-8,8], y∈[6,8.2]), height 2.7 m",
                    "start in the room heading +x, left turn towards the opening, left turn "
                    "into the corridor; about 20 m",
-                   [(1.0, 3.0), (5.0, 3.0), (5.0, 7.1), (-7.0, 7.1)])
+                   [(1.0, 3.0), (5.0, 3.0), (5.0, 7.1), (-6.5, 7.1)])
 
 
 BUILDERS = {"room": room, "corridor": corridor, "room_corridor": room_corridor,

@@ -1,0 +1,211 @@
+#include "engine/world/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/error.hpp"
+#include "engine/render/camera.hpp"
+#include "engine/render/image_stats.hpp"
+#include "engine/render/renderer.hpp"
+#include "engine/world/walker.hpp"
+#include "tests/engine/render/obj_scene.hpp"
+
+namespace {
+
+using namespace minav;
+using test::ObjMaterial;
+using test::ObjQuad;
+
+std::string shipped(const std::string& name) {
+  return std::string(MINAV_SOURCE_DIR) + "/worlds/" + name + "/" + name + ".glb";
+}
+
+struct ShippedWorld {
+  const char* name;
+  Eigen::Vector3d min, max;                  // expected extent (z-up after conversion)
+  std::vector<std::array<double, 3>> poses;  // x, y, yaw_deg along the taught path
+};
+
+const ShippedWorld kWorlds[] = {
+    {"room",
+     {0, 0, 0},
+     {8, 6, 2.7},
+     {{1.0, 1.5, 0}, {6.5, 1.5, 90}, {6.5, 4.5, 180}, {2.0, 4.5, 180}}},
+    {"corridor", {0, -1.1, 0}, {30, 1.1, 2.6}, {{1.0, 0, 0}, {15, 0, 0}, {20, 0, 0}, {29, 0, 180}}},
+    {"room_corridor",
+     {-8, 0, 0},
+     {8, 8.2, 2.7},
+     {{1, 3, 0}, {5, 3, 90}, {5, 7.1, 180}, {-6.5, 7.1, 180}}},
+    {"corridor_windows",
+     {-12, -1.2, -1},
+     {43, 7, 14},
+     {{1, 0, 0}, {15, 0, 0}, {29.5, 0, 0}, {15, 0, 90}}},
+};
+
+TEST(ShippedWorlds, LoadRenderAndHaveCollision) {
+  for (const ShippedWorld& sw : kWorlds) {
+    SCOPED_TRACE(sw.name);
+    const world::World w = world::load_world(shipped(sw.name));
+    EXPECT_FALSE(w.default_lighting) << "lights come from KHR_lights_punctual";
+    EXPECT_GE(w.lights.size(), 4u);
+    for (const auto& l : w.lights)
+      EXPECT_GT(l.position_m.z(), 2.0);  // y-up converted
+    for (std::size_t i = 0; i < w.lights.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        EXPECT_GT((w.lights[i].position_m - w.lights[j].position_m).norm(), 0.1)
+            << w.lights[i].name << " and " << w.lights[j].name << " coincide";
+      }
+    }
+    EXPECT_TRUE(w.bounds_min.isApprox(sw.min, 1e-3) || (w.bounds_min - sw.min).norm() < 0.1)
+        << w.bounds_min.transpose();
+    EXPECT_LT((w.bounds_max - sw.max).norm(), 0.1) << w.bounds_max.transpose();
+    // Collision: walls and furniture, never the floor.
+    ASSERT_GT(w.collision.triangle_count(), 100u);
+    for (std::size_t i = 0; i < w.collision.indices.size(); i += 3) {
+      double top = -1e9;
+      for (int j = 0; j < 3; ++j)
+        top = std::max(top, w.collision.vertices[w.collision.indices[i + j]].z());
+      ASSERT_GE(top, 0.01);
+    }
+    render::Renderer r(w, render::PinholeCamera::from_hfov(160, 120, 60.0));
+    for (const auto& p : sw.poses) {
+      const cv::Mat img = r.render_gray(render::planar_pose(p[0], p[1], p[2] * M_PI / 180.0) *
+                                        render::CameraMount{}.X_RC());
+      cv::Scalar mean, stddev;
+      cv::meanStdDev(img, mean, stddev);
+      const double h = render::image_entropy_bits(img);
+      std::printf("%s at (%g, %g, %g deg): entropy %.2f bits, mean %.1f, std %.1f\n", sw.name, p[0],
+                  p[1], p[2], h, mean[0], stddev[0]);
+      EXPECT_GT(h, 5.0);
+      EXPECT_GT(stddev[0], 15.0);
+      EXPECT_GT(mean[0], 30.0);
+      EXPECT_LT(mean[0], 225.0);
+    }
+  }
+}
+
+TEST(WorldLoader, GltfIsConvertedFromYUp) {
+  const world::World w = world::load_world(shipped("room"));
+  // The whiteboard spot light looks down and towards -x in the world frame.
+  bool found = false;
+  for (const auto& l : w.lights) {
+    if (l.name != "whiteboard_spot")
+      continue;
+    found = true;
+    EXPECT_EQ(l.type, world::Light::Type::kSpot);
+    EXPECT_NEAR(l.direction.x(), -0.6, 1e-3);
+    EXPECT_NEAR(l.direction.z(), -0.8, 1e-3);
+    EXPECT_NEAR(l.position_m.x(), 1.2, 1e-4);
+    EXPECT_NEAR(l.position_m.y(), 4.0, 1e-4);
+    EXPECT_NEAR(l.outer_cone_deg, 45.0, 1e-3);
+  }
+  EXPECT_TRUE(found);
+  int textured = 0;
+  for (const auto& m : w.materials)
+    textured += !m.base_color_texture.empty();
+  EXPECT_GT(textured, 8);
+}
+
+TEST(WorldLoader, ObjWithoutLightsGetsDefaultCeilingLighting) {
+  const auto dir = test::test_dir("bare_obj");
+  const std::string path = test::write_obj(
+      dir, "bare",
+      {ObjQuad{"floor_slab", "floor", {0, 0, 0}, {6, 0, 0}, {0, 4, 0}},
+       ObjQuad{"wall", "paint", {0, 4, 0}, {6, 0, 0}, {0, 0, 2.5}},
+       ObjQuad{"low_step", "paint", {1, 1, 0.005}, {0.5, 0, 0}, {0, 0.5, 0}}},
+      {ObjMaterial{"floor", {0.5, 0.5, 0.5}, ""}, ObjMaterial{"paint", {0.8, 0.8, 0.8}, ""}});
+  world::WorldOptions o;
+  o.up_axis = world::UpAxis::kZ;
+  const world::World w = world::load_world(path, o);
+  EXPECT_TRUE(w.default_lighting);
+  EXPECT_FALSE(w.lights.empty());
+  // Only the wall collides: the floor by its name, the low quad by the z threshold.
+  EXPECT_EQ(w.collision.triangle_count(), 2u);
+  render::Renderer r(w, render::PinholeCamera::from_hfov(80, 60, 60.0));
+  const cv::Mat img = r.render_gray(render::planar_pose(1.0, 2.0, 90.0 * M_PI / 180.0) *
+                                    render::CameraMount{}.X_RC());
+  EXPECT_GT(cv::mean(img)[0], 40.0);
+
+  world::WorldOptions by_z = o;
+  by_z.collision_exclude_names.clear();
+  by_z.collision_floor_z_m = 0.01;
+  EXPECT_EQ(world::load_world(path, by_z).collision.triangle_count(), 2u);
+  by_z.collision_floor_z_m = -1.0;
+  EXPECT_EQ(world::load_world(path, by_z).collision.triangle_count(), 6u);
+}
+
+TEST(WorldLoader, MissingFilesNameTheFile) {
+  try {
+    (void)world::load_world("/nonexistent/world.glb");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/world.glb"), std::string::npos);
+  }
+  const auto dir = test::test_dir("missing_texture");
+  const std::string path =
+      test::write_obj(dir, "m", {ObjQuad{"wall", "w", {0, 0, 0}, {1, 0, 0}, {0, 0, 1}}},
+                      {ObjMaterial{"w", {1, 1, 1}, "no_such_texture.png"}});
+  try {
+    (void)world::load_world(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_texture.png"), std::string::npos) << e.what();
+  }
+  const std::string corrupt = (dir / "corrupt.glb").string();
+  std::ofstream(corrupt) << "glTF this is not a binary glTF";
+  try {
+    (void)world::load_world(corrupt);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("corrupt.glb"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Walker, PoseIsAPureFunctionOfTime) {
+  world::WalkerSpec s;
+  s.waypoints_m = {{0, 0}, {4, 0}, {4, 3}};
+  s.speed_mps = 1.0;
+  s.start_time_s = 1.0;
+  auto at = [&](double t) { return world::walker_pose(s, t); };
+  EXPECT_TRUE(at(0.0).translation().isApprox(Eigen::Vector3d(0, 0, 0)));
+  EXPECT_NEAR(at(3.0).translation().x(), 2.0, 1e-12);
+  EXPECT_NEAR(at(6.0).translation().y(), 1.0, 1e-12);
+  EXPECT_NEAR(at(6.0).translation().x(), 4.0, 1e-12);
+  // Heading follows the segment: +y on the second one.
+  EXPECT_TRUE(at(6.0).linear().col(0).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  // The end of an open path: standing still, no bobbing.
+  EXPECT_TRUE(at(100.0).translation().isApprox(Eigen::Vector3d(4, 3, 0)));
+  // Bobbing while walking, bounded by the amplitude.
+  double max_z = 0.0;
+  for (double t = 1.0; t < 8.0; t += 0.01)
+    max_z = std::max(max_z, at(t).translation().z());
+  EXPECT_GT(max_z, 0.9 * s.bob_amplitude_m);
+  EXPECT_LE(max_z, s.bob_amplitude_m + 1e-12);
+  // Same t, same pose (bit for bit), whatever was asked before.
+  const Eigen::Isometry3d a = at(4.321);
+  (void)at(7.0);
+  EXPECT_EQ((a.matrix() - at(4.321).matrix()).norm(), 0.0);
+  // Looping: back to the start after the closed length (4 + 3 + 5 = 12 m).
+  s.loop = true;
+  EXPECT_TRUE(at(13.0).translation().head<2>().isApprox(Eigen::Vector2d(0, 0), 1e-9));
+  EXPECT_NEAR(at(15.0).translation().x(), 2.0, 1e-9);
+}
+
+TEST(Walker, InvalidSpecsAreRejected) {
+  world::World w;
+  world::WalkerSpec s;
+  EXPECT_THROW(world::add_walker(w, s), InputError);
+  s.waypoints_m = {{0, 0}};
+  s.speed_mps = 0.0;
+  EXPECT_THROW(world::add_walker(w, s), InputError);
+  s.speed_mps = 1.0;
+  world::add_walker(w, s);
+  ASSERT_EQ(w.walkers.size(), 1u);
+  EXPECT_FALSE(w.walkers[0].meshes.empty());
+}
+
+}  // namespace

@@ -1,0 +1,78 @@
+// `minav render`: output image, exit code 2 naming the file for unreadable input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string stderr_text;
+};
+
+Result run_minav(const std::string& args) {
+  const auto err = std::filesystem::temp_directory_path() / "minav_render_test_stderr.txt";
+  const std::string cmd =
+      std::string(MINAV_BINARY_DIR) + "/bin/minav " + args + " >/dev/null 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+TEST(RenderCommand, WritesTheImage) {
+  const auto out = std::filesystem::temp_directory_path() / "minav_render_test.png";
+  std::filesystem::remove(out);
+  const Result r = run_minav("render " + std::string(MINAV_SOURCE_DIR) +
+                             "/worlds/room/room.glb --pose 1,1.5,0 --width 160 --height 120 "
+                             "--lighting 0.4 --out " +
+                             out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const cv::Mat img = cv::imread(out.string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, 160);
+  EXPECT_EQ(img.rows, 120);
+  EXPECT_EQ(img.channels(), 1);
+}
+
+TEST(RenderCommand, MissingWorldExitsTwoNamingTheFile) {
+  const Result r = run_minav("render /nonexistent/nowhere.glb --pose 0,0,0 --out /tmp/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("/nonexistent/nowhere.glb"), std::string::npos) << r.stderr_text;
+}
+
+TEST(RenderCommand, MissingTextureExitsTwoNamingTheTexture) {
+  const auto dir = std::filesystem::path(MINAV_BINARY_DIR) / "test_data" / "cli_missing_texture";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "w.mtl") << "newmtl m\nKd 1 1 1\nmap_Kd gone_texture.jpg\n";
+  std::ofstream(dir / "w.obj") << "mtllib w.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n";
+  const Result r =
+      run_minav("render " + (dir / "w.obj").string() + " --pose 0,0,0 --out /tmp/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("gone_texture.jpg"), std::string::npos) << r.stderr_text;
+}
+
+TEST(RenderCommand, CorruptWorldExitsTwoWithAssimpReason) {
+  const auto file = std::filesystem::path(MINAV_BINARY_DIR) / "test_data" / "cli_corrupt.glb";
+  std::filesystem::create_directories(file.parent_path());
+  std::ofstream(file) << "glTF not really";
+  const Result r = run_minav("render " + file.string() + " --pose 0,0,0 --out /tmp/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("cli_corrupt.glb"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("cannot load world"), std::string::npos) << r.stderr_text;
+}
+
+TEST(RenderCommand, BadPoseExitsTwo) {
+  const Result r = run_minav("render " + std::string(MINAV_SOURCE_DIR) +
+                             "/worlds/room/room.glb --pose 1,2 --out /tmp/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("--pose"), std::string::npos) << r.stderr_text;
+}
+
+}  // namespace

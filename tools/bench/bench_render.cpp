@@ -1,0 +1,90 @@
+// Frames per second of the renderer: 640 x 480 gray with readback, one benchmark per world.
+// Run: build/bin/bench_render [--benchmark_filter=room] (LP_NUM_THREADS sets llvmpipe threads).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "engine/render/camera.hpp"
+#include "engine/render/renderer.hpp"
+#include "engine/world/world.hpp"
+
+namespace {
+
+using namespace minav;
+
+// CPU time of the whole process (all llvmpipe threads), seconds: on a shared machine this is
+// steadier than wall-clock time.
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// A few poses along each world's taught path, cycled, so the figure is not one lucky view.
+struct Case {
+  const char* name;
+  double x0, y0, x1, y1, yaw_deg;
+};
+
+constexpr Case kCases[] = {{"room", 1.0, 1.5, 6.5, 1.5, 0.0},
+                           {"corridor", 1.0, 0.0, 29.0, 0.0, 0.0},
+                           {"room_corridor", 5.0, 3.0, 5.0, 7.1, 90.0},
+                           {"corridor_windows", 1.0, 0.0, 29.5, 0.0, 0.0}};
+
+void render_world(benchmark::State& state, const Case& c, bool per_fragment, bool trilinear) {
+  const std::string path =
+      std::string(MINAV_SOURCE_DIR) + "/worlds/" + c.name + "/" + c.name + ".glb";
+  const world::World w = world::load_world(path);
+  render::RenderOptions options;
+  options.per_fragment_lighting = per_fragment;
+  options.trilinear_filtering = trilinear;
+  if (const char* b = std::getenv("MINAV_GL_BACKEND")) {
+    options.backend = render::parse_gl_backend(b);
+  }
+  render::Renderer renderer(w, render::PinholeCamera::from_hfov(640, 480, 60.0), options);
+  const Eigen::Isometry3d X_RC = render::CameraMount{}.X_RC();
+  cv::Mat image;
+  renderer.render_gray_into(X_RC, image);  // warm-up: shader compilation, framebuffer
+  int i = 0;
+  const double cpu0 = process_cpu_s();
+  for (auto _ : state) {
+    const double s = (i++ % 16) / 15.0;
+    const Eigen::Isometry3d X_WR = render::planar_pose(
+        c.x0 + s * (c.x1 - c.x0), c.y0 + s * (c.y1 - c.y0), c.yaw_deg * M_PI / 180.0);
+    renderer.render_gray_into(X_WR * X_RC, image);
+    benchmark::DoNotOptimize(image.data);
+  }
+  state.counters["cpu_ms_per_frame"] =
+      1e3 * (process_cpu_s() - cpu0) / static_cast<double>(state.iterations());
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(renderer.description());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  struct Variant {
+    const char* name;
+    bool per_fragment, trilinear;
+  };
+  const Variant variants[] = {{"gray640x480", false, false},
+                              {"gray640x480_trilinear", false, true},
+                              {"gray640x480_per_fragment", true, false}};
+  for (const Variant& v : variants) {
+    for (const Case& c : kCases) {
+      benchmark::RegisterBenchmark(
+          (std::string(v.name) + "/" + c.name).c_str(),
+          [&c, v](benchmark::State& s) { render_world(s, c, v.per_fragment, v.trilinear); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
