@@ -16,7 +16,10 @@ struct Result {
 };
 
 Result run_minav(const std::string& args) {
-  const auto err = std::filesystem::temp_directory_path() / "minav_render_test_stderr.txt";
+  // One file per test case: ctest runs them in parallel processes.
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto err = std::filesystem::temp_directory_path() /
+                   (std::string("minav_render_test_") + info->name() + ".stderr");
   const std::string cmd =
       std::string(MINAV_BINARY_DIR) + "/bin/minav " + args + " >/dev/null 2>" + err.string();
   const int status = std::system(cmd.c_str());
@@ -42,7 +45,8 @@ TEST(RenderCommand, WritesTheImage) {
 }
 
 TEST(RenderCommand, MissingWorldExitsTwoNamingTheFile) {
-  const Result r = run_minav("render /nonexistent/nowhere.glb --pose 0,0,0 --out /tmp/x.png");
+  const Result r =
+      run_minav("render /nonexistent/nowhere.glb --pose 0,0,0 --out /nonexistent_dir/x.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.stderr_text.find("/nonexistent/nowhere.glb"), std::string::npos) << r.stderr_text;
 }
@@ -52,8 +56,8 @@ TEST(RenderCommand, MissingTextureExitsTwoNamingTheTexture) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "w.mtl") << "newmtl m\nKd 1 1 1\nmap_Kd gone_texture.jpg\n";
   std::ofstream(dir / "w.obj") << "mtllib w.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n";
-  const Result r =
-      run_minav("render " + (dir / "w.obj").string() + " --pose 0,0,0 --out /tmp/x.png");
+  const Result r = run_minav("render " + (dir / "w.obj").string() +
+                             " --pose 0,0,0 --out /nonexistent_dir/x.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.stderr_text.find("gone_texture.jpg"), std::string::npos) << r.stderr_text;
 }
@@ -62,7 +66,8 @@ TEST(RenderCommand, CorruptWorldExitsTwoWithAssimpReason) {
   const auto file = std::filesystem::path(MINAV_BINARY_DIR) / "test_data" / "cli_corrupt.glb";
   std::filesystem::create_directories(file.parent_path());
   std::ofstream(file) << "glTF not really";
-  const Result r = run_minav("render " + file.string() + " --pose 0,0,0 --out /tmp/x.png");
+  const Result r =
+      run_minav("render " + file.string() + " --pose 0,0,0 --out /nonexistent_dir/x.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.stderr_text.find("cli_corrupt.glb"), std::string::npos) << r.stderr_text;
   EXPECT_NE(r.stderr_text.find("cannot load world"), std::string::npos) << r.stderr_text;
@@ -70,7 +75,7 @@ TEST(RenderCommand, CorruptWorldExitsTwoWithAssimpReason) {
 
 TEST(RenderCommand, BadPoseExitsTwo) {
   const Result r = run_minav("render " + std::string(MINAV_SOURCE_DIR) +
-                             "/worlds/room/room.glb --pose 1,2 --out /tmp/x.png");
+                             "/worlds/room/room.glb --pose 1,2 --out /nonexistent_dir/x.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.stderr_text.find("--pose"), std::string::npos) << r.stderr_text;
 }

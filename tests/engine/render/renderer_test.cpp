@@ -34,8 +34,9 @@ Eigen::Vector2d centroid(const cv::Mat& gray) {
 
 // A square marker facing -x (parallel to the image plane of a camera looking along +x), textured
 // with a Gaussian spot so that its rendered intensity centroid is its centre's projection.
-std::string marker_world(const Eigen::Vector3d& centre, double side_m) {
-  const auto dir = test::test_dir("marker");
+// Each test writes its own folder: ctest runs test cases in parallel processes.
+std::string marker_world(const std::string& folder, const Eigen::Vector3d& centre, double side_m) {
+  const auto dir = test::test_dir(folder);
   std::filesystem::create_directories(dir);
   cv::Mat spot(64, 64, CV_8UC3);
   for (int y = 0; y < 64; ++y) {
@@ -68,7 +69,7 @@ Eigen::Isometry3d camera_at(double x, double y, double yaw_deg) {
 
 TEST(Renderer, MarkerRendersWherePinholeIntrinsicsPredict) {
   const Eigen::Vector3d p_W(3.0, 0.25, 0.75);
-  const world::World w = world::load_world(marker_world(p_W, 0.3), unlit_options());
+  const world::World w = world::load_world(marker_world("marker_hfov", p_W, 0.3), unlit_options());
   const Eigen::Isometry3d X_WC = camera_at(0.0, 0.0, 0.0);
   Eigen::Vector2d predicted_60, predicted_40;
   for (double hfov : {60.0, 40.0}) {
@@ -92,7 +93,8 @@ TEST(Renderer, MarkerRendersWherePinholeIntrinsicsPredict) {
 
 TEST(Renderer, ExplicitIntrinsicsWithOffCentrePrincipalPoint) {
   const Eigen::Vector3d p_W(2.5, -0.2, 0.3);
-  const world::World w = world::load_world(marker_world(p_W, 0.25), unlit_options());
+  const world::World w =
+      world::load_world(marker_world("marker_explicit", p_W, 0.25), unlit_options());
   render::PinholeCamera k;
   k.width = 200;
   k.height = 150;
@@ -110,8 +112,8 @@ TEST(Renderer, ExplicitIntrinsicsWithOffCentrePrincipalPoint) {
 }
 
 // A gray wall lit by a point light and the ambient term.
-world::World lit_wall_world() {
-  const auto dir = test::test_dir("lit_wall");
+world::World lit_wall_world(const std::string& folder) {
+  const auto dir = test::test_dir(folder);
   const std::string path =
       test::write_obj(dir, "wall",
                       {ObjQuad{"wall", "gray", {4, 3, -1}, {0, -6, 0}, {0, 0, 4}},
@@ -128,7 +130,7 @@ world::World lit_wall_world() {
 }
 
 TEST(Renderer, LightingScaleHalvesTheMeanIntensity) {
-  const world::World w = lit_wall_world();
+  const world::World w = lit_wall_world("lit_wall_vertex");
   render::Renderer r(w, render::PinholeCamera::from_hfov(160, 120, 60.0));
   const Eigen::Isometry3d X_WC = camera_at(0.0, 0.0, 0.0);
   const cv::Mat full = r.render_gray(X_WC);
@@ -147,7 +149,7 @@ TEST(Renderer, LightingScaleHalvesTheMeanIntensity) {
 }
 
 TEST(Renderer, PerFragmentLightingAlsoScales) {
-  const world::World w = lit_wall_world();
+  const world::World w = lit_wall_world("lit_wall_fragment");
   render::RenderOptions o;
   o.per_fragment_lighting = true;
   render::Renderer r(w, render::PinholeCamera::from_hfov(160, 120, 60.0), o);
