@@ -38,6 +38,11 @@ bool gl_backend_available(GlBackend backend) {
 namespace internal {
 namespace {
 
+// Which of our contexts is current on this thread. Each backend only knows its own current
+// context, so with an OSMesa and an EGL renderer in one thread neither could tell that the
+// other took over; this one pointer can.
+thread_local const GlContext* t_current = nullptr;
+
 class OsmesaContext final : public GlContext {
  public:
   OsmesaContext() {
@@ -64,7 +69,11 @@ class OsmesaContext final : public GlContext {
     // a colour buffer to make the context current.
     buffer_.assign(4 * 4 * 4, 0);
   }
-  ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsmesaContext() override {
+    if (t_current == this)
+      t_current = nullptr;
+    OSMesaDestroyContext(context_);
+  }
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
@@ -120,6 +129,8 @@ class EglContext final : public GlContext {
     }
   }
   ~EglContext() override {
+    if (t_current == this)
+      t_current = nullptr;
     if (eglGetCurrentContext() == context_) {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }

@@ -296,3 +296,34 @@ TEST(CameraEffects, OffByDefaultAndSeeded) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Renderer, EglBackendGivesTheSameImageAsOsmesa) {
+  using namespace minav;
+  if (!render::gl_backend_available(render::GlBackend::kEglSurfaceless)) {
+    GTEST_SKIP() << "built without EGL";
+  }
+  const world::World w =
+      world::load_world(std::string(MINAV_SOURCE_DIR) + "/worlds/corridor/corridor.glb");
+  const auto k = render::PinholeCamera::from_hfov(160, 120, 60.0);
+  render::RenderOptions egl;
+  egl.backend = render::GlBackend::kEglSurfaceless;
+  std::unique_ptr<render::Renderer> a;
+  try {
+    a = std::make_unique<render::Renderer>(w, k, egl);
+  } catch (const std::runtime_error& e) {
+    GTEST_SKIP() << "no EGL surfaceless context here: " << e.what();
+  }
+  render::Renderer b(w, k);
+  const Eigen::Isometry3d X_WC = camera_at(3.0, 0.1, 5.0);
+  // Alternating between the two contexts in one thread.
+  const cv::Mat from_egl = a->render_gray(X_WC);
+  const cv::Mat from_osmesa = b.render_gray(X_WC);
+  const cv::Mat again = a->render_gray(camera_at(3.0, 0.1, 5.0));
+  EXPECT_EQ(cv::norm(from_egl, from_osmesa, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(from_egl, again, cv::NORM_INF), 0.0);
+  EXPECT_NE(a->description().find("egl"), std::string::npos);
+}
+
+}  // namespace
