@@ -27,6 +27,7 @@ struct GpuMesh {
   GLuint ibo = 0;
   GLsizei index_count = 0;
   int material = 0;
+  bool baked = false;
 };
 
 struct GpuMaterial {
@@ -105,7 +106,8 @@ struct Renderer::Impl {
   }
 
   const Program& program(const ShaderVariant& v) {
-    const int key = (v.per_fragment_lighting ? 1 : 0) | (v.emissive ? 2 : 0) | (v.gray ? 4 : 0);
+    const int key = (v.per_fragment_lighting ? 1 : 0) | (v.emissive ? 2 : 0) | (v.gray ? 4 : 0) |
+                    (v.baked_lighting ? 8 : 0);
     if (auto it = programs.find(key); it != programs.end())
       return it->second;
     Program p;
@@ -197,18 +199,53 @@ struct Renderer::Impl {
     }
   }
 
-  GpuMesh upload_mesh(const world::Mesh& m, int material_offset) {
+  // The lighting() of the shaders (shaders.cpp), evaluated once for static geometry.
+  Eigen::Vector3f static_light(const Eigen::Vector3f& p, const Eigen::Vector3f& n) const {
+    Eigen::Vector3f sum = Eigen::Vector3f::Constant(static_cast<float>(ambient));
+    for (int i = 0; i < num_lights; ++i) {
+      const Eigen::Vector3f lp(light_pos[3 * i], light_pos[3 * i + 1], light_pos[3 * i + 2]);
+      const Eigen::Vector3f color(light_color[3 * i], light_color[3 * i + 1],
+                                  light_color[3 * i + 2]);
+      const Eigen::Vector3f dir(light_dir[3 * i], light_dir[3 * i + 1], light_dir[3 * i + 2]);
+      const float* q = &light_params[4 * static_cast<std::size_t>(i)];
+      const Eigen::Vector3f d = lp - p;
+      const float d2 = std::max(d.squaredNorm(), 1e-4f);
+      const Eigen::Vector3f l = d / std::sqrt(d2);
+      float k = std::max(n.dot(l), 0.0f) / d2;
+      if (q[1] > -1.5f) {
+        const float t = std::clamp(((-l).dot(dir) - q[1]) / (q[0] - q[1]), 0.0f, 1.0f);
+        k *= t * t * (3.0f - 2.0f * t);
+      }
+      if (q[2] > 0.0f) {
+        const float r = d2 / (q[2] * q[2]);
+        const float w = std::clamp(1.0f - r * r, 0.0f, 1.0f);
+        k *= w * w;
+      }
+      sum += k * color;
+    }
+    return sum;
+  }
+
+  GpuMesh upload_mesh(const world::Mesh& m, int material_offset, bool bake) {
     GpuMesh g;
     g.material = m.material + material_offset;
     g.index_count = static_cast<GLsizei>(m.indices.size());
+    g.baked = bake;
+    const int floats = bake ? 14 : 8;
     std::vector<float> interleaved;
-    interleaved.reserve(m.positions.size() * 8);
+    interleaved.reserve(m.positions.size() * static_cast<std::size_t>(floats));
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
       const Eigen::Vector2f uv = i < m.uvs.size() ? m.uvs[i] : Eigen::Vector2f::Zero();
       const Eigen::Vector3f n = i < m.normals.size() ? m.normals[i] : Eigen::Vector3f::UnitZ();
       interleaved.insert(interleaved.end(),
                          {m.positions[i].x(), m.positions[i].y(), m.positions[i].z(), n.x(), n.y(),
                           n.z(), uv.x(), uv.y()});
+      if (bake) {
+        const Eigen::Vector3f front = static_light(m.positions[i], n);
+        const Eigen::Vector3f back = static_light(m.positions[i], -n);
+        interleaved.insert(interleaved.end(),
+                           {front.x(), front.y(), front.z(), back.x(), back.y(), back.z()});
+      }
     }
     gl.GenVertexArrays(1, &g.vao);
     gl.BindVertexArray(g.vao);
@@ -221,7 +258,7 @@ struct Renderer::Impl {
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                   static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
                   m.indices.data(), GL_STATIC_DRAW);
-    const GLsizei stride = 8 * sizeof(float);
+    const GLsizei stride = floats * static_cast<GLsizei>(sizeof(float));
     gl.EnableVertexAttribArray(0);
     gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
     gl.EnableVertexAttribArray(1);
@@ -230,6 +267,14 @@ struct Renderer::Impl {
     gl.EnableVertexAttribArray(2);
     gl.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
                            reinterpret_cast<const void*>(6 * sizeof(float)));
+    if (bake) {
+      gl.EnableVertexAttribArray(3);
+      gl.VertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<const void*>(8 * sizeof(float)));
+      gl.EnableVertexAttribArray(4);
+      gl.VertexAttribPointer(4, 3, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<const void*>(11 * sizeof(float)));
+    }
     gl.BindVertexArray(0);
     return g;
   }
@@ -311,17 +356,19 @@ struct Renderer::Impl {
 
     // Two passes: lit-only materials, then emissive ones (another program).
     for (int pass = 0; pass < 2; ++pass) {
-      ShaderVariant v;
-      v.per_fragment_lighting = options.per_fragment_lighting;
-      v.emissive = pass == 1;
-      v.gray = gray;
       const Program* p = nullptr;
       auto draw_mesh = [&](const GpuMesh& m, const Eigen::Matrix4f& model) {
         const GpuMaterial& mat = materials[static_cast<std::size_t>(m.material)];
         if (mat.emissive_on != (pass == 1))
           return;
-        if (p == nullptr) {
-          p = &program(v);
+        ShaderVariant v;
+        v.per_fragment_lighting = options.per_fragment_lighting;
+        v.baked_lighting = m.baked;
+        v.emissive = pass == 1;
+        v.gray = gray;
+        const Program* wanted = &program(v);
+        if (p != wanted) {
+          p = wanted;
           gl.UseProgram(p->id);
           gl.UniformMatrix4fv(p->view_proj, 1, GL_FALSE, view_proj.data());
           gl.Uniform3f(p->eye, eye.x(), eye.y(), eye.z());
@@ -386,18 +433,18 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
   r.white_texture[0] = r.upload_texture(white, false);
   r.white_texture[1] = r.upload_texture(white, true);
   r.add_materials(world.materials);
+  r.pack_lights(world);  // before the meshes: static lighting is baked into their vertices
   for (const world::Mesh& m : world.meshes)
-    r.meshes.push_back(r.upload_mesh(m, 0));
+    r.meshes.push_back(r.upload_mesh(m, 0, !options.per_fragment_lighting));
   for (const world::Walker& w : world.walkers) {
     Impl::GpuWalker g;
     g.spec = w.spec;
     const int offset = static_cast<int>(r.materials.size());
     r.add_materials(w.materials);
     for (const world::Mesh& m : w.meshes)
-      g.meshes.push_back(r.upload_mesh(m, offset));
+      g.meshes.push_back(r.upload_mesh(m, offset, false));
     r.walkers.push_back(std::move(g));
   }
-  r.pack_lights(world);
   set_time(0.0);
 }
 

@@ -53,6 +53,12 @@ constexpr const char* kVertexBody = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
+#ifdef BAKED_LIGHTING
+layout(location = 3) in vec3 a_light_front;
+layout(location = 4) in vec3 a_light_back;
+uniform vec3 u_eye;
+uniform float u_lighting_scale;
+#endif
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
 out vec2 v_uv;
@@ -66,9 +72,11 @@ void main() {
   vec4 p = u_model * vec4(a_position, 1.0);
   vec3 n = normalize(mat3(u_model) * a_normal);
   v_uv = a_uv;
-#ifdef PER_FRAGMENT_LIGHTING
+#if defined(PER_FRAGMENT_LIGHTING)
   v_position = p.xyz;
   v_normal = n;
+#elif defined(BAKED_LIGHTING)
+  v_light = (dot(n, u_eye - p.xyz) >= 0.0 ? a_light_front : a_light_back) * u_lighting_scale;
 #else
   v_light = lighting(p.xyz, n);
 #endif

@@ -9,6 +9,9 @@ inline constexpr int kMaxLights = 32;
 /// Vertex and fragment sources for one variant.
 struct ShaderVariant {
   bool per_fragment_lighting = false;
+  /// Static geometry whose lighting was computed at load (attributes 3 and 4: the light on
+  /// the front and on the back face); only the lighting scale is applied per frame.
+  bool baked_lighting = false;
   bool emissive = false;
   bool gray = true;
 };
