@@ -83,7 +83,10 @@ class Loader {
         continue;
       buckets_[m].material = static_cast<int>(m);
       buckets_[m].name = world_.materials[m].name;
-      internal::subdivide_long_edges(buckets_[m], options_.max_render_edge_m);
+      // Unlit surfaces (black base colour: emissive windows, skies) need no lighting vertices.
+      if (world_.materials[m].base_color.maxCoeff() > 0.0f) {
+        internal::subdivide_long_edges(buckets_[m], options_.max_render_edge_m);
+      }
       world_.meshes.push_back(std::move(buckets_[m]));
     }
     if (world_.meshes.empty())

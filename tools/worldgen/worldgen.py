@@ -195,7 +195,8 @@ class World:
             # instead of saturated rings around each fixture.
             self.b.light(f"ceiling_light_{i}", (x, y, h - 0.05), intensity, kind="spot",
                          direction=(0, 0, -1), inner_deg=55.0, outer_deg=85.0)
-            quad(self.g(fix), (x - 0.3, y + 0.3, h - 0.005), (0.6, 0, 0), (0, -0.6, 0), 1.0)
+            quad(self.g(fix), (x - 0.3, y + 0.3, h - 0.005), (0.6, 0, 0), (0, -0.6, 0), 1.0,
+                 cell=1e9)
 
     def write(self, out_dir, size_text, path_text, path_points, notes=""):
         d = os.path.join(out_dir, self.name)
@@ -368,13 +369,14 @@ def corridor_windows(out):
     idx = w.b.add_image(out_tex)
     w.b.materials[w.b.material_index[od]]["emissiveTexture"] = {"index": idx}
     g = w.g(od, "outdoor_backdrop")
-    quad(g, (-12.0, 7.0, -1.0), (55.0, 0, 0), (0, 0, 15.0), uv_unit=True)
+    # Emissive surfaces need no lighting vertices: one quad each.
+    quad(g, (-12.0, 7.0, -1.0), (55.0, 0, 0), (0, 0, 15.0), uv_unit=True, cell=1e9)
     g.uvs[-1][:, 0] *= 2.0
     sky = w.mat("outdoor_sky", None, color=(0, 0, 0), emissive=(0.85, 0.9, 1.0),
                 what="sky above the backdrop (emissive, clouds)")
     sky_tex = tx.tint(tx.fractal(w.rng, 256, 256, 5, 2.0), (235, 238, 245), 0.3)
     w.b.materials[w.b.material_index[sky]]["emissiveTexture"] = {"index": w.b.add_image(sky_tex)}
-    quad(w.g(sky, "outdoor_sky"), (-12.0, 7.0, 14.0), (55.0, 0, 0), (0, -7.0, 0), 8.0)
+    quad(w.g(sky, "outdoor_sky"), (-12.0, 7.0, 14.0), (55.0, 0, 0), (0, -7.0, 0), 8.0, cell=1e9)
     w.content.append("outdoor (emissive, no lights needed): backdrop plane at y=7 from z=-1 to "
                      "14 and a sky plane at z=14; brightness set by the renderer's emissive "
                      "scale")
