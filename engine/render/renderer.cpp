@@ -1,5 +1,6 @@
 #include "engine/render/renderer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -7,6 +8,7 @@
 #include <string>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/log.hpp"
 #include "engine/render/gl_api.hpp"
@@ -25,11 +27,12 @@ struct GpuMesh {
   GLuint ibo = 0;
   GLsizei index_count = 0;
   int material = 0;
+  bool baked = false;
 };
 
 struct GpuMaterial {
-  GLuint base_texture = 0;
-  GLuint emissive_texture = 0;
+  GLuint base_texture[2] = {0, 0};  // colour, gray
+  GLuint emissive_texture[2] = {0, 0};
   Eigen::Vector3f base_color{1, 1, 1};
   Eigen::Vector3f emissive{0, 0, 0};
   bool emissive_on = false;
@@ -65,7 +68,7 @@ struct Renderer::Impl {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   };
   std::vector<GpuWalker> walkers;
-  GLuint white_texture = 0;
+  GLuint white_texture[2] = {0, 0};
 
   // Light uniforms, packed once.
   int num_lights = 0;
@@ -103,7 +106,8 @@ struct Renderer::Impl {
   }
 
   const Program& program(const ShaderVariant& v) {
-    const int key = (v.per_fragment_lighting ? 1 : 0) | (v.emissive ? 2 : 0) | (v.gray ? 4 : 0);
+    const int key = (v.per_fragment_lighting ? 1 : 0) | (v.emissive ? 2 : 0) | (v.gray ? 4 : 0) |
+                    (v.baked_lighting ? 8 : 0);
     if (auto it = programs.find(key); it != programs.end())
       return it->second;
     Program p;
@@ -144,16 +148,29 @@ struct Renderer::Impl {
     return programs.emplace(key, p).first->second;
   }
 
-  GLuint upload_texture(const cv::Mat& rgb) {
+  // Gray renders sample single-channel luminance textures (0.299 R + 0.587 G + 0.114 B, the
+  // same weights as the output conversion; exact for white lights), colour renders RGBA8: both
+  // are llvmpipe's fast sampling formats, unlike RGB8.
+  GLuint upload_texture(const cv::Mat& rgb, bool gray) {
     GLuint t = 0;
     gl.GenTextures(1, &t);
     gl.BindTexture(GL_TEXTURE_2D, t);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     // Image row 0 is the top; OpenGL's t = 0 is the bottom row (assimp flips glTF's v to match).
+    cv::Mat flipped;
+    cv::flip(rgb, flipped, 0);
     cv::Mat data;
-    cv::flip(rgb, data, 0);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, data.cols, data.rows, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                  data.data);
+    if (gray) {
+      cv::cvtColor(flipped, data, cv::COLOR_RGB2GRAY);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, data.cols, data.rows, 0, GL_RED, GL_UNSIGNED_BYTE,
+                    data.data);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_G, GL_RED);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_B, GL_RED);
+    } else {
+      cv::cvtColor(flipped, data, cv::COLOR_RGB2RGBA);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, data.cols, data.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    data.data);
+    }
     gl.GenerateMipmap(GL_TEXTURE_2D);
     gl.TexParameteri(
         GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
@@ -170,26 +187,65 @@ struct Renderer::Impl {
       g.base_color = m.base_color;
       g.emissive = m.emissive;
       g.emissive_on = m.is_emissive();
-      g.base_texture =
-          m.base_color_texture.empty() ? white_texture : upload_texture(m.base_color_texture);
-      g.emissive_texture =
-          m.emissive_texture.empty() ? white_texture : upload_texture(m.emissive_texture);
+      for (int gray = 0; gray < 2; ++gray) {
+        g.base_texture[gray] = m.base_color_texture.empty()
+                                   ? white_texture[gray]
+                                   : upload_texture(m.base_color_texture, gray == 1);
+        g.emissive_texture[gray] = m.emissive_texture.empty()
+                                       ? white_texture[gray]
+                                       : upload_texture(m.emissive_texture, gray == 1);
+      }
       materials.push_back(g);
     }
   }
 
-  GpuMesh upload_mesh(const world::Mesh& m, int material_offset) {
+  // The lighting() of the shaders (shaders.cpp), evaluated once for static geometry.
+  Eigen::Vector3f static_light(const Eigen::Vector3f& p, const Eigen::Vector3f& n) const {
+    Eigen::Vector3f sum = Eigen::Vector3f::Constant(static_cast<float>(ambient));
+    for (int i = 0; i < num_lights; ++i) {
+      const Eigen::Vector3f lp(light_pos[3 * i], light_pos[3 * i + 1], light_pos[3 * i + 2]);
+      const Eigen::Vector3f color(light_color[3 * i], light_color[3 * i + 1],
+                                  light_color[3 * i + 2]);
+      const Eigen::Vector3f dir(light_dir[3 * i], light_dir[3 * i + 1], light_dir[3 * i + 2]);
+      const float* q = &light_params[4 * static_cast<std::size_t>(i)];
+      const Eigen::Vector3f d = lp - p;
+      const float d2 = std::max(d.squaredNorm(), 1e-4f);
+      const Eigen::Vector3f l = d / std::sqrt(d2);
+      float k = std::max(n.dot(l), 0.0f) / d2;
+      if (q[1] > -1.5f) {
+        const float t = std::clamp(((-l).dot(dir) - q[1]) / (q[0] - q[1]), 0.0f, 1.0f);
+        k *= t * t * (3.0f - 2.0f * t);
+      }
+      if (q[2] > 0.0f) {
+        const float r = d2 / (q[2] * q[2]);
+        const float w = std::clamp(1.0f - r * r, 0.0f, 1.0f);
+        k *= w * w;
+      }
+      sum += k * color;
+    }
+    return sum;
+  }
+
+  GpuMesh upload_mesh(const world::Mesh& m, int material_offset, bool bake) {
     GpuMesh g;
     g.material = m.material + material_offset;
     g.index_count = static_cast<GLsizei>(m.indices.size());
+    g.baked = bake;
+    const int floats = bake ? 14 : 8;
     std::vector<float> interleaved;
-    interleaved.reserve(m.positions.size() * 8);
+    interleaved.reserve(m.positions.size() * static_cast<std::size_t>(floats));
     for (std::size_t i = 0; i < m.positions.size(); ++i) {
       const Eigen::Vector2f uv = i < m.uvs.size() ? m.uvs[i] : Eigen::Vector2f::Zero();
       const Eigen::Vector3f n = i < m.normals.size() ? m.normals[i] : Eigen::Vector3f::UnitZ();
       interleaved.insert(interleaved.end(),
                          {m.positions[i].x(), m.positions[i].y(), m.positions[i].z(), n.x(), n.y(),
                           n.z(), uv.x(), uv.y()});
+      if (bake) {
+        const Eigen::Vector3f front = static_light(m.positions[i], n);
+        const Eigen::Vector3f back = static_light(m.positions[i], -n);
+        interleaved.insert(interleaved.end(),
+                           {front.x(), front.y(), front.z(), back.x(), back.y(), back.z()});
+      }
     }
     gl.GenVertexArrays(1, &g.vao);
     gl.BindVertexArray(g.vao);
@@ -202,7 +258,7 @@ struct Renderer::Impl {
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                   static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
                   m.indices.data(), GL_STATIC_DRAW);
-    const GLsizei stride = 8 * sizeof(float);
+    const GLsizei stride = floats * static_cast<GLsizei>(sizeof(float));
     gl.EnableVertexAttribArray(0);
     gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
     gl.EnableVertexAttribArray(1);
@@ -211,6 +267,14 @@ struct Renderer::Impl {
     gl.EnableVertexAttribArray(2);
     gl.VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
                            reinterpret_cast<const void*>(6 * sizeof(float)));
+    if (bake) {
+      gl.EnableVertexAttribArray(3);
+      gl.VertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<const void*>(8 * sizeof(float)));
+      gl.EnableVertexAttribArray(4);
+      gl.VertexAttribPointer(4, 3, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<const void*>(11 * sizeof(float)));
+    }
     gl.BindVertexArray(0);
     return g;
   }
@@ -292,17 +356,19 @@ struct Renderer::Impl {
 
     // Two passes: lit-only materials, then emissive ones (another program).
     for (int pass = 0; pass < 2; ++pass) {
-      ShaderVariant v;
-      v.per_fragment_lighting = options.per_fragment_lighting;
-      v.emissive = pass == 1;
-      v.gray = gray;
       const Program* p = nullptr;
       auto draw_mesh = [&](const GpuMesh& m, const Eigen::Matrix4f& model) {
         const GpuMaterial& mat = materials[static_cast<std::size_t>(m.material)];
         if (mat.emissive_on != (pass == 1))
           return;
-        if (p == nullptr) {
-          p = &program(v);
+        ShaderVariant v;
+        v.per_fragment_lighting = options.per_fragment_lighting;
+        v.baked_lighting = m.baked;
+        v.emissive = pass == 1;
+        v.gray = gray;
+        const Program* wanted = &program(v);
+        if (p != wanted) {
+          p = wanted;
           gl.UseProgram(p->id);
           gl.UniformMatrix4fv(p->view_proj, 1, GL_FALSE, view_proj.data());
           gl.Uniform3f(p->eye, eye.x(), eye.y(), eye.z());
@@ -311,12 +377,12 @@ struct Renderer::Impl {
         gl.UniformMatrix4fv(p->model, 1, GL_FALSE, model.data());
         gl.Uniform3f(p->base_color, mat.base_color.x(), mat.base_color.y(), mat.base_color.z());
         gl.ActiveTexture(GL_TEXTURE0);
-        gl.BindTexture(GL_TEXTURE_2D, mat.base_texture);
+        gl.BindTexture(GL_TEXTURE_2D, mat.base_texture[gray ? 1 : 0]);
         if (pass == 1) {
           const Eigen::Vector3f e = mat.emissive * static_cast<float>(emissive_scale);
           gl.Uniform3f(p->emissive, e.x(), e.y(), e.z());
           gl.ActiveTexture(GL_TEXTURE1);
-          gl.BindTexture(GL_TEXTURE_2D, mat.emissive_texture);
+          gl.BindTexture(GL_TEXTURE_2D, mat.emissive_texture[gray ? 1 : 0]);
         }
         gl.BindVertexArray(m.vao);
         gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
@@ -364,20 +430,21 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
                   reinterpret_cast<const char*>(r.gl.GetString(GL_VERSION));
   r.projection = projection_matrix(camera, options.near_m, options.far_m);
   const cv::Mat white(1, 1, CV_8UC3, cv::Scalar(255, 255, 255));
-  r.white_texture = r.upload_texture(white);
+  r.white_texture[0] = r.upload_texture(white, false);
+  r.white_texture[1] = r.upload_texture(white, true);
   r.add_materials(world.materials);
+  r.pack_lights(world);  // before the meshes: static lighting is baked into their vertices
   for (const world::Mesh& m : world.meshes)
-    r.meshes.push_back(r.upload_mesh(m, 0));
+    r.meshes.push_back(r.upload_mesh(m, 0, !options.per_fragment_lighting));
   for (const world::Walker& w : world.walkers) {
     Impl::GpuWalker g;
     g.spec = w.spec;
     const int offset = static_cast<int>(r.materials.size());
     r.add_materials(w.materials);
     for (const world::Mesh& m : w.meshes)
-      g.meshes.push_back(r.upload_mesh(m, offset));
+      g.meshes.push_back(r.upload_mesh(m, offset, false));
     r.walkers.push_back(std::move(g));
   }
-  r.pack_lights(world);
   set_time(0.0);
 }
 

@@ -66,3 +66,6 @@ add_test(NAME cli_register_size_mismatch COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARG
   -P ${CMAKE_CURRENT_SOURCE_DIR}/register_cli.cmake)
 set_tests_properties(cli_register_ok cli_register_unreadable cli_register_size_mismatch
   PROPERTIES LABELS unit)
+minav_add_test(tools_render_command_test SOURCES render_command_test.cpp LIBS opencv_core
+  opencv_imgcodecs)
+add_dependencies(tools_render_command_test minav)
