@@ -30,8 +30,11 @@ void ControlParameters::validate() const {
 }
 
 bool has_maximum(const OmegaDerivatives& d) {
-  return std::isfinite(d.gradient) && std::isfinite(d.hessian) && d.hessian < 0.0;
+  return std::isfinite(d.gradient) && std::isfinite(d.hessian) && std::isfinite(d.offset_rad) &&
+         d.hessian < 0.0;
 }
+
+double newton_step(const OmegaDerivatives& d) { return d.offset_rad - d.gradient / d.hessian; }
 
 VelocityCommand compute_velocity(const ControlParameters& p, const OmegaDerivatives& to_next,
                                  const std::optional<OmegaDerivatives>& to_next_next) {
@@ -39,17 +42,17 @@ VelocityCommand compute_velocity(const ControlParameters& p, const OmegaDerivati
   double weighted_step = 0.0;
   double weight_sum = 0.0;
   if (has_maximum(to_next)) {
-    weighted_step += p.h1 * to_next.gradient / to_next.hessian;
+    weighted_step += p.h1 * newton_step(to_next);
     weight_sum += p.h1;
     ++command.terms_used;
   }
   if (to_next_next && has_maximum(*to_next_next) && p.h2 > 0.0) {
-    weighted_step += p.h2 * to_next_next->gradient / to_next_next->hessian;
+    weighted_step += p.h2 * newton_step(*to_next_next);
     weight_sum += p.h2;
     ++command.terms_used;
   }
   // eq. (26); with h1 + h2 = 1 and both terms the renormalization is the identity.
-  const double omega = weight_sum > 0.0 ? -p.lambda * weighted_step / weight_sum : 0.0;
+  const double omega = weight_sum > 0.0 ? p.lambda * weighted_step / weight_sum : 0.0;
   command.saturated = std::abs(omega) > p.max_omega_radps;
   command.omega_radps = std::clamp(omega, -p.max_omega_radps, p.max_omega_radps);
   command.turning = std::abs(command.omega_radps) > p.turn_omega_threshold_radps;

@@ -1,6 +1,7 @@
 #include "navigation/localization/key_image_switching.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,10 @@ void SwitchingParameters::validate() const {
   if (hold_frames < 1) {
     throw InputError("switching.hold_frames: expected at least 1, got " +
                      std::to_string(hold_frames));
+  }
+  if (!(passed_mi_drop_fraction >= 0.0 && passed_mi_drop_fraction < 1.0)) {
+    throw InputError("switching.passed_mi_drop_fraction: expected a value in [0, 1), got " +
+                     std::to_string(passed_mi_drop_fraction));
   }
   if (!(end_mi_drop_fraction > 0.0 && end_mi_drop_fraction < 1.0)) {
     throw InputError("switching.end_mi_drop_fraction: expected a value in (0, 1), got " +
@@ -44,6 +49,7 @@ void KeyImageSwitcher::reset_evidence() {
   switch_count_ = 0;
   end_count_ = 0;
   end_peak_mi_ = 0.0;
+  next_peak_mi_ = 0.0;
 }
 
 SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
@@ -65,7 +71,10 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   if (!both_low)
     blind_switch_armed_ = true;
   const bool blind_allowed = both_low && blind_switch_armed_;
-  if (mi_order || blind_allowed) {
+  if (std::isfinite(to_next.mi)) next_peak_mi_ = std::max(next_peak_mi_, to_next.mi);
+  const bool passed = parameters_.passed_mi_drop_fraction > 0.0 &&
+                      to_next.mi < (1.0 - parameters_.passed_mi_drop_fraction) * next_peak_mi_;
+  if (mi_order || blind_allowed || passed) {
     ++switch_count_;
   } else {
     switch_count_ = 0;
@@ -76,8 +85,8 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   // I_N becomes I_P, I_NN becomes I_N.
   ++previous_;
   reset_evidence();
-  if (mi_order)
-    return SwitchDecision::kSwitchMi;
+  if (mi_order) return SwitchDecision::kSwitchMi;
+  if (!both_low) return SwitchDecision::kSwitchPassed;
   blind_switch_armed_ = false;
   return SwitchDecision::kSwitchBothLow;
 }

@@ -17,6 +17,11 @@ struct SwitchingParameters {
   /// fraction below its running maximum (it passed the place of the last image) ...
   double end_mi_drop_fraction = 0.03;
   /// ... for hold_frames consecutive frames, or when its normalized value is below ε for as long.
+  /// A third switching criterion (an addition to the paper): the robot has passed I_N when
+  /// M̂I(I_a, I_N) has fallen this fraction below its maximum since I_N became the target.
+  /// Without it a robot that lags in a turn keeps matching I_N's heading better than I_NN's and
+  /// drives on past the turn (the MI order never flips). 0 disables it.
+  double passed_mi_drop_fraction = 0.10;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;
@@ -27,6 +32,7 @@ enum class SwitchDecision {
   kKeep,           ///< I_N stays the target.
   kSwitchMi,       ///< M̂I(I_a, I_NN) > M̂I(I_a, I_N) held: I_N becomes I_P, I_NN becomes I_N.
   kSwitchBothLow,  ///< Both normalized MI below ε held: the same switch.
+  kSwitchPassed,   ///< M̂I(I_a, I_N) fell below its maximum (I_N passed): the same switch.
   kEnd,            ///< I_N is the last key image and the robot has reached it: stop.
 };
 
@@ -62,6 +68,7 @@ class KeyImageSwitcher {
   int switch_count_ = 0;  // consecutive frames meeting a switching criterion
   int end_count_ = 0;     // consecutive frames meeting the arrival criterion
   double end_peak_mi_ = 0.0;
+  double next_peak_mi_ = 0.0;  // maximum of M̂I(I_a, I_N) since I_N became the target
   bool blind_switch_armed_ = true;
 };
 

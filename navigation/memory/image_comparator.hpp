@@ -19,11 +19,14 @@ struct Comparison {
 };
 
 /// MI between the current image and a reference image, and its first and second derivatives with
-/// respect to the robot's rotational velocity ω (positive = turn left, z up), eq. (11-12, 22-24).
+/// respect to the robot's rotation (positive = turn left, z up), eq. (11-12, 22-24), taken at a
+/// heading `offset_rad` away from the current one. The Newton step of eq. (25) toward the MI
+/// maximum is offset_rad - gradient / hessian (valid when hessian < 0).
 struct OmegaDerivatives {
-  double mi = 0.0;        ///< MI(I_a, I_k) without registration, in nats.
-  double gradient = 0.0;  ///< L_MIω = dMI/dω.
-  double hessian = 0.0;   ///< H_MIω = d²MI/dω²; negative near a maximum.
+  double mi = 0.0;          ///< MI(I_a turned by offset_rad, I_k), in nats.
+  double gradient = 0.0;    ///< L_MIω = dMI/dω at offset_rad.
+  double hessian = 0.0;     ///< H_MIω = d²MI/dω² at offset_rad; negative near a maximum.
+  double offset_rad = 0.0;  ///< Where the derivatives were taken (0 = the current heading).
 };
 
 /// The seam between the navigation rules (mapping, localization, switching, control) and the

@@ -1,5 +1,6 @@
 #include "navigation/memory/mi_comparator.hpp"
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
@@ -7,6 +8,12 @@
 #include "core/error.hpp"
 
 namespace minav::navigation {
+namespace {
+
+// A warm start older than this many frames is not trusted.
+constexpr long kRecentFrames = 2;
+
+}  // namespace
 
 void MiComparatorOptions::validate() const {
   if (bins < 2 || bins > 64) {
@@ -15,8 +22,8 @@ void MiComparatorOptions::validate() const {
   if (levels < 1 || levels > 8) {
     throw InputError("mi.levels: expected a value in [1, 8], got " + std::to_string(levels));
   }
-  if (omega_level < 0 || omega_level >= levels) {
-    throw InputError("mi.omega_level: expected a value in [0, levels), got " +
+  if (omega_level < 0 || omega_level > 8) {
+    throw InputError("mi.omega_level: expected a value in [0, 8], got " +
                      std::to_string(omega_level));
   }
   try {
@@ -34,6 +41,7 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
   // The registrations use the prepared references: same bins, no more levels.
   options_.fine.bins = options_.coarse.bins = options_.bins;
   options_.fine.levels = options_.coarse.levels = options_.levels;
+  omega_level_ = options_.omega_level;
 }
 
 void MiComparator::check_image(const cv::Mat& image, const char* what) const {
@@ -46,45 +54,82 @@ void MiComparator::check_image(const cv::Mat& image, const char* what) const {
 
 void MiComparator::add_reference(const cv::Mat& image) {
   check_image(image, "key image");
-  references_.emplace_back(image, camera_, ReferenceOptions{options_.bins, options_.levels});
-  last_translation_.emplace_back();
+  keys_.push_back(Key{image.clone(),
+                      ReferenceImage(image, camera_, ReferenceOptions{options_.bins, options_.levels}),
+                      std::nullopt, std::nullopt, -1});
+  omega_level_ = std::min(options_.omega_level, keys_.front().reference.stored_levels() - 1);
 }
 
 void MiComparator::set_current(const cv::Mat& image) {
   check_image(image, "current image");
   image.copyTo(current_);
+  ++frame_;
   current_self_mi_ = self_mutual_information(current_, options_.bins);
   // The same reduction as the references' pyramid (cv::pyrDown), so the sizes agree.
   current_omega_level_ = current_;
-  for (int l = 0; l < options_.omega_level; ++l) {
+  for (int l = 0; l < omega_level_; ++l) {
     cv::Mat down;
     cv::pyrDown(current_omega_level_, down);
     current_omega_level_ = down;
   }
 }
 
+Translation MiComparator::initial_guess(std::size_t k) {
+  Key& key = keys_[k];
+  // A registration of one of the last frames is the best start; an older one (e.g. from the
+  // initial localization, far back on the path) is not trusted over the neighbour's.
+  const auto recent = [&](const Key& other) {
+    return other.last && other.registered_frame >= frame_ - kRecentFrames;
+  };
+  if (recent(key)) return *key.last;
+  if (k == 0 || !recent(keys_[k - 1])) return key.last.value_or(Translation{});
+  // key_{k-1} = current moved by t_{k-1}; key_{k-1} = key_k moved by r_k; so key_k = current
+  // moved by t_{k-1} - r_k (translations compose by addition).
+  if (!key.relative) {
+    const RegistrationResult r = register_translation(key.image, keys_[k - 1].reference,
+                                                      options_.fine, Translation{}, &workspace_);
+    key.relative = Translation{r.tx, r.ty};
+  }
+  const Translation& previous = *keys_[k - 1].last;
+  return Translation{previous.tx - key.relative->tx, previous.ty - key.relative->ty};
+}
+
 Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
   if (current_.empty()) throw std::logic_error("MiComparator: compare before set_current");
-  const ReferenceImage& key = references_.at(reference);
+  Key& key = keys_.at(reference);
   const RegistrationOptions& opts =
       mode == RegistrationMode::kFine ? options_.fine : options_.coarse;
-  const RegistrationResult r =
-      register_translation(current_, key, opts, last_translation_[reference], &workspace_);
+  const RegistrationResult r = register_translation(current_, key.reference, opts,
+                                                    initial_guess(reference), &workspace_);
+  key.last = Translation{r.tx, r.ty};
+  key.registered_frame = frame_;
   Comparison c;
   c.mi = r.mi;
   c.nmi = current_self_mi_ > 0.0 ? r.mi / current_self_mi_ : 0.0;
   c.tx_px = r.tx;
   c.ty_px = r.ty;
   c.converged = r.converged;
-  last_translation_[reference] = Translation{r.tx, r.ty};
   return c;
 }
 
 OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
   if (current_.empty()) throw std::logic_error("MiComparator: derivatives before set_current");
-  const RotationDerivatives d =
-      references_.at(reference).rotation_derivatives(current_omega_level_, options_.omega_level);
-  return OmegaDerivatives{d.mi, d.gradient, d.hessian};
+  Key& key = keys_.at(reference);
+  const cv::Mat* current = &current_omega_level_;
+  double offset_rad = 0.0;
+  if (options_.omega_at_registration) {
+    if (key.registered_frame != frame_) (void)compare(reference, RegistrationMode::kCoarse);
+    // Turning left moves content right: a key image whose content sits at +tx from the current
+    // content is reached by turning left by atan(tx / fx).
+    const double scale = std::ldexp(1.0, -omega_level_);
+    const cv::Matx23d shift(1.0, 0.0, key.last->tx * scale, 0.0, 1.0, key.last->ty * scale);
+    cv::warpAffine(current_omega_level_, shifted_, shift, current_omega_level_.size(),
+                   cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    current = &shifted_;
+    offset_rad = std::atan(key.last->tx / camera_.fx);
+  }
+  const RotationDerivatives d = key.reference.rotation_derivatives(*current, omega_level_);
+  return OmegaDerivatives{d.mi, d.gradient, d.hessian, offset_rad};
 }
 
 }  // namespace minav::navigation

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 #include <vector>
 
 #include "navigation/camera_intrinsics.hpp"
@@ -15,9 +16,15 @@ namespace minav::navigation {
 struct MiComparatorOptions {
   int bins = kDefaultBins;  ///< Histogram bins N_c (the paper: 8).
   int levels = 3;           ///< Registration pyramid levels (the paper: 3), ending at full size.
-  /// Pyramid level at which the ω derivatives of eq. (22-24) are evaluated. Level 1 (half size)
-  /// widens the narrow basin of the MI maximum in heading and costs a quarter of level 0.
-  int omega_level = 1;
+  /// Pyramid level at which the ω derivatives of eq. (22-24) are evaluated (clamped to the
+  /// coarsest level the key images store). A coarser level widens the MI maximum and costs less.
+  int omega_level = 2;
+  /// Take the ω derivatives at the heading the coarse registration found (the current image
+  /// shifted by the registered translation), so the Newton step of eq. (25) starts at the MI
+  /// maximum's neighbourhood instead of the current heading. On sharp images the MI maximum in
+  /// heading is about one pixel wide: beyond it H > 0 and eq. (25) alone gives no usable step.
+  /// false = the paper's literal law, derivatives at the current heading.
+  bool omega_at_registration = true;
   RegistrationOptions fine = RegistrationOptions::fine();
   RegistrationOptions coarse = RegistrationOptions::coarse();
 
@@ -28,13 +35,14 @@ struct MiComparatorOptions {
 /// The image comparator built on navigation/mi and navigation/registration: each key image is
 /// prepared once (ReferenceImage: pyramid, derivatives); each frame registers against it, starting
 /// from the translation found for that key image on the previous frame (warm start, what makes a
-/// coarse registration of a few iterations enough). The normalization of section II.E is
-/// MI(I_a, I_a) of the current frame.
+/// coarse registration of a few iterations enough). A key image never registered before starts
+/// from its predecessor's translation composed with the translation between the two key images.
+/// The normalization of section II.E is MI(I_a, I_a) of the current frame.
 class MiComparator final : public ImageComparator {
  public:
   MiComparator(const CameraIntrinsics& camera, const MiComparatorOptions& options = {});
 
-  [[nodiscard]] std::size_t reference_count() const override { return references_.size(); }
+  [[nodiscard]] std::size_t reference_count() const override { return keys_.size(); }
   void add_reference(const cv::Mat& image) override;
   void set_current(const cv::Mat& image) override;
   [[nodiscard]] Comparison compare(std::size_t reference, RegistrationMode mode) override;
@@ -44,16 +52,27 @@ class MiComparator final : public ImageComparator {
   [[nodiscard]] double current_self_mi() const { return current_self_mi_; }
 
  private:
+  struct Key {
+    cv::Mat image;
+    ReferenceImage reference;
+    std::optional<Translation> last;      // registration of the latest frame compared with it
+    std::optional<Translation> relative;  // this key registered to the previous key
+    long registered_frame = -1;
+  };
+
   void check_image(const cv::Mat& image, const char* what) const;
+  Translation initial_guess(std::size_t k);
 
   CameraIntrinsics camera_;
   MiComparatorOptions options_;
-  std::vector<ReferenceImage> references_;
-  std::vector<Translation> last_translation_;  // warm start per key image
+  std::vector<Key> keys_;
   RegistrationWorkspace workspace_;
   cv::Mat current_;
-  cv::Mat current_omega_level_;  // current image at options_.omega_level
+  cv::Mat current_omega_level_;  // current image at the ω level
+  cv::Mat shifted_;              // scratch: the current image at the ω level, shifted
+  int omega_level_ = 0;          // effective ω level
   double current_self_mi_ = 0.0;
+  long frame_ = -1;
 };
 
 }  // namespace minav::navigation

@@ -63,7 +63,7 @@ TEST(PanoramaNavigator, FollowsTheTurnAndStopsAtTheEnd) {
     EXPECT_EQ(o.last.next, static_cast<int>(map.key_images.size()) - 1);
     EXPECT_NEAR(o.p, PanoramaPath::kFrames - 1, 4.0);
     EXPECT_LT(std::abs(o.heading_error_rad), 2.0 * kDeg);
-    EXPECT_LT(o.max_error_rad, 6.0 * kDeg);
+    EXPECT_LT(o.max_error_rad, 12.0 * kDeg);  // the lag of λ = 1 at 5 Hz in a 5 deg/s turn
     EXPECT_EQ(o.lost_frames, 0);
   }
 }

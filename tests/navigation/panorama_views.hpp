@@ -35,12 +35,14 @@ class PanoramaViews {
 
   /// The view of a camera looking at panorama column x0 when its heading is 0, turned by
   /// `heading_rad` (positive = left, so the window moves left and the content right) and moved
-  /// forward to a zoom of `zoom` (>= 1). The shift is fx * heading in image pixels at any zoom.
+  /// forward to a zoom of `zoom` (>= 1) about the window centre. The image shift of a heading is
+  /// fx * tan(heading) at zoom 1 and grows with the zoom (as if the scene came closer).
   /// x0 is in columns of the half-size panorama whatever the scale, so paths do not depend on it.
   cv::Mat view(double x0, double heading_rad, double zoom) const {
     // Panorama pixels per image pixel: the window is the image at zoom 1 for 160 x 120 views.
-    const double s = (scale_ / 0.5) * (160.0 / camera_.width) / zoom;
-    const double xc = x0 * (scale_ / 0.5) - camera_.fx * std::tan(heading_rad) * s;
+    const double s0 = (scale_ / 0.5) * (160.0 / camera_.width);
+    const double s = s0 / zoom;
+    const double xc = x0 * (scale_ / 0.5) - camera_.fx * std::tan(heading_rad) * s0;
     const double yc = 0.5 * (panorama_.rows - 1);
     cv::Matx23d m(s, 0.0, xc - camera_.cx * s, 0.0, s, yc - camera_.cy * s);
     cv::Mat out;
@@ -55,15 +57,18 @@ class PanoramaViews {
   double scale_ = 0.5;
 };
 
-/// A taught path through the panorama: straight (zooming in), a right turn of 60 degrees at
-/// 1.4 degrees per frame, straight again. Frame index p may be fractional.
+/// A taught path through the panorama: forward all along (zooming in from 1 to 2.2), straight,
+/// then a right turn of 1 degree per frame over 43 frames, then straight again. Frame index p may
+/// be fractional. The view depends only on the distance travelled (zoom) and the heading, so a
+/// robot that does not turn sees the scene ahead of it grow, as it would in a real turn.
 struct PanoramaPath {
   static constexpr double kDeg = std::numbers::pi / 180.0;
   static constexpr int kStraight1 = 30;
-  static constexpr double kTurnRateDeg = -1.4;
-  static constexpr int kTurnFrames = 43;  // ~60 degrees
+  static constexpr double kTurnRateDeg = -1.0;
+  static constexpr int kTurnFrames = 43;
   static constexpr int kStraight2 = 30;
   static constexpr int kFrames = kStraight1 + kTurnFrames + kStraight2;
+  static constexpr double kEndZoom = 2.2;
   double x0 = 200.0;  // panorama column seen at heading 0
 
   static double heading_rad(double p) {
@@ -71,10 +76,8 @@ struct PanoramaPath {
     return turn * kTurnRateDeg * kDeg;
   }
   static double zoom(double p) {
-    // Forward motion only on the straight parts: 1.0 -> 1.45, then 1.45 -> 2.1.
-    const double a = std::clamp(p, 0.0, static_cast<double>(kStraight1));
-    const double b = std::clamp(p - kStraight1 - kTurnFrames, 0.0, static_cast<double>(kStraight2));
-    return std::pow(1.45, a / kStraight1) * std::pow(2.1 / 1.45, b / kStraight2);
+    // Beyond the last taught frame the robot keeps moving forward.
+    return std::pow(kEndZoom, std::max(p, 0.0) / (kFrames - 1.0));
   }
   static bool in_turn(double p) { return p >= kStraight1 && p < kStraight1 + kTurnFrames; }
 };
