@@ -56,7 +56,8 @@ std::unique_ptr<ImageComparator> mi_comparator_for(const KeyImageMap& map, int o
   options.levels = map.parameters.levels;
   options.omega_level = std::min(omega_level, map.parameters.levels - 1);
   auto comparator = std::make_unique<MiComparator>(map.camera, options);
-  for (const KeyImage& key : map.key_images) comparator->add_reference(key.image);
+  for (const KeyImage& key : map.key_images)
+    comparator->add_reference(key.image);
   return comparator;
 }
 

@@ -34,7 +34,9 @@ bool has_maximum(const OmegaDerivatives& d) {
          d.hessian < 0.0;
 }
 
-double newton_step(const OmegaDerivatives& d) { return d.offset_rad - d.gradient / d.hessian; }
+double newton_step(const OmegaDerivatives& d) {
+  return d.offset_rad - d.gradient / d.hessian;
+}
 
 VelocityCommand compute_velocity(const ControlParameters& p, const OmegaDerivatives& to_next,
                                  const std::optional<OmegaDerivatives>& to_next_next) {

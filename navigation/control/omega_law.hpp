@@ -37,10 +37,11 @@ struct VelocityCommand {
 
 /// ω = -λ (h1 L(I_a, I_N)/H(I_a, I_N) + h2 L(I_a, I_NN)/H(I_a, I_NN)), eq. (26), each L/H ratio
 /// taken as the Newton step of newton_step() (derivatives evaluated at offset_rad, which the MI
-/// comparator sets from the registration); only the I_N term (eq. 25) when I_NN does not exist. A term whose Hessian is not negative is left out and the
-/// weights of the others renormalized; with no term left, ω = 0 and terms_used = 0 (the
-/// navigator's "lost" guard decides what to do). v is speed_mps, or turn_speed_mps when the
-/// commanded |ω| exceeds the turn threshold; ω is saturated to ±max_omega_radps.
+/// comparator sets from the registration); only the I_N term (eq. 25) when I_NN does not exist. A
+/// term whose Hessian is not negative is left out and the weights of the others renormalized; with
+/// no term left, ω = 0 and terms_used = 0 (the navigator's "lost" guard decides what to do). v is
+/// speed_mps, or turn_speed_mps when the commanded |ω| exceeds the turn threshold; ω is saturated
+/// to ±max_omega_radps.
 [[nodiscard]] VelocityCommand compute_velocity(const ControlParameters& parameters,
                                                const OmegaDerivatives& to_next,
                                                const std::optional<OmegaDerivatives>& to_next_next);

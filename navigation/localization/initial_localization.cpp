@@ -35,7 +35,24 @@ InitialLocalization bracket_from_mi(std::vector<double> mi) {
   return result;
 }
 
-InitialLocalization localize_initially(ImageComparator& comparator) {
+InitialLocalization bracket_from_mi_ratio(std::vector<double> mi, double best_to_previous_mi,
+                                          double best_to_next_mi) {
+  InitialLocalization result = bracket_from_mi(std::move(mi));
+  const std::size_t best = result.best;
+  if (best == 0 || best + 1 == result.mi.size())
+    return result;  // one side only
+  const auto ratio = [](double to_current, double to_key) {
+    const double r = to_current / to_key;
+    return std::isfinite(r) ? r : -std::numeric_limits<double>::infinity();
+  };
+  const bool next_side = ratio(result.mi[best + 1], best_to_next_mi) >=
+                         ratio(result.mi[best - 1], best_to_previous_mi);
+  result.previous = next_side ? best : best - 1;
+  result.next = result.previous + 1;
+  return result;
+}
+
+InitialLocalization localize_initially(ImageComparator& comparator, BracketRule rule) {
   const std::size_t count = comparator.reference_count();
   std::vector<double> mi(count);
   std::vector<double> nmi(count);
@@ -44,7 +61,13 @@ InitialLocalization localize_initially(ImageComparator& comparator) {
     mi[k] = c.mi;
     nmi[k] = c.nmi;
   }
-  InitialLocalization result = bracket_from_mi(std::move(mi));
+  InitialLocalization result = bracket_from_mi(mi);
+  const std::size_t best = result.best;
+  if (rule == BracketRule::kKeyToKeyRatio && best > 0 && best + 1 < count) {
+    const double to_previous = comparator.compare_references(best, best - 1).mi;
+    const double to_next = comparator.compare_references(best, best + 1).mi;
+    result = bracket_from_mi_ratio(std::move(mi), to_previous, to_next);
+  }
   result.nmi = std::move(nmi);
   return result;
 }

@@ -17,12 +17,31 @@ struct InitialLocalization {
   std::vector<double> nmi;   ///< The same, normalized by MI(I_a, I_a).
 };
 
-/// Initial localization (section II.D): the current image (already set on the comparator) is
-/// registered in fine mode to every reference; the maximum MI gives I_k and the neighbour of I_k
-/// with the larger MI fixes the pair (I_P, I_N). Needs at least two references.
-[[nodiscard]] InitialLocalization localize_initially(ImageComparator& comparator);
+/// How the side of I_k is chosen once I_k is known.
+enum class BracketRule {
+  /// The paper's rule: the neighbour with the second-highest MI. With unevenly spaced key images
+  /// (sparse on straight parts, dense in turns) the closer neighbour wins even when the image is
+  /// on the other side of I_k.
+  kSecondHighestMi,
+  /// Each neighbour's MI with I_a relative to its MI with I_k: on the side where I_a lies, I_a is
+  /// closer to the neighbour than I_k is, so the ratio M̂I(I_a, I_n) / M̂I(I_k, I_n) is the larger
+  /// one whatever the spacing. Costs two fine registrations between key images.
+  kKeyToKeyRatio,
+};
 
-/// The decision alone, on given per-key-image MI values (at least two).
+/// Initial localization (section II.D): the current image (already set on the comparator) is
+/// registered in fine mode to every reference; the maximum MI gives I_k and `rule` picks the
+/// neighbour that fixes the pair (I_P, I_N). Needs at least two references.
+[[nodiscard]] InitialLocalization localize_initially(
+    ImageComparator& comparator, BracketRule rule = BracketRule::kKeyToKeyRatio);
+
+/// The paper's decision alone, on given per-key-image MI values (at least two).
 [[nodiscard]] InitialLocalization bracket_from_mi(std::vector<double> mi);
+
+/// The key-to-key ratio decision: `mi` per key image with I_a, and the MI of I_k with its
+/// previous and next neighbours (ignored where the neighbour does not exist).
+[[nodiscard]] InitialLocalization bracket_from_mi_ratio(std::vector<double> mi,
+                                                        double best_to_previous_mi,
+                                                        double best_to_next_mi);
 
 }  // namespace minav::navigation

@@ -71,7 +71,8 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   if (!both_low)
     blind_switch_armed_ = true;
   const bool blind_allowed = both_low && blind_switch_armed_;
-  if (std::isfinite(to_next.mi)) next_peak_mi_ = std::max(next_peak_mi_, to_next.mi);
+  if (std::isfinite(to_next.mi))
+    next_peak_mi_ = std::max(next_peak_mi_, to_next.mi);
   const bool passed = parameters_.passed_mi_drop_fraction > 0.0 &&
                       to_next.mi < (1.0 - parameters_.passed_mi_drop_fraction) * next_peak_mi_;
   if (mi_order || blind_allowed || passed) {
@@ -85,8 +86,10 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   // I_N becomes I_P, I_NN becomes I_N.
   ++previous_;
   reset_evidence();
-  if (mi_order) return SwitchDecision::kSwitchMi;
-  if (!both_low) return SwitchDecision::kSwitchPassed;
+  if (mi_order)
+    return SwitchDecision::kSwitchMi;
+  if (!both_low)
+    return SwitchDecision::kSwitchPassed;
   blind_switch_armed_ = false;
   return SwitchDecision::kSwitchBothLow;
 }

@@ -52,6 +52,10 @@ class ImageComparator {
   /// Registers the current image to reference `reference` (eq. 8-9).
   [[nodiscard]] virtual Comparison compare(std::size_t reference, RegistrationMode mode) = 0;
 
+  /// Registers reference `a` (as the current image) to reference `b`, fine mode. The current image
+  /// is left as it was.
+  [[nodiscard]] virtual Comparison compare_references(std::size_t a, std::size_t b) = 0;
+
   /// MI and its derivatives with respect to ω between the current image and `reference`.
   [[nodiscard]] virtual OmegaDerivatives omega_derivatives(std::size_t reference) = 0;
 };

@@ -1,5 +1,6 @@
 #include "navigation/memory/mi_comparator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -54,9 +55,10 @@ void MiComparator::check_image(const cv::Mat& image, const char* what) const {
 
 void MiComparator::add_reference(const cv::Mat& image) {
   check_image(image, "key image");
-  keys_.push_back(Key{image.clone(),
-                      ReferenceImage(image, camera_, ReferenceOptions{options_.bins, options_.levels}),
-                      std::nullopt, std::nullopt, -1});
+  keys_.push_back(
+      Key{image.clone(),
+          ReferenceImage(image, camera_, ReferenceOptions{options_.bins, options_.levels}),
+          std::nullopt, std::nullopt, -1});
   omega_level_ = std::min(options_.omega_level, keys_.front().reference.stored_levels() - 1);
 }
 
@@ -74,15 +76,20 @@ void MiComparator::set_current(const cv::Mat& image) {
   }
 }
 
-Translation MiComparator::initial_guess(std::size_t k) {
+Translation MiComparator::initial_guess(std::size_t k, RegistrationMode mode) {
   Key& key = keys_[k];
   // A registration of one of the last frames is the best start; an older one (e.g. from the
   // initial localization, far back on the path) is not trusted over the neighbour's.
   const auto recent = [&](const Key& other) {
     return other.last && other.registered_frame >= frame_ - kRecentFrames;
   };
-  if (recent(key)) return *key.last;
-  if (k == 0 || !recent(keys_[k - 1])) return key.last.value_or(Translation{});
+  if (recent(key))
+    return *key.last;
+  // The fine mode searches widely around its start: zero is the safe one.
+  if (mode == RegistrationMode::kFine)
+    return Translation{};
+  if (k == 0 || !recent(keys_[k - 1]))
+    return key.last.value_or(Translation{});
   // key_{k-1} = current moved by t_{k-1}; key_{k-1} = key_k moved by r_k; so key_k = current
   // moved by t_{k-1} - r_k (translations compose by addition).
   if (!key.relative) {
@@ -95,30 +102,50 @@ Translation MiComparator::initial_guess(std::size_t k) {
 }
 
 Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
-  if (current_.empty()) throw std::logic_error("MiComparator: compare before set_current");
+  if (current_.empty())
+    throw std::logic_error("MiComparator: compare before set_current");
   Key& key = keys_.at(reference);
   const RegistrationOptions& opts =
       mode == RegistrationMode::kFine ? options_.fine : options_.coarse;
   const RegistrationResult r = register_translation(current_, key.reference, opts,
-                                                    initial_guess(reference), &workspace_);
+                                                    initial_guess(reference, mode), &workspace_);
   key.last = Translation{r.tx, r.ty};
   key.registered_frame = frame_;
+  return to_comparison(r, current_self_mi_, mode);
+}
+
+Comparison MiComparator::to_comparison(const RegistrationResult& r, double self_mi,
+                                       RegistrationMode mode) const {
+  const double overlap = mode == RegistrationMode::kCoarse
+                             ? 1.0
+                             : std::max(0.0, 1.0 - std::abs(r.tx) / camera_.width) *
+                                   std::max(0.0, 1.0 - std::abs(r.ty) / camera_.height);
   Comparison c;
-  c.mi = r.mi;
-  c.nmi = current_self_mi_ > 0.0 ? r.mi / current_self_mi_ : 0.0;
+  c.mi = r.mi * overlap;
+  c.nmi = self_mi > 0.0 ? c.mi / self_mi : 0.0;
   c.tx_px = r.tx;
   c.ty_px = r.ty;
   c.converged = r.converged;
   return c;
 }
 
+Comparison MiComparator::compare_references(std::size_t a, std::size_t b) {
+  const Key& from = keys_.at(a);
+  const RegistrationResult r = register_translation(from.image, keys_.at(b).reference,
+                                                    options_.fine, Translation{}, &workspace_);
+  return to_comparison(r, self_mutual_information(from.image, options_.bins),
+                       RegistrationMode::kFine);
+}
+
 OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
-  if (current_.empty()) throw std::logic_error("MiComparator: derivatives before set_current");
+  if (current_.empty())
+    throw std::logic_error("MiComparator: derivatives before set_current");
   Key& key = keys_.at(reference);
   const cv::Mat* current = &current_omega_level_;
   double offset_rad = 0.0;
   if (options_.omega_at_registration) {
-    if (key.registered_frame != frame_) (void)compare(reference, RegistrationMode::kCoarse);
+    if (key.registered_frame != frame_)
+      (void)compare(reference, RegistrationMode::kCoarse);
     // Turning left moves content right: a key image whose content sits at +tx from the current
     // content is reached by turning left by atan(tx / fx).
     const double scale = std::ldexp(1.0, -omega_level_);

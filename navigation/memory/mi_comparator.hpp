@@ -38,6 +38,14 @@ struct MiComparatorOptions {
 /// coarse registration of a few iterations enough). A key image never registered before starts
 /// from its predecessor's translation composed with the translation between the two key images.
 /// The normalization of section II.E is MI(I_a, I_a) of the current frame.
+///
+/// In fine mode (mapping, initial localization: wide search) the reported M̂I is the MI of the
+/// overlapping part times the fraction of the image it covers: the registration's MI is
+/// normalized by the number of overlapping pixels, so a sliver of overlap at a large translation
+/// can score higher than the true match (seen on the panorama tests, where a 117 px shift of a
+/// 160 px image won the initial localization). In coarse mode (switching between neighbouring key
+/// images, small translations) it is the registration's MI as is: weighting it there penalizes
+/// the already turned I_NN in a turn and delays the switch.
 class MiComparator final : public ImageComparator {
  public:
   MiComparator(const CameraIntrinsics& camera, const MiComparatorOptions& options = {});
@@ -46,6 +54,7 @@ class MiComparator final : public ImageComparator {
   void add_reference(const cv::Mat& image) override;
   void set_current(const cv::Mat& image) override;
   [[nodiscard]] Comparison compare(std::size_t reference, RegistrationMode mode) override;
+  [[nodiscard]] Comparison compare_references(std::size_t a, std::size_t b) override;
   [[nodiscard]] OmegaDerivatives omega_derivatives(std::size_t reference) override;
 
   /// MI(I_a, I_a) of the current frame, in nats.
@@ -61,7 +70,9 @@ class MiComparator final : public ImageComparator {
   };
 
   void check_image(const cv::Mat& image, const char* what) const;
-  Translation initial_guess(std::size_t k);
+  Comparison to_comparison(const RegistrationResult& r, double self_mi,
+                           RegistrationMode mode) const;
+  Translation initial_guess(std::size_t k, RegistrationMode mode);
 
   CameraIntrinsics camera_;
   MiComparatorOptions options_;

@@ -57,8 +57,14 @@ class FakeComparator final : public ImageComparator {
 
   Comparison compare(std::size_t reference, RegistrationMode mode) override {
     mode == RegistrationMode::kFine ? ++fine_calls_ : ++coarse_calls_;
-    const FakeView& a = views_.at(current_);
-    const FakeView& k = views_.at(references_.at(reference));
+    return compare_views(views_.at(current_), views_.at(references_.at(reference)));
+  }
+
+  Comparison compare_references(std::size_t a, std::size_t b) override {
+    return compare_views(views_.at(references_.at(a)), views_.at(references_.at(b)));
+  }
+
+  Comparison compare_views(const FakeView& a, const FakeView& k) const {
     Comparison c;
     c.converged = true;
     if (a.blank || k.blank) {

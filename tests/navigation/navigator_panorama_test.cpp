@@ -38,10 +38,14 @@ Outcome drive(const PanoramaViews& views, const KeyImageMap& map, double start_p
   for (int step = 0; step < 400; ++step) {
     const double offset = heading - PanoramaPath::heading_rad(o.p);
     o.last = navigator.step(testing::path_view(views, path, o.p, offset), step * kDt_s);
-    if (o.last.state == NavigatorState::kFinished) break;
-    if (o.last.state == NavigatorState::kLost) ++o.lost_frames;
-    if (o.last.switched) ++o.switches;
-    if (step > 15) o.max_error_rad = std::max(o.max_error_rad, std::abs(offset));
+    if (o.last.state == NavigatorState::kFinished)
+      break;
+    if (o.last.state == NavigatorState::kLost)
+      ++o.lost_frames;
+    if (o.last.switched)
+      ++o.switches;
+    if (step > 15)
+      o.max_error_rad = std::max(o.max_error_rad, std::abs(offset));
     o.p += o.last.v_mps * kDt_s * kFramesPerMetre;
     heading += o.last.omega_radps * kDt_s;
   }
@@ -54,11 +58,12 @@ TEST(PanoramaNavigator, FollowsTheTurnAndStopsAtTheEnd) {
   const KeyImageMap map = testing::map_panorama_path(views);
   for (double offset_deg : {3.0, -3.0}) {
     const Outcome o = drive(views, map, 1.0, offset_deg * kDeg);
-    std::printf("start %+.0f deg: state %s at frame %.1f of %d, heading error %.2f deg (max %.2f), "
-                "%d switches over %zu key images, %d lost frames\n",
-                offset_deg, to_string(o.last.state), o.p, PanoramaPath::kFrames - 1,
-                o.heading_error_rad / kDeg, o.max_error_rad / kDeg, o.switches,
-                map.key_images.size(), o.lost_frames);
+    std::printf(
+        "start %+.0f deg: state %s at frame %.1f of %d, heading error %.2f deg (max %.2f), "
+        "%d switches over %zu key images, %d lost frames\n",
+        offset_deg, to_string(o.last.state), o.p, PanoramaPath::kFrames - 1,
+        o.heading_error_rad / kDeg, o.max_error_rad / kDeg, o.switches, map.key_images.size(),
+        o.lost_frames);
     EXPECT_EQ(o.last.state, NavigatorState::kFinished);
     EXPECT_EQ(o.last.next, static_cast<int>(map.key_images.size()) - 1);
     EXPECT_NEAR(o.p, PanoramaPath::kFrames - 1, 4.0);

@@ -24,9 +24,11 @@ inline KeyImageMap map_panorama_path(const PanoramaViews& views, const MappingPa
   options.levels = p.levels;
   MiComparator comparator(views.camera(), options);
   KeyImageSelector selector(p, views.camera(), comparator);
-  for (int i = 0; i < PanoramaPath::kFrames; ++i) selector.add_frame(path_view(views, path, i));
+  for (int i = 0; i < PanoramaPath::kFrames; ++i)
+    selector.add_frame(path_view(views, path, i));
   KeyImageMap map = selector.finish();
-  if (records) *records = selector.records();
+  if (records)
+    *records = selector.records();
   return map;
 }
 

@@ -24,7 +24,8 @@ class PanoramaViews {
       : camera_(CameraIntrinsics::from_hfov(width, height, hfov_deg)) {
     const std::string file = std::string(MINAV_SOURCE_DIR) + "/tests/data/navigation/panorama.png";
     const cv::Mat full = cv::imread(file, cv::IMREAD_GRAYSCALE);
-    if (full.empty()) throw std::runtime_error("cannot read " + file);
+    if (full.empty())
+      throw std::runtime_error("cannot read " + file);
     scale_ = panorama_scale;
     cv::resize(full, panorama_, cv::Size(), panorama_scale, panorama_scale,
                panorama_scale < 1.0 ? cv::INTER_AREA : cv::INTER_CUBIC);

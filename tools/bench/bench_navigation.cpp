@@ -28,7 +28,8 @@ struct Fixture {
     map = minav::navigation::testing::map_panorama_path(views);
     const PanoramaPath path;
     for (double p = 0.5; p < PanoramaPath::kFrames - 1; p += 1.0) {
-      frames.push_back(minav::navigation::testing::path_view(views, path, p, 2.0 * PanoramaPath::kDeg));
+      frames.push_back(
+          minav::navigation::testing::path_view(views, path, p, 2.0 * PanoramaPath::kDeg));
     }
   }
   static Fixture& get() {

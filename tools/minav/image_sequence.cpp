@@ -14,18 +14,21 @@ std::vector<std::filesystem::path> list_images(const std::filesystem::path& fold
     throw InputError(where_what(folder.string(), "not a folder"));
   }
   static const std::set<std::string> kExtensions = {".png", ".jpg", ".jpeg", ".pgm",
-                                                    ".ppm", ".bmp", ".tif", ".tiff"};
+                                                    ".ppm", ".bmp", ".tif",  ".tiff"};
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    if (!entry.is_regular_file()) continue;
+    if (!entry.is_regular_file())
+      continue;
     std::string ext = entry.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (kExtensions.contains(ext)) files.push_back(entry.path());
+    if (kExtensions.contains(ext))
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end(),
             [](const auto& a, const auto& b) { return a.filename() < b.filename(); });
-  if (files.empty()) throw InputError(where_what(folder.string(), "no image files in this folder"));
+  if (files.empty())
+    throw InputError(where_what(folder.string(), "no image files in this folder"));
   return files;
 }
 
@@ -39,7 +42,8 @@ cv::Mat read_gray(const std::filesystem::path& file) {
   } catch (const cv::Exception&) {
     image.release();
   }
-  if (image.empty()) throw InputError(where_what(file.string(), "cannot read the image"));
+  if (image.empty())
+    throw InputError(where_what(file.string(), "cannot read the image"));
   return image;
 }
 

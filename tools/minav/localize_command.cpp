@@ -32,7 +32,8 @@ int run_localize(const LocalizeOptions& o) {
   mi.levels = map.parameters.levels;
   mi.omega_level = 0;
   navigation::MiComparator comparator(map.camera, mi);
-  for (const navigation::KeyImage& key : map.key_images) comparator.add_reference(key.image);
+  for (const navigation::KeyImage& key : map.key_images)
+    comparator.add_reference(key.image);
   comparator.set_current(image);
   const navigation::InitialLocalization found = navigation::localize_initially(comparator);
 

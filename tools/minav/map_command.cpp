@@ -28,13 +28,16 @@ struct MapOptions {
 int run_map(const MapOptions& o) {
   std::vector<std::filesystem::path> files;
   if (!o.dir.empty()) {
-    if (!o.images.empty()) throw InputError("map: give either IMAGES or --dir, not both");
+    if (!o.images.empty())
+      throw InputError("map: give either IMAGES or --dir, not both");
     files = list_images(o.dir);
   } else {
-    if (o.images.empty()) throw InputError("map: no images (give IMAGES... or --dir DIR)");
+    if (o.images.empty())
+      throw InputError("map: no images (give IMAGES... or --dir DIR)");
     files.assign(o.images.begin(), o.images.end());
   }
-  if (o.every < 1) throw InputError("map: --every expects a positive integer");
+  if (o.every < 1)
+    throw InputError("map: --every expects a positive integer");
   o.mapping.validate();
 
   // The camera is fixed by the first image; every other one must have its size.
@@ -53,18 +56,18 @@ int run_map(const MapOptions& o) {
   for (std::size_t i = 0; i < files.size(); i += static_cast<std::size_t>(o.every)) {
     const cv::Mat image = i == 0 ? first : read_gray(files[i]);
     if (image.size() != first.size()) {
-      throw InputError(where_what(files[i].string(), "image is " + std::to_string(image.cols) +
-                                                         " x " + std::to_string(image.rows) +
-                                                         ", the first one is " +
-                                                         std::to_string(first.cols) + " x " +
-                                                         std::to_string(first.rows)));
+      throw InputError(where_what(
+          files[i].string(), "image is " + std::to_string(image.cols) + " x " +
+                                 std::to_string(image.rows) + ", the first one is " +
+                                 std::to_string(first.cols) + " x " + std::to_string(first.rows)));
     }
     selector.add_frame(image);
     ++used;
   }
   navigation::KeyImageMap map = selector.finish();
   // Renumber the source frames into the original list.
-  for (navigation::KeyImage& key : map.key_images) key.source_frame *= o.every;
+  for (navigation::KeyImage& key : map.key_images)
+    key.source_frame *= o.every;
   map.frame_count = files.size();
   navigation::save_map(map, o.out);
 

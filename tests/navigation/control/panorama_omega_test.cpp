@@ -29,7 +29,8 @@ TEST(PanoramaOmega, YawedLeftTurnsRightAndYawedRightTurnsLeft) {
     for (double deg : {1.0, 2.0, 3.0}) {
       // Yawed LEFT of the key: the key's content is seen shifted RIGHT; ω must be negative.
       EXPECT_LT(omega_for(views, x0, deg * kDeg), 0.0) << "x0 " << x0 << ", " << deg << " deg left";
-      EXPECT_GT(omega_for(views, x0, -deg * kDeg), 0.0) << "x0 " << x0 << ", " << deg << " deg right";
+      EXPECT_GT(omega_for(views, x0, -deg * kDeg), 0.0)
+          << "x0 " << x0 << ", " << deg << " deg right";
     }
   }
 }
@@ -43,9 +44,9 @@ TEST(PanoramaOmega, RepeatedStepsBringTheHeadingBack) {
     for (int i = 0; i < 8; ++i) {
       comparator.set_current(views.view(400.0, heading, 1.2));
       // ω over one second of a 5 Hz loop (gain 1 per frame would be a full Newton step).
-      heading += 0.5 * compute_velocity(ControlParameters{}, comparator.omega_derivatives(0),
-                                        std::nullopt)
-                           .omega_radps;
+      heading +=
+          0.5 * compute_velocity(ControlParameters{}, comparator.omega_derivatives(0), std::nullopt)
+                    .omega_radps;
     }
     EXPECT_LT(std::abs(heading), 0.5 * kDeg) << "from " << start_deg << " deg";
   }

@@ -63,5 +63,32 @@ TEST(InitialLocalization, FromAnyPlaceOnThePathPicksTheBracketingKeyImages) {
   EXPECT_GT(fake.fine_calls(), 0);
 }
 
+TEST(InitialLocalization, KeyToKeyRatioFindsTheSideWhereThePapersRuleCannot) {
+  // Key images at 0, 1.0 and 1.1 m; the camera at 0.6 m is between the first two, but the third
+  // is closer to it than the first: the second-highest MI points to the wrong side.
+  FakeComparator fake;
+  for (double s : {0.0, 1.0, 1.1})
+    fake.add_reference(fake.image_of({s, 0.0}));
+  fake.set_current(fake.image_of({0.6, 0.0}));
+  const InitialLocalization paper = localize_initially(fake, BracketRule::kSecondHighestMi);
+  EXPECT_EQ(paper.best, 1u);
+  EXPECT_EQ(paper.previous, 1u);
+  EXPECT_EQ(paper.next, 2u);
+  const InitialLocalization ratio = localize_initially(fake, BracketRule::kKeyToKeyRatio);
+  EXPECT_EQ(ratio.best, 1u);
+  EXPECT_EQ(ratio.previous, 0u);
+  EXPECT_EQ(ratio.next, 1u);
+  // And it agrees with the paper's rule on evenly spaced key images.
+  fake.set_current(fake.image_of({1.07, 0.0}));
+  EXPECT_EQ(localize_initially(fake, BracketRule::kKeyToKeyRatio).previous, 1u);
+}
+
+TEST(BracketFromMiRatio, PicksTheNeighbourThatTheImageIsCloserToThanTheBestKeyImageIs) {
+  // mi with I_a: 0.5, 0.9, 0.6; key 1 with key 0: 0.4, with key 2: 0.8.
+  const auto r = bracket_from_mi_ratio({0.5, 0.9, 0.6}, 0.4, 0.8);
+  EXPECT_EQ(r.previous, 0u);  // 0.5 / 0.4 > 0.6 / 0.8
+  EXPECT_EQ(bracket_from_mi_ratio({0.5, 0.9, 0.6}, 0.6, 0.5).previous, 1u);
+}
+
 }  // namespace
 }  // namespace minav::navigation

@@ -35,7 +35,8 @@ TEST(PanoramaMapping, KeyImagesAreOrderedAndDenserInTheTurn) {
   // In the turn the heading criterion is what fires: 1.4 degrees per frame, 3 degrees allowed.
   int large_transform = 0;
   for (const SelectionRecord& r : records) {
-    if (r.reason == SelectionReason::kLargeTransform) ++large_transform;
+    if (r.reason == SelectionReason::kLargeTransform)
+      ++large_transform;
     if (PanoramaPath::in_turn(static_cast<double>(r.frame)) && r.reason == SelectionReason::kNone &&
         r.frame > PanoramaPath::kStraight1 + 2) {
       EXPECT_LT(r.heading_change_deg, 3.0 + 1e-9) << "frame " << r.frame;
