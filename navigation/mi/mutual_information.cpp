@@ -79,6 +79,14 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
   return internal::mi_from_joint(hist.data(), n, static_cast<double>(current.rows) * current.cols);
 }
 
+void make_codes(ReferenceImage::Level& level, int bins) {
+  const float to_code = 255.0f / static_cast<float>(bins - 1);
+  level.code.resize(level.v.size());
+  for (size_t i = 0; i < level.v.size(); ++i) {
+    level.code[i] = static_cast<uint8_t>(std::clamp(std::lround(level.v[i] * to_code), 0L, 255L));
+  }
+}
+
 // Central differences with the border replicated (clamped indices).
 void derivatives(ReferenceImage::Level& level) {
   const int w = level.width;
@@ -123,8 +131,23 @@ double mutual_information(const cv::Mat& current, const cv::Mat& reference, int 
 double mutual_information_shifted(const cv::Mat& current, const cv::Mat& reference, double tx,
                                   double ty, int bins) {
   check_pair(current, reference);
-  const ReferenceImage prepared(reference, ReferenceOptions{bins, 1});
-  return prepared.mi(current, tx, ty, 0);
+  internal::check_bins(bins);
+  // Only the scaled reference intensities are needed for a value.
+  ReferenceImage::Level level;
+  cv::Mat ref_scaled, cur_scaled;
+  internal::scale_image(reference, bins, ref_scaled);
+  internal::scale_image(current, bins, cur_scaled);
+  level.width = reference.cols;
+  level.height = reference.rows;
+  level.v.assign(ref_scaled.ptr<float>(0), ref_scaled.ptr<float>(0) + ref_scaled.total());
+  make_codes(level, bins);
+  internal::HistogramScratch scratch;
+  internal::Evaluation e;
+  internal::PaddedImage padded_cur;
+  internal::pad_image(cur_scaled, padded_cur);
+  internal::evaluate_translation(level, bins, padded_cur, tx, ty, internal::Order::kValue, 1,
+                                 scratch, e);
+  return e.mi;
 }
 
 double self_mutual_information(const cv::Mat& image, int bins) {
@@ -211,13 +234,16 @@ void ReferenceImage::build(const cv::Mat& reference) {
     level.width = scaled.cols;
     level.height = scaled.rows;
     level.v.assign(scaled.ptr<float>(0), scaled.ptr<float>(0) + scaled.total());
+    make_codes(level, options_.bins);
     derivatives(level);
     // The Hessian at alignment, d2 MI(ref, ref(x + delta)) / d delta2 at 0: negative definite,
     // the fallback of the Newton steps where the exact Hessian is not (far from the maximum).
     internal::HistogramScratch scratch;
     internal::Evaluation e;
-    internal::evaluate_translation(level, options_.bins, level.v.data(), 0.0, 0.0,
-                                   internal::Order::kHessian, 1, scratch, e);
+    internal::PaddedImage self;
+    internal::pad_image(scaled, self);
+    internal::evaluate_translation(level, options_.bins, self, 0.0, 0.0, internal::Order::kHessian,
+                                   1, scratch, e);
     level.self_translation_hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
     if (has_intrinsics_) {
       const CameraIntrinsics k = level_intrinsics(intrinsics_, l);
@@ -284,8 +310,10 @@ double ReferenceImage::mi(const cv::Mat& current, double tx, double ty, int leve
   const cv::Mat cur = current_at_level(current, *this, level);
   internal::HistogramScratch scratch;
   internal::Evaluation e;
-  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins,
-                                 cur.ptr<float>(0), tx, ty, internal::Order::kValue, 1, scratch, e);
+  internal::PaddedImage padded_cur;
+  internal::pad_image(cur, padded_cur);
+  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins, padded_cur, tx,
+                                 ty, internal::Order::kValue, 1, scratch, e);
   return e.mi;
 }
 
@@ -311,9 +339,10 @@ TranslationDerivatives ReferenceImage::translation_derivatives(const cv::Mat& cu
   const cv::Mat cur = current_at_level(current, *this, level);
   internal::HistogramScratch scratch;
   internal::Evaluation e;
-  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins,
-                                 cur.ptr<float>(0), tx, ty, internal::Order::kHessian, 1, scratch,
-                                 e);
+  internal::PaddedImage padded_cur;
+  internal::pad_image(cur, padded_cur);
+  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins, padded_cur, tx,
+                                 ty, internal::Order::kHessian, 1, scratch, e);
   TranslationDerivatives d;
   d.mi = e.mi;
   d.gradient = Eigen::Vector2d(e.gradient[0], e.gradient[1]);

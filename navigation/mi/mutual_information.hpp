@@ -19,6 +19,7 @@
 //   hessian < 0 (the caller must check the sign of hessian).
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -36,7 +37,7 @@ inline constexpr int kDefaultBins = 8;
                                         int bins = kDefaultBins);
 
 /// MI of `current` translated by (tx, ty) pixels against `reference`: the current image is
-/// sampled at x - t with bilinear interpolation, i.e. its content moved by +t (right, down), and
+/// sampled at x - t by cubic convolution (Keys), i.e. its content moved by +t (right, down), and
 /// only pixels whose sample lies inside the current image count (normalization by valid samples).
 /// With the registration sign convention, MI is maximal at the t returned by
 /// register_translation(current, reference).
@@ -132,7 +133,10 @@ class ReferenceImage {
   struct Level {
     int width = 0;
     int height = 0;
-    std::vector<float> v;              ///< Scaled intensity in [0, bins - 1].
+    std::vector<float> v;  ///< Scaled intensity in [0, bins - 1] (derivatives).
+    /// Gray code of each pixel: v rounded to the nearest of 256 levels, c = v 255 / (bins - 1)
+    /// (exact at level 0 for an 8-bit image); the histograms use it.
+    std::vector<uint8_t> code;
     std::vector<float> gx, gy;         ///< dv/du, dv/dv (central differences, pixels).
     std::vector<float> gxx, gxy, gyy;  ///< Second derivatives of v.
     std::vector<float> xn, yn;         ///< Normalized coordinates per column / row (intrinsics).

@@ -2,6 +2,7 @@
 add_executable(minav
   main.cpp
   json_output.cpp
+  register_command.cpp
   image_sequence.cpp
   map_command.cpp
   localize_command.cpp)
