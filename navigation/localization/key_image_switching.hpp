@@ -21,7 +21,7 @@ struct SwitchingParameters {
   /// M̂I(I_a, I_N) has fallen this fraction below its maximum since I_N became the target.
   /// Without it a robot that lags in a turn keeps matching I_N's heading better than I_NN's and
   /// drives on past the turn (the MI order never flips). 0 disables it.
-  double passed_mi_drop_fraction = 0.10;
+  double passed_mi_drop_fraction = 0.05;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;

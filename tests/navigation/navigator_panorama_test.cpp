@@ -29,9 +29,9 @@ struct Outcome {
 };
 
 Outcome drive(const PanoramaViews& views, const KeyImageMap& map, double start_p,
-              double start_offset_rad) {
+              double start_offset_rad, const NavigatorParameters& parameters = {}) {
   const PanoramaPath path;
-  Navigator navigator(map, NavigatorParameters{});
+  Navigator navigator(map, parameters);
   Outcome o;
   o.p = start_p;
   double heading = PanoramaPath::heading_rad(start_p) + start_offset_rad;
@@ -71,6 +71,20 @@ TEST(PanoramaNavigator, FollowsTheTurnAndStopsAtTheEnd) {
     EXPECT_LT(o.max_error_rad, 12.0 * kDeg);  // the lag of λ = 1 at 5 Hz in a 5 deg/s turn
     EXPECT_EQ(o.lost_frames, 0);
   }
+}
+
+TEST(PanoramaNavigator, WithoutThePassedCriterionTheRobotDrivesPastTheTurn) {
+  // The paper's two switching criteria alone: lagging in the turn, the robot keeps matching I_N's
+  // heading better than I_NN's, the MI order never flips, and it leaves the path.
+  const PanoramaViews views;
+  const KeyImageMap map = testing::map_panorama_path(views);
+  NavigatorParameters paper;
+  paper.switching.passed_mi_drop_fraction = 0.0;
+  const Outcome o = drive(views, map, 1.0, 3.0 * kDeg, paper);
+  std::printf("paper's criteria only: state %s at frame %.1f, heading error %.2f deg\n",
+              to_string(o.last.state), o.p, o.heading_error_rad / kDeg);
+  EXPECT_NE(o.last.state, NavigatorState::kFinished);
+  EXPECT_GT(std::abs(o.heading_error_rad), 20.0 * kDeg);
 }
 
 }  // namespace
