@@ -13,3 +13,8 @@ add_test(NAME cli_register_size_mismatch COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARG
   -P ${CMAKE_CURRENT_SOURCE_DIR}/register_cli.cmake)
 set_tests_properties(cli_register_ok cli_register_unreadable cli_register_size_mismatch
   PROPERTIES LABELS unit)
+
+# minav map / minav localize on a folder of views cut from the navigation test panorama.
+minav_add_test(cli_map_localize_test SOURCES map_localize_cli_test.cpp
+  LIBS minav_navigation opencv_imgcodecs nlohmann_json::nlohmann_json)
+add_dependencies(cli_map_localize_test minav)
