@@ -29,19 +29,23 @@ struct Outcome {
 };
 
 Outcome drive(const PanoramaViews& views, const KeyImageMap& map, double start_p,
-              double start_offset_rad) {
+              double start_offset_rad, const NavigatorParameters& parameters = {}) {
   const PanoramaPath path;
-  Navigator navigator(map, NavigatorParameters{});
+  Navigator navigator(map, parameters);
   Outcome o;
   o.p = start_p;
   double heading = PanoramaPath::heading_rad(start_p) + start_offset_rad;
   for (int step = 0; step < 400; ++step) {
     const double offset = heading - PanoramaPath::heading_rad(o.p);
     o.last = navigator.step(testing::path_view(views, path, o.p, offset), step * kDt_s);
-    if (o.last.state == NavigatorState::kFinished) break;
-    if (o.last.state == NavigatorState::kLost) ++o.lost_frames;
-    if (o.last.switched) ++o.switches;
-    if (step > 15) o.max_error_rad = std::max(o.max_error_rad, std::abs(offset));
+    if (o.last.state == NavigatorState::kFinished)
+      break;
+    if (o.last.state == NavigatorState::kLost)
+      ++o.lost_frames;
+    if (o.last.switched)
+      ++o.switches;
+    if (step > 15)
+      o.max_error_rad = std::max(o.max_error_rad, std::abs(offset));
     o.p += o.last.v_mps * kDt_s * kFramesPerMetre;
     heading += o.last.omega_radps * kDt_s;
   }
@@ -54,18 +58,33 @@ TEST(PanoramaNavigator, FollowsTheTurnAndStopsAtTheEnd) {
   const KeyImageMap map = testing::map_panorama_path(views);
   for (double offset_deg : {3.0, -3.0}) {
     const Outcome o = drive(views, map, 1.0, offset_deg * kDeg);
-    std::printf("start %+.0f deg: state %s at frame %.1f of %d, heading error %.2f deg (max %.2f), "
-                "%d switches over %zu key images, %d lost frames\n",
-                offset_deg, to_string(o.last.state), o.p, PanoramaPath::kFrames - 1,
-                o.heading_error_rad / kDeg, o.max_error_rad / kDeg, o.switches,
-                map.key_images.size(), o.lost_frames);
+    std::printf(
+        "start %+.0f deg: state %s at frame %.1f of %d, heading error %.2f deg (max %.2f), "
+        "%d switches over %zu key images, %d lost frames\n",
+        offset_deg, to_string(o.last.state), o.p, PanoramaPath::kFrames - 1,
+        o.heading_error_rad / kDeg, o.max_error_rad / kDeg, o.switches, map.key_images.size(),
+        o.lost_frames);
     EXPECT_EQ(o.last.state, NavigatorState::kFinished);
     EXPECT_EQ(o.last.next, static_cast<int>(map.key_images.size()) - 1);
     EXPECT_NEAR(o.p, PanoramaPath::kFrames - 1, 4.0);
     EXPECT_LT(std::abs(o.heading_error_rad), 2.0 * kDeg);
-    EXPECT_LT(o.max_error_rad, 6.0 * kDeg);
+    EXPECT_LT(o.max_error_rad, 12.0 * kDeg);  // the lag of λ = 1 at 5 Hz in a 5 deg/s turn
     EXPECT_EQ(o.lost_frames, 0);
   }
+}
+
+TEST(PanoramaNavigator, WithoutThePassedCriterionTheRobotDrivesPastTheTurn) {
+  // The paper's two switching criteria alone: lagging in the turn, the robot keeps matching I_N's
+  // heading better than I_NN's, the MI order never flips, and it leaves the path.
+  const PanoramaViews views;
+  const KeyImageMap map = testing::map_panorama_path(views);
+  NavigatorParameters paper;
+  paper.switching.passed_mi_drop_fraction = 0.0;
+  const Outcome o = drive(views, map, 1.0, 3.0 * kDeg, paper);
+  std::printf("paper's criteria only: state %s at frame %.1f, heading error %.2f deg\n",
+              to_string(o.last.state), o.p, o.heading_error_rad / kDeg);
+  EXPECT_NE(o.last.state, NavigatorState::kFinished);
+  EXPECT_GT(std::abs(o.heading_error_rad), 20.0 * kDeg);
 }
 
 }  // namespace

@@ -69,3 +69,8 @@ set_tests_properties(cli_register_ok cli_register_unreadable cli_register_size_m
 minav_add_test(tools_render_command_test SOURCES render_command_test.cpp LIBS opencv_core
   opencv_imgcodecs)
 add_dependencies(tools_render_command_test minav)
+
+# minav map / minav localize on a folder of views cut from the navigation test panorama.
+minav_add_test(cli_map_localize_test SOURCES map_localize_cli_test.cpp
+  LIBS minav_navigation opencv_imgcodecs nlohmann_json::nlohmann_json)
+add_dependencies(cli_map_localize_test minav)
