@@ -110,6 +110,15 @@ std::string metrics_json_text(const RunMetrics& m) {
   j["phases"] = Json{{"teach", phase_json(m.teach)},
                      {"mapping", phase_json(m.mapping)},
                      {"repeat", phase_json(m.repeat)}};
+  // Wall time per part of each simulated phase, for profiling (not reproducible bytes).
+  j["profile_s"] = Json{{"teach", Json{{"setup", m.teach_profile.setup_s},
+                                       {"physics", m.teach_profile.physics_s},
+                                       {"render", m.teach_profile.render_s},
+                                       {"mapping", m.teach_profile.client_s}}},
+                        {"repeat", Json{{"setup", m.repeat_profile.setup_s},
+                                        {"physics", m.repeat_profile.physics_s},
+                                        {"render", m.repeat_profile.render_s},
+                                        {"navigation", m.repeat_profile.client_s}}}};
   j["collisions"] = m.collisions;
   j["lost_frames"] = m.lost_frames;
   j["thresholds"] = Json{{"max_lateral_drift_m", m.thresholds.max_lateral_drift_m},

@@ -28,6 +28,15 @@ struct PhaseTiming {
   }
 };
 
+/// Wall-clock time spent in each part of a phase's loop (for profiling; never part of a result
+/// that must be reproducible).
+struct PhaseProfile {
+  double physics_s = 0.0;  ///< Bullet steps, walkers, command shaping.
+  double render_s = 0.0;   ///< Rendering and readback.
+  double client_s = 0.0;   ///< The sink (mapping) or the controller (navigation).
+  double setup_s = 0.0;    ///< Loading the world, creating the GL context and uploading.
+};
+
 /// Everything metrics.json reports about a run.
 struct RunMetrics {
   std::string scenario;  ///< Scenario name.
@@ -43,6 +52,8 @@ struct RunMetrics {
   PhaseTiming teach;
   PhaseTiming mapping;
   PhaseTiming repeat;
+  PhaseProfile teach_profile;   ///< Where the teach phase's wall time went (client: mapping).
+  PhaseProfile repeat_profile;  ///< Where the repeat phase's wall time went (client: navigation).
   int collisions = 0;
   int lost_frames = 0;
   PassConfig thresholds;  ///< The pass block used.

@@ -41,15 +41,6 @@ class RepeatController {
   virtual ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray) = 0;
 };
 
-/// Wall-clock time spent in each part of a phase's loop (for profiling; never part of a result
-/// that must be reproducible).
-struct PhaseProfile {
-  double physics_s = 0.0;  ///< Bullet steps, walkers, command shaping.
-  double render_s = 0.0;   ///< Rendering and readback.
-  double client_s = 0.0;   ///< The sink (mapping) or the controller (navigation).
-  double setup_s = 0.0;    ///< Loading the world, creating the GL context and uploading.
-};
-
 /// What one simulated phase produced.
 struct PhaseResult {
   std::vector<StampedPose> ground_truth;  ///< Robot base pose, every trajectory period.

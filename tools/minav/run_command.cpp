@@ -174,6 +174,8 @@ int run_scenario(const RunOptions& options) {
   metrics.teach.sim_time_s = teach.timing.sim_time_s;
   metrics.teach.wall_time_s = teach.timing.wall_time_s - mapping.wall_time_s();
   metrics.repeat = repeat.timing;
+  metrics.teach_profile = teach.profile;
+  metrics.repeat_profile = repeat.profile;
   engine::write_metrics_json(out.metrics(), metrics);
 
   if (!options.no_plots)

@@ -53,8 +53,8 @@ TEST(MetricsJson, HasTheDocumentedFieldsInOrder) {
   const std::vector<std::string> expected{
       "scenario",     "passed",        "reached_end", "lateral_drift_m", "key_images",
       "teach_frames", "repeat_frames", "sim_time_s",  "wall_time_s",     "real_time_factor",
-      "phases",       "collisions",    "lost_frames", "thresholds",      "end_reason",
-      "failures",     "seed"};
+      "phases",       "profile_s",     "collisions",  "lost_frames",     "thresholds",
+      "end_reason",   "failures",      "seed"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["scenario"], "room");
   EXPECT_EQ(j["passed"], false);
