@@ -12,6 +12,15 @@
 #include <EGL/eglext.h>
 #endif
 
+#if defined(__SANITIZE_ADDRESS__)
+// OSMesa keeps the framebuffer it creates for each context in a global list that it never
+// frees (and Mesa's EGL/LLVM keep a few allocations until exit): not leaks of ours, so
+// LeakSanitizer is told to ignore what these libraries allocate.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\nleak:libEGL_mesa.so\nleak:swrast_dri.so\nleak:libLLVM\n";
+}
+#endif
+
 namespace minav::render {
 
 GlBackend parse_gl_backend(const std::string& name) {
@@ -124,7 +133,6 @@ class EglContext final : public GlContext {
                                       EGL_NONE};
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attribs);
     if (context_ == EGL_NO_CONTEXT) {
-      eglTerminate(display_);
       throw std::runtime_error("EGL: cannot create an OpenGL 3.3 core context");
     }
   }
@@ -135,7 +143,8 @@ class EglContext final : public GlContext {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
     eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    // No eglTerminate: every renderer gets the same surfaceless display, and terminating it
+    // would pull it from under the other renderers' contexts.
   }
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
