@@ -2,11 +2,13 @@
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
+#include <random>
 #include <sstream>
 #include <string>
 
 #include "core/error.hpp"
 #include "engine/render/camera.hpp"
+#include "engine/render/camera_effects.hpp"
 #include "engine/render/image_stats.hpp"
 #include "engine/render/renderer.hpp"
 #include "engine/world/world.hpp"
@@ -28,11 +30,12 @@ struct RenderArgs {
   double camera_height_m = 0.45;
   double camera_forward_m = 0.15;
   double camera_pitch_deg = 0.0;
-  double time_s = 0.0;
   bool color = false;
   bool per_fragment = false;
   std::string backend = "osmesa";
   std::string up_axis = "y";
+  render::CameraEffects effects;
+  std::uint64_t seed = 1;
 };
 
 std::array<double, 3> parse_pose(const std::string& text) {
@@ -78,7 +81,6 @@ int run_render(const RenderArgs& a) {
   render::Renderer renderer(w, camera, ro);
   renderer.set_lighting_scale(a.lighting);
   renderer.set_emissive_scale(a.emissive);
-  renderer.set_time(a.time_s);
   render::CameraMount mount;
   mount.height_m = a.camera_height_m;
   mount.forward_m = a.camera_forward_m;
@@ -86,8 +88,11 @@ int run_render(const RenderArgs& a) {
   const Eigen::Isometry3d X_WR =
       render::planar_pose(pose[0], pose[1], pose[2] * std::numbers::pi / 180.0);
   const Eigen::Isometry3d X_WC = X_WR * mount.X_RC();
-  const cv::Mat gray = renderer.render_gray(X_WC);
-  const cv::Mat image = a.color ? renderer.render_color(X_WC) : gray;
+  cv::Mat gray = renderer.render_gray(X_WC);
+  cv::Mat image = a.color ? renderer.render_color(X_WC) : gray;
+  // Camera effects (off unless asked for) draw from one seeded generator.
+  std::mt19937_64 rng(a.seed);
+  render::apply_camera_effects(image, a.effects, rng);
   bool written = false;
   try {
     written = cv::imwrite(a.out, image);
@@ -131,10 +136,14 @@ Command add_render_command(CLI::App& root) {
                   "Camera ahead of the robot origin, m");
   app->add_option("--camera-pitch-deg", args->camera_pitch_deg,
                   "Camera pitch, degrees (+ looks down)");
-  app->add_option("--time", args->time_s, "Simulated time (walker poses), s");
   app->add_option("--backend", args->backend, "OpenGL backend: osmesa or egl");
   app->add_option("--up-axis", args->up_axis, "Up axis of the file: y (glTF, OBJ) or z");
   app->add_flag("--color", args->color, "Write a colour image instead of gray");
+  app->add_option("--noise-sigma", args->effects.noise_sigma, "Sensor noise, gray levels (off: 0)");
+  app->add_option("--gain", args->effects.gain, "Camera gain (off: 1)");
+  app->add_option("--exposure", args->effects.exposure, "Exposure factor (off: 1)");
+  app->add_option("--vignetting", args->effects.vignetting, "Vignetting strength (off: 0)");
+  app->add_option("--seed", args->seed, "Seed of the camera-effect noise");
   app->add_flag("--per-fragment-lighting", args->per_fragment,
                 "Light per fragment, not per vertex");
   return Command{app, [args] { return run_render(*args); }};
