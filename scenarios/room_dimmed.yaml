@@ -1,20 +1,17 @@
-# Navigation inside a room with dimmed lights at repeat (paper Fig. 6): taught at full lighting,
-# repeated with every light at 40 %.
-#
-# PLACEHOLDER GEOMETRY: same path as room.yaml (room of about 8 m x 6 m centred on the origin);
-# fix both together to the final worlds/room/room.glb.
+# Navigation inside a room with dimmed lights at repeat (paper Fig. 6): the path of room.yaml,
+# taught at full lighting and repeated with every light at 40 %.
 name: room_dimmed
 description: Teach at lighting 1.0, repeat at 0.4 (paper Fig. 6).
 world: ../worlds/room/room.glb
 seed: 2
 camera: {width: 640, height: 480, hfov_deg: 60, height_m: 0.45, forward_m: 0.15, pitch_deg: 0}
 teach:
-  waypoints: [[-2.5, -1.5], [1.0, -1.5], [2.2, -0.9], [2.6, 0.3], [2.2, 1.5]]
+  waypoints: [[1.0, 1.5], [6.5, 1.5], [6.5, 4.5], [2.0, 4.5]]
   speed_mps: 0.3
   camera_rate_hz: 15
   lighting: 1.0
 repeat:
-  start: {x: -2.5, y: -1.55, yaw_deg: -1.5}
+  start: {x: 1.0, y: 1.45, yaw_deg: -1.5}   # 5 cm right of the taught start
   speed_mps: 0.08
   turn_speed_mps: 0.05
   camera_rate_hz: 5
