@@ -7,7 +7,8 @@ world: ../worlds/room_corridor/room_corridor.glb
 seed: 3
 camera: {width: 640, height: 480, hfov_deg: 60, height_m: 0.45, forward_m: 0.15, pitch_deg: 0}
 teach:
-  waypoints: [[1.0, 3.0], [5.0, 3.0], [5.0, 7.1], [-6.5, 7.1]]
+  # Corners are quarter circles of 1 m radius (7 points each), as a person drives them.
+  waypoints: [[1.0, 3.0], [4.0, 3.0], [4.259, 3.034], [4.5, 3.134], [4.707, 3.293], [4.866, 3.5], [4.966, 3.741], [5.0, 4.0], [5.0, 6.1], [4.966, 6.359], [4.866, 6.6], [4.707, 6.807], [4.5, 6.966], [4.259, 7.066], [4.0, 7.1], [-6.5, 7.1]]
   speed_mps: 0.3
   camera_rate_hz: 15
   lighting: 1.0

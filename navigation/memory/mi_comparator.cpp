@@ -156,7 +156,12 @@ OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
     offset_rad = std::atan(key.last->tx / camera_.fx);
   }
   const RotationDerivatives d = key.reference.rotation_derivatives(*current, omega_level_);
-  return OmegaDerivatives{d.mi, d.gradient, d.hessian, offset_rad};
+  // The exact Hessian is negative only within about a pixel of the MI maximum and turns positive
+  // on its flanks, and between key images (forward motion) the images never align that well. As
+  // classical IBVS uses the interaction matrix at the desired pose, the control law divides by
+  // the Hessian at alignment, computed on the key image: always negative, it turns eq. (25) into
+  // a Gauss-Newton step whose direction is the gradient's.
+  return OmegaDerivatives{d.mi, d.gradient, d.reference_hessian, offset_rad};
 }
 
 }  // namespace minav::navigation
