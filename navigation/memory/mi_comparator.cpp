@@ -23,6 +23,10 @@ void MiComparatorOptions::validate() const {
   if (levels < 1 || levels > 8) {
     throw InputError("mi.levels: expected a value in [1, 8], got " + std::to_string(levels));
   }
+  if (coarse_min_width_px < 16) {
+    throw InputError("mi.coarse_min_width_px: expected at least 16, got " +
+                     std::to_string(coarse_min_width_px));
+  }
   if (omega_level < 0 || omega_level > 8) {
     throw InputError("mi.omega_level: expected a value in [0, 8], got " +
                      std::to_string(omega_level));
@@ -43,7 +47,23 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
   options_.fine.bins = options_.coarse.bins = options_.bins;
   options_.fine.levels = options_.coarse.levels = options_.levels;
   omega_level_ = options_.omega_level;
+  while ((camera_.width >> (coarse_level_ + 1)) >= options_.coarse_min_width_px) ++coarse_level_;
+  coarse_camera_ = camera_.scaled(std::ldexp(1.0, -coarse_level_));
 }
+
+namespace {
+
+cv::Mat reduce(const cv::Mat& image, int level) {
+  cv::Mat out = image;
+  for (int l = 0; l < level; ++l) {
+    cv::Mat down;
+    cv::pyrDown(out, down);
+    out = down;
+  }
+  return out;
+}
+
+}  // namespace
 
 void MiComparator::check_image(const cv::Mat& image, const char* what) const {
   if (image.empty() || image.type() != CV_8UC1 || image.cols != camera_.width ||
@@ -55,10 +75,17 @@ void MiComparator::check_image(const cv::Mat& image, const char* what) const {
 
 void MiComparator::add_reference(const cv::Mat& image) {
   check_image(image, "key image");
-  keys_.push_back(
-      Key{image.clone(),
-          ReferenceImage(image, camera_, ReferenceOptions{options_.bins, options_.levels}),
-          std::nullopt, std::nullopt, -1});
+  const ReferenceOptions reference_options{options_.bins, options_.levels};
+  std::optional<ReferenceImage> reduced;
+  if (coarse_level_ > 0) {
+    const cv::Mat small = reduce(image, coarse_level_);
+    CameraIntrinsics k = coarse_camera_;
+    k.width = small.cols;  // pyrDown rounds up
+    k.height = small.rows;
+    reduced.emplace(small, k, reference_options);
+  }
+  keys_.push_back(Key{image.clone(), ReferenceImage(image, camera_, reference_options),
+                      std::move(reduced), std::nullopt, std::nullopt, -1});
   omega_level_ = std::min(options_.omega_level, keys_.front().reference.stored_levels() - 1);
 }
 
@@ -68,11 +95,11 @@ void MiComparator::set_current(const cv::Mat& image) {
   ++frame_;
   current_self_mi_ = self_mutual_information(current_, options_.bins);
   // The same reduction as the references' pyramid (cv::pyrDown), so the sizes agree.
-  current_omega_level_ = current_;
-  for (int l = 0; l < omega_level_; ++l) {
-    cv::Mat down;
-    cv::pyrDown(current_omega_level_, down);
-    current_omega_level_ = down;
+  current_omega_level_ = reduce(current_, omega_level_);
+  if (coarse_level_ > 0) {
+    current_coarse_ =
+        coarse_level_ == omega_level_ ? current_omega_level_ : reduce(current_, coarse_level_);
+    current_coarse_self_mi_ = self_mutual_information(current_coarse_, options_.bins);
   }
 }
 
@@ -93,9 +120,18 @@ Translation MiComparator::initial_guess(std::size_t k, RegistrationMode mode) {
   // key_{k-1} = current moved by t_{k-1}; key_{k-1} = key_k moved by r_k; so key_k = current
   // moved by t_{k-1} - r_k (translations compose by addition).
   if (!key.relative) {
-    const RegistrationResult r = register_translation(key.image, keys_[k - 1].reference,
-                                                      options_.fine, Translation{}, &workspace_);
-    key.relative = Translation{r.tx, r.ty};
+    // Only a starting point: the reduced images are precise enough and 16 times cheaper.
+    if (coarse_level_ > 0) {
+      const double scale = std::ldexp(1.0, coarse_level_);
+      const RegistrationResult r =
+          register_translation(reduce(key.image, coarse_level_), *keys_[k - 1].reduced,
+                               options_.fine, Translation{}, &workspace_);
+      key.relative = Translation{r.tx * scale, r.ty * scale};
+    } else {
+      const RegistrationResult r = register_translation(key.image, keys_[k - 1].reference,
+                                                        options_.fine, Translation{}, &workspace_);
+      key.relative = Translation{r.tx, r.ty};
+    }
   }
   const Translation& previous = *keys_[k - 1].last;
   return Translation{previous.tx - key.relative->tx, previous.ty - key.relative->ty};
@@ -107,8 +143,21 @@ Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
   Key& key = keys_.at(reference);
   const RegistrationOptions& opts =
       mode == RegistrationMode::kFine ? options_.fine : options_.coarse;
-  const RegistrationResult r = register_translation(current_, key.reference, opts,
-                                                    initial_guess(reference, mode), &workspace_);
+  const Translation guess = initial_guess(reference, mode);
+  if (mode == RegistrationMode::kCoarse && coarse_level_ > 0) {
+    // On the reduced images; translations in full-resolution pixels outside.
+    const double scale = std::ldexp(1.0, coarse_level_);
+    RegistrationResult r =
+        register_translation(current_coarse_, *key.reduced, opts,
+                             Translation{guess.tx / scale, guess.ty / scale}, &workspace_);
+    r.tx *= scale;
+    r.ty *= scale;
+    key.last = Translation{r.tx, r.ty};
+    key.registered_frame = frame_;
+    return to_comparison(r, current_coarse_self_mi_, mode);
+  }
+  const RegistrationResult r =
+      register_translation(current_, key.reference, opts, guess, &workspace_);
   key.last = Translation{r.tx, r.ty};
   key.registered_frame = frame_;
   return to_comparison(r, current_self_mi_, mode);

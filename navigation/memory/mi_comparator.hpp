@@ -25,6 +25,10 @@ struct MiComparatorOptions {
   /// heading is about one pixel wide: beyond it H > 0 and eq. (25) alone gives no usable step.
   /// false = the paper's literal law, derivatives at the current heading.
   bool omega_at_registration = true;
+  /// Coarse registrations (switching, every frame) run on the images halved as often as they stay
+  /// at least this wide (640 px -> 160 px): a heading needs no full-resolution sub-pixel
+  /// accuracy, and the per-frame cost drops about 16-fold. Fine ones always use full resolution.
+  int coarse_min_width_px = 160;
   RegistrationOptions fine = RegistrationOptions::fine();
   RegistrationOptions coarse = RegistrationOptions::coarse();
 
@@ -64,6 +68,7 @@ class MiComparator final : public ImageComparator {
   struct Key {
     cv::Mat image;
     ReferenceImage reference;
+    std::optional<ReferenceImage> reduced;  // at the coarse level, when it is not 0
     std::optional<Translation> last;      // registration of the latest frame compared with it
     std::optional<Translation> relative;  // this key registered to the previous key
     long registered_frame = -1;
@@ -80,6 +85,10 @@ class MiComparator final : public ImageComparator {
   RegistrationWorkspace workspace_;
   cv::Mat current_;
   cv::Mat current_omega_level_;  // current image at the ω level
+  cv::Mat current_coarse_;       // current image at the coarse level
+  double current_coarse_self_mi_ = 0.0;
+  int coarse_level_ = 0;         // pyramid level of the coarse registrations
+  CameraIntrinsics coarse_camera_;
   cv::Mat shifted_;              // scratch: the current image at the ω level, shifted
   int omega_level_ = 0;          // effective ω level
   double current_self_mi_ = 0.0;
