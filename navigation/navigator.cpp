@@ -54,7 +54,7 @@ std::unique_ptr<ImageComparator> mi_comparator_for(const KeyImageMap& map, int o
   MiComparatorOptions options;
   options.bins = map.parameters.bins;
   options.levels = map.parameters.levels;
-  options.omega_level = std::min(omega_level, map.parameters.levels - 1);
+  options.omega_level = omega_level;
   auto comparator = std::make_unique<MiComparator>(map.camera, options);
   for (const KeyImage& key : map.key_images)
     comparator->add_reference(key.image);

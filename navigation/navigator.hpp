@@ -13,6 +13,7 @@
 #include "navigation/localization/key_image_switching.hpp"
 #include "navigation/memory/image_comparator.hpp"
 #include "navigation/memory/key_image_map.hpp"
+#include "navigation/memory/mi_comparator.hpp"
 
 namespace minav::navigation {
 
@@ -23,7 +24,7 @@ struct NavigatorParameters {
   LostParameters lost;
   /// Pyramid level of the ω derivatives (see MiComparatorOptions::omega_level); the map
   /// constructor only. Bins and registration levels come from the map.
-  int omega_level = 1;
+  int omega_level = MiComparatorOptions::kCoarsestLevel;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;

@@ -27,8 +27,8 @@ void MiComparatorOptions::validate() const {
     throw InputError("mi.coarse_min_width_px: expected at least 16, got " +
                      std::to_string(coarse_min_width_px));
   }
-  if (omega_level < 0 || omega_level > 8) {
-    throw InputError("mi.omega_level: expected a value in [0, 8], got " +
+  if (omega_level < kCoarsestLevel || omega_level > 8) {
+    throw InputError("mi.omega_level: expected -1 (coarsest) or a value in [0, 8], got " +
                      std::to_string(omega_level));
   }
   try {
@@ -46,8 +46,9 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
   // The registrations use the prepared references: same bins, no more levels.
   options_.fine.bins = options_.coarse.bins = options_.bins;
   options_.fine.levels = options_.coarse.levels = options_.levels;
-  omega_level_ = options_.omega_level;
-  while ((camera_.width >> (coarse_level_ + 1)) >= options_.coarse_min_width_px) ++coarse_level_;
+  omega_level_ = std::max(options_.omega_level, 0);
+  while ((camera_.width >> (coarse_level_ + 1)) >= options_.coarse_min_width_px)
+    ++coarse_level_;
   coarse_camera_ = camera_.scaled(std::ldexp(1.0, -coarse_level_));
 }
 
@@ -86,7 +87,16 @@ void MiComparator::add_reference(const cv::Mat& image) {
   }
   keys_.push_back(Key{image.clone(), ReferenceImage(image, camera_, reference_options),
                       std::move(reduced), std::nullopt, std::nullopt, -1});
-  omega_level_ = std::min(options_.omega_level, keys_.front().reference.stored_levels() - 1);
+  const int coarsest = keys_.front().reference.stored_levels() - 1;
+  if (options_.omega_level == MiComparatorOptions::kCoarsestLevel) {
+    omega_level_ = 0;
+    while (omega_level_ < coarsest &&
+           (camera_.width >> (omega_level_ + 1)) >= MiComparatorOptions::kOmegaMinWidthPx) {
+      ++omega_level_;
+    }
+  } else {
+    omega_level_ = std::min(options_.omega_level, coarsest);
+  }
 }
 
 void MiComparator::set_current(const cv::Mat& image) {

@@ -16,9 +16,15 @@ namespace minav::navigation {
 struct MiComparatorOptions {
   int bins = kDefaultBins;  ///< Histogram bins N_c (the paper: 8).
   int levels = 3;           ///< Registration pyramid levels (the paper: 3), ending at full size.
-  /// Pyramid level at which the ω derivatives of eq. (22-24) are evaluated (clamped to the
-  /// coarsest level the key images store). A coarser level widens the MI maximum and costs less.
-  int omega_level = 2;
+  /// Pyramid level at which the ω derivatives of eq. (22-24) are evaluated, clamped to the
+  /// coarsest level the key images store. kCoarsestLevel (the default) takes the coarsest level
+  /// at least kOmegaMinWidthPx wide (640 px -> level 3, 160 px -> level 1). A coarser level
+  /// widens the MI maximum and costs less: at 640 x 480 level 2 (160 px) still showed H > 0
+  /// against a key image seen 28 % closer, level 3 (80 px) did not; at 160 x 120 level 2 (40 px)
+  /// lost the maximum on a few frames of the panorama run where level 1 did not.
+  int omega_level = kCoarsestLevel;
+  static constexpr int kCoarsestLevel = -1;
+  static constexpr int kOmegaMinWidthPx = 80;
   /// Take the ω derivatives at the heading the coarse registration found (the current image
   /// shifted by the registered translation), so the Newton step of eq. (25) starts at the MI
   /// maximum's neighbourhood instead of the current heading. On sharp images the MI maximum in
@@ -69,8 +75,8 @@ class MiComparator final : public ImageComparator {
     cv::Mat image;
     ReferenceImage reference;
     std::optional<ReferenceImage> reduced;  // at the coarse level, when it is not 0
-    std::optional<Translation> last;      // registration of the latest frame compared with it
-    std::optional<Translation> relative;  // this key registered to the previous key
+    std::optional<Translation> last;        // registration of the latest frame compared with it
+    std::optional<Translation> relative;    // this key registered to the previous key
     long registered_frame = -1;
   };
 
@@ -87,10 +93,10 @@ class MiComparator final : public ImageComparator {
   cv::Mat current_omega_level_;  // current image at the ω level
   cv::Mat current_coarse_;       // current image at the coarse level
   double current_coarse_self_mi_ = 0.0;
-  int coarse_level_ = 0;         // pyramid level of the coarse registrations
+  int coarse_level_ = 0;  // pyramid level of the coarse registrations
   CameraIntrinsics coarse_camera_;
-  cv::Mat shifted_;              // scratch: the current image at the ω level, shifted
-  int omega_level_ = 0;          // effective ω level
+  cv::Mat shifted_;      // scratch: the current image at the ω level, shifted
+  int omega_level_ = 0;  // effective ω level
   double current_self_mi_ = 0.0;
   long frame_ = -1;
 };
