@@ -176,27 +176,32 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     double gain = 1.0;    // length factor of the fallback step
     bool converged = false;
     int it = 0;
-    // The exact Hessian is computed once per level, at its starting point, and kept for the
-    // following steps (it changes little over the sub-pixel steps of one level; a full-resolution
-    // Hessian costs twice a gradient). Trial points only need MI and its gradient.
+    // The exact Hessian is computed at the level's starting point and kept for the following
+    // steps (it changes little over sub-pixel steps; a full-resolution Hessian costs twice a
+    // gradient), so trial points only need MI and its gradient. Where it is not concave (the
+    // start is on a flank of the peak) the Hessian at alignment serves, with an adaptive gain,
+    // until a short step shows the peak is near: that trial point brings a fresh exact Hessian.
     Eigen::Matrix2d hessian;
     hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
-    const bool exact = exact_is_concave(e);
+    bool exact = exact_is_concave(e);
     if (!exact)
       hessian = lvl.self_translation_hessian;
     while (it < options.max_iterations) {
-      const Eigen::Vector2d d = ascent_step(Eigen::Vector2d(e.gradient[0], e.gradient[1]), hessian,
-                                            exact ? lambda : 0.0, exact ? 1.0 : gain);
+      const Eigen::Vector2d g(e.gradient[0], e.gradient[1]);
+      const Eigen::Vector2d d = ascent_step(g, hessian, exact ? lambda : 0.0, exact ? 1.0 : gain);
       ++it;
-      // A step this short means the maximum is reached (or, after rejections shrank it, that no
-      // nearby point has a larger MI).
-      if (d.norm() < level_tolerance) {
+      // Converged: the Newton step (or the fallback step at unit gain) is this short. A fallback
+      // whose gain collapsed after rejections means no nearby point has a larger MI.
+      const double natural = exact ? d.norm() : ascent_step(g, hessian, 0.0, 1.0).norm();
+      if (natural < level_tolerance || (!exact && gain < 1.0 / 256.0)) {
         converged = true;
         break;
       }
+      const bool refresh = !exact && d.norm() < 0.5;
       Evaluation trial;
-      internal::evaluate_translation(lvl, options.bins, cur, lx + d(0), ly + d(1), Order::kGradient,
-                                     1, ws.scratch, trial);
+      internal::evaluate_translation(lvl, options.bins, cur, lx + d(0), ly + d(1),
+                                     refresh ? Order::kHessian : Order::kGradient, 1, ws.scratch,
+                                     trial);
       if (trial.mi >= e.mi) {
         lx += d(0);
         ly += d(1);
@@ -204,13 +209,16 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
         lambda *= 0.25;
         if (!exact)
           gain = std::min(2.0 * gain, 64.0);
-      } else {
-        // MI went down: reject the step, damp / shorten.
-        if (exact) {
-          lambda = std::max(4.0 * lambda, 0.5);
-        } else {
-          gain *= 0.25;
+        if (refresh && exact_is_concave(trial)) {
+          exact = true;
+          lambda = 0.0;
+          hessian << trial.hessian[0], trial.hessian[1], trial.hessian[2], trial.hessian[3];
         }
+      } else if (exact) {
+        // MI went down: reject the step, damp / shorten.
+        lambda = std::max(4.0 * lambda, 0.5);
+      } else {
+        gain *= 0.25;
       }
     }
     result.iterations += it;
