@@ -7,12 +7,18 @@
 // tx = +dx, ty = +dy. The first argument is the current image, the second the reference (key).
 //
 // Method: a pyramid of `levels` levels (cv::pyrDown; the last refinement is always at full
-// resolution). At the top level an optional exhaustive search over integer translations of that
-// level picks the start (it widens the convergence domain to +-search_x_px); then at each level
-// damped Newton steps on the exact Hessian of the Parzen MI (derivatives on the reference,
-// inverse compositional, see navigation/mi/mutual_information.hpp), a step that lowers MI is
-// rejected and the damping increased. Converged means a step shorter than `tolerance_px` (in
-// full-resolution pixels) at level 0 before max_iterations.
+// resolution). First an optional exhaustive search over integer translations of a coarse level
+// (about 80 px wide, below the Newton levels if need be) within +-search_x_px, +-search_y_px of
+// the initial guess picks the start: it is what gives the +-64 px convergence domain (plain Newton
+// reaches about +-16 px from zero at 2-4 levels). Then, at each level, Newton steps on the damped
+// exact Hessian of the Parzen MI (derivatives on the reference, inverse compositional, see
+// navigation/mi/mutual_information.hpp) computed at the level's start; where that Hessian is not
+// negative definite (far from the maximum MI is convex along the cusp-like flanks of its peak),
+// the reference's Hessian at alignment with an adaptive step gain instead, until the peak is near.
+// A step that lowers MI is rejected (more damping / a shorter step). Steps are capped at 2 px of
+// the level. Coarse levels stop at 0.05 px of their resolution; converged means the last level
+// stopped on `tolerance_px` (full-resolution pixels) before max_iterations. The current image is
+// sampled by cubic convolution, with a 3 px soft border so MI is continuous in the translation.
 
 #include <opencv2/core/mat.hpp>
 #include <vector>
