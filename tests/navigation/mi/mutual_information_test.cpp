@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/core.hpp>
 #include <random>
 #include <vector>
@@ -147,6 +148,8 @@ TEST(MutualInformationDerivatives, TranslationMatchesFiniteDifferences) {
       hs(0, 1) = hs(1, 0) = (f(e, e) - f(e, -e) - f(-e, e) + f(-e, -e)) / (4 * e * e);
       const double gerr = (g - an.gradient).norm() / an.gradient.norm();
       const double herr = (hs - an.hessian).norm() / an.hessian.norm();
+      std::printf("translation photo %zu level %d: gradient rel. error %.2e, Hessian %.2e\n", photo,
+                  level, gerr, herr);
       EXPECT_LT(gerr, 0.01) << "photo " << photo << " level " << level << " fd " << g.transpose()
                             << " analytic " << an.gradient.transpose();
       EXPECT_LT(herr, 0.01) << "photo " << photo << " level " << level << "\nfd\n"
@@ -204,6 +207,8 @@ TEST(MutualInformationDerivatives, RotationMatchesFiniteDifferences) {
       const double g = (f(e) - f(-e)) / (2 * e);
       const double hs = (f(e) - 2 * f0 + f(-e)) / (e * e);
       EXPECT_NEAR(f0, an.mi, 1e-5);
+      std::printf("rotation photo %zu level %d: gradient rel. error %.2e, Hessian %.2e\n", photo,
+                  level, Relative::err(an.gradient, g), Relative::err(an.hessian, hs));
       EXPECT_LT(Relative::err(an.gradient, g), 0.01) << "photo " << photo << " level " << level;
       EXPECT_LT(Relative::err(an.hessian, hs), 0.01) << "photo " << photo << " level " << level;
     }
