@@ -366,8 +366,8 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const Padd
                      static_cast<int>(order), count, out.mi, out.gradient, out.hessian);
 }
 
-void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur, double fx,
-                       double fy, HistogramScratch& scratch, Evaluation& out) {
+void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur,
+                       const uint8_t* cur8, HistogramScratch& scratch, Evaluation& out) {
   constexpr int M = 4;  // per pixel [1, J, J^2, second derivative]
   constexpr int S = 3;
   const int n = padded(bins);
@@ -376,8 +376,17 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
   scratch.ensure(bins, S, M);
   Aggregator<M> agg{scratch.table.data(), scratch.table_d.data(), bins,
                     static_cast<size_t>(256) * bins * 4 * M};
-  (void)fx;
-  (void)fy;
+  // An 8-bit current image (level 0) takes its bins and weights from a 256-entry table.
+  int lut_b[256];
+  float lut_w[256][4];
+  if (cur8 != nullptr) {
+    const float scale = intensity_scale(bins);
+    for (int g = 0; g < 256; ++g) {
+      float f;
+      split_clamped(static_cast<float>(g) * scale, bins, lut_b[g], f);
+      bspline_weights(f, lut_w[g]);
+    }
+  }
   if (scratch.row_bins.size() < static_cast<size_t>(w)) {
     scratch.row_bins.resize(static_cast<size_t>(w));
     scratch.row_weights.resize(static_cast<size_t>(w) * 4);
@@ -387,6 +396,20 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
   const float vmax = static_cast<float>(bins - 1);
   for (int y = 0; y < h; ++y) {
     const size_t row = static_cast<size_t>(y) * w;
+    if (cur8 != nullptr) {
+      const uint8_t* c8 = cur8 + row;
+      const float* rj = ref.rot_j.data() + row;
+      const float* rs = ref.rot_s.data() + row;
+      const uint8_t* code = ref.code.data() + row;
+      for (int x = 0; x < w; ++x) {
+        const float j = rj[x];
+        const float p[M] = {1.0f, j, j * j, rs[x]};
+        agg.add(code[x], lut_b[c8[x]], lut_w[c8[x]], p);
+      }
+      if ((y + 1) % kFlushRows == 0)
+        agg.flush();
+      continue;
+    }
     // Current base bins and B-spline weights of the row (vectorizable).
     for (int x = 0; x < w; ++x) {
       const float v = std::min(std::max(cur[row + static_cast<size_t>(x)], 0.0f), vmax);

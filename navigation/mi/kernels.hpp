@@ -3,6 +3,7 @@
 // image, with first and second derivative histograms. Used by mutual_information.cpp and
 // registration.cpp; exposed for the tests.
 
+#include <cstdint>
 #include <vector>
 
 #include "navigation/mi/mutual_information.hpp"
@@ -66,10 +67,11 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const Padd
                           HistogramScratch& scratch, Evaluation& out);
 
 /// MI of `ref` against `cur` (scaled intensities, same size) and its derivatives w.r.t. the
-/// robot rotation theta with the key warped by -theta (eq. 22-23; see mutual_information.hpp).
-/// fx, fy are the focal lengths of that level; ref.xn / ref.yn hold the normalized coordinates.
-void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur, double fx,
-                       double fy, HistogramScratch& scratch, Evaluation& out);
+/// robot rotation theta with the key warped by -theta (eq. 22-23; see mutual_information.hpp),
+/// from the per-pixel terms ref.rot_j / ref.rot_s. The current image is either `cur8` (8-bit,
+/// when not null) or `cur` (scaled float intensities).
+void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur,
+                       const uint8_t* cur8, HistogramScratch& scratch, Evaluation& out);
 
 /// MI of two scaled-intensity arrays of n samples, sample i weighted by weight[i] (all 1 when
 /// weight is null). Used by the finite-difference tests as "the MI itself", with no image model.

@@ -294,7 +294,7 @@ void ReferenceImage::build(const cv::Mat& reference) {
                                  dy * dy * level.gyy[i] + gx * hx + gy * hy);  // (17)
         }
       }
-      internal::evaluate_rotation(level, options_.bins, level.v.data(), k.fx, k.fy, scratch, e);
+      internal::evaluate_rotation(level, options_.bins, level.v.data(), nullptr, scratch, e);
       level.self_rotation_hessian = e.hessian[0];
     }
   }
@@ -362,12 +362,17 @@ RotationDerivatives ReferenceImage::rotation_derivatives(const cv::Mat& current,
         "rotation_derivatives: the reference was prepared without intrinsics");
   }
   check_level(*this, level);
-  const cv::Mat cur = current_at_level(current, *this, level);
-  const CameraIntrinsics k = level_intrinsics(intrinsics_, level);
-  internal::HistogramScratch scratch;
+  const Level& lv = levels_[static_cast<size_t>(level)];
+  // Buffers reused by the calls of one thread (no allocation per call after the first).
+  static thread_local internal::HistogramScratch scratch;
   internal::Evaluation e;
-  internal::evaluate_rotation(levels_[static_cast<size_t>(level)], options_.bins, cur.ptr<float>(0),
-                              k.fx, k.fy, scratch, e);
+  internal::check_gray8(current, "current image");
+  if (current.cols == lv.width && current.rows == lv.height && current.isContinuous()) {
+    internal::evaluate_rotation(lv, options_.bins, nullptr, current.ptr<uint8_t>(0), scratch, e);
+  } else {
+    const cv::Mat cur = current_at_level(current, *this, level);
+    internal::evaluate_rotation(lv, options_.bins, cur.ptr<float>(0), nullptr, scratch, e);
+  }
   return RotationDerivatives{e.mi, e.gradient[0], e.hessian[0],
                              levels_[static_cast<size_t>(level)].self_rotation_hessian};
 }
