@@ -13,7 +13,8 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
-/// Builds the conventional message "<where>: <what>" (e.g. "scenarios/room.yaml:12:3: unknown key").
+/// Builds the conventional message "<where>: <what>" (e.g. "scenarios/room.yaml:12:3: unknown
+/// key").
 [[nodiscard]] std::string where_what(const std::string& where, const std::string& what);
 
 }  // namespace minav

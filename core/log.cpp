@@ -21,7 +21,8 @@ const char* level_name(Level level) {
 }
 
 void default_sink(Level level, std::string_view message) {
-  if (level < Level::kWarning) return;
+  if (level < Level::kWarning)
+    return;
   std::fprintf(stderr, "minav: %s: %.*s\n", level_name(level), static_cast<int>(message.size()),
                message.data());
 }
@@ -39,6 +40,8 @@ Sink set_sink(Sink sink) {
   return previous;
 }
 
-void write(Level level, std::string_view message) { current()(level, message); }
+void write(Level level, std::string_view message) {
+  current()(level, message);
+}
 
 }  // namespace minav::log

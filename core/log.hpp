@@ -17,9 +17,17 @@ Sink set_sink(Sink sink);
 /// Writes one message through the current sink.
 void write(Level level, std::string_view message);
 
-inline void debug(std::string_view message) { write(Level::kDebug, message); }
-inline void info(std::string_view message) { write(Level::kInfo, message); }
-inline void warning(std::string_view message) { write(Level::kWarning, message); }
-inline void error(std::string_view message) { write(Level::kError, message); }
+inline void debug(std::string_view message) {
+  write(Level::kDebug, message);
+}
+inline void info(std::string_view message) {
+  write(Level::kInfo, message);
+}
+inline void warning(std::string_view message) {
+  write(Level::kWarning, message);
+}
+inline void error(std::string_view message) {
+  write(Level::kError, message);
+}
 
 }  // namespace minav::log

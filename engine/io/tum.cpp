@@ -19,10 +19,12 @@ void put(std::ostream& out, double value) {
 
 void write_tum_line(std::ostream& out, const StampedPose& pose) {
   const Eigen::Quaterniond q = pose.orientation.normalized();
-  const double values[] = {pose.t_s,  pose.position_m.x(), pose.position_m.y(), pose.position_m.z(),
-                           q.x(),     q.y(),               q.z(),               q.w()};
+  const double values[] = {
+      pose.t_s, pose.position_m.x(), pose.position_m.y(), pose.position_m.z(), q.x(), q.y(), q.z(),
+      q.w()};
   for (int i = 0; i < 8; ++i) {
-    if (i > 0) out << ' ';
+    if (i > 0)
+      out << ' ';
     put(out, values[i]);
   }
   out << '\n';
@@ -30,22 +32,27 @@ void write_tum_line(std::ostream& out, const StampedPose& pose) {
 
 void write_tum(const std::filesystem::path& file, const std::vector<StampedPose>& poses) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(where_what(file.string(), "cannot open for writing"));
+  if (!out)
+    throw InputError(where_what(file.string(), "cannot open for writing"));
   out << "# timestamp tx ty tz qx qy qz qw\n";
-  for (const StampedPose& pose : poses) write_tum_line(out, pose);
+  for (const StampedPose& pose : poses)
+    write_tum_line(out, pose);
   out.flush();
-  if (!out) throw InputError(where_what(file.string(), "write failed"));
+  if (!out)
+    throw InputError(where_what(file.string(), "write failed"));
 }
 
 std::vector<StampedPose> read_tum(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(where_what(file.string(), "cannot open for reading"));
+  if (!in)
+    throw InputError(where_what(file.string(), "cannot open for reading"));
   std::vector<StampedPose> poses;
   std::string line;
   int line_number = 0;
   while (std::getline(in, line)) {
     ++line_number;
-    if (line.empty() || line[0] == '#') continue;
+    if (line.empty() || line[0] == '#')
+      continue;
     std::istringstream fields(line);
     double v[8];
     for (double& x : v) {

@@ -9,7 +9,8 @@
 
 int main(int argc, char** argv) {
   using namespace minav::cli;
-  CLI::App root{"minav: a closed-loop testbed for appearance-based navigation by mutual information"};
+  CLI::App root{
+      "minav: a closed-loop testbed for appearance-based navigation by mutual information"};
   root.require_subcommand(1);
   root.set_version_flag("--version", "minav 0.1.0");
 
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
 
   try {
     for (const Command& command : commands) {
-      if (command.app->parsed()) return command.run();
+      if (command.app->parsed())
+        return command.run();
     }
   } catch (const minav::InputError& e) {
     std::fprintf(stderr, "minav: error: %s\n", e.what());
