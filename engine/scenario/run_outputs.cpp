@@ -153,8 +153,8 @@ void write_keyimages_csv(const std::filesystem::path& file,
   std::ostringstream out;
   out << "index,frame,t_s,x_m,y_m,yaw_rad,image\n";
   for (const KeyImageRecord& k : key_images) {
-    out << k.index << ',' << k.frame << ',' << cell(k.t_s) << ',' << cell(k.pose.x) << ','
-        << cell(k.pose.y) << ',' << cell(k.pose.yaw_rad) << ',' << text_cell(k.image) << '\n';
+    out << k.index << ',' << k.frame << ',' << cell(k.t_s) << ',' << cell(k.pose.x_m) << ','
+        << cell(k.pose.y_m) << ',' << cell(k.pose.yaw_rad) << ',' << text_cell(k.image) << '\n';
   }
   write_text(file, out.str(), "key images");
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/physics/odometry.hpp"
 #include "engine/scenario/drift.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "engine/scenario/teach_driver.hpp"
@@ -99,7 +100,7 @@ struct KeyImageRecord {
   int index = 0;  ///< Key-image index in the memory (0 = first).
   int frame = 0;  ///< Teach frame it was taken from.
   double t_s = 0.0;
-  Pose2 pose;         ///< Ground-truth robot pose at that frame.
+  Pose2D pose;        ///< Ground-truth robot pose at that frame.
   std::string image;  ///< PNG path relative to the run folder (keyimages/0000.png).
 };
 

@@ -267,9 +267,8 @@ PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt199
       if (progress)
         progress(RunPhase::kTeach, result.frames, t, seconds_since(start));
     }
-    const Pose2D gt = physics.ground_truth_2d();
     const DriveCommand command =
-        pure_pursuit_step(driver, path, driver_state, Pose2{gt.x_m, gt.y_m, gt.yaw_rad}, dt);
+        pure_pursuit_step(driver, path, driver_state, physics.ground_truth_2d(), dt);
     if (driver_state.finished) {
       end_reason = "finished";
       break;

@@ -53,10 +53,10 @@ double speed_limit(const PurePursuitParams& p, const Polyline& path, double prog
 }  // namespace
 
 DriveCommand pure_pursuit_step(const PurePursuitParams& params, const Polyline& path,
-                               PurePursuitState& state, const Pose2& pose, double dt_s) {
+                               PurePursuitState& state, const Pose2D& pose, double dt_s) {
   if (state.finished)
     return {};
-  const Point2 here{pose.x, pose.y};
+  const Point2 here{pose.x_m, pose.y_m};
   // Match near the progress so far; never go back.
   const double window = params.lookahead_m + params.speed_mps * dt_s + 0.5;
   const PolylineProjection proj =
@@ -64,7 +64,7 @@ DriveCommand pure_pursuit_step(const PurePursuitParams& params, const Polyline& 
   state.progress_m = std::max(state.progress_m, proj.arc_m);
 
   const Point2 end = path.points().back();
-  const double to_goal = std::hypot(end.x - pose.x, end.y - pose.y);
+  const double to_goal = std::hypot(end.x - pose.x_m, end.y - pose.y_m);
   if (to_goal <= params.goal_tolerance_m || state.progress_m >= path.length_m()) {
     state.finished = true;
     state.v_mps = 0.0;
@@ -78,8 +78,8 @@ DriveCommand pure_pursuit_step(const PurePursuitParams& params, const Polyline& 
   // Pure pursuit of the point one lookahead ahead (past the end on the last segment's line).
   const double lookahead = lookahead_for(params, v);
   const Point2 target = path.point_at(state.progress_m + lookahead);
-  const double dx = target.x - pose.x;
-  const double dy = target.y - pose.y;
+  const double dx = target.x - pose.x_m;
+  const double dy = target.y - pose.y_m;
   const double c = std::cos(pose.yaw_rad);
   const double s = std::sin(pose.yaw_rad);
   const double x_r = c * dx + s * dy;

@@ -1,22 +1,14 @@
 #pragma once
 
+#include "engine/physics/drive_model.hpp"
+#include "engine/physics/odometry.hpp"
 #include "engine/scenario/polyline.hpp"
 #include "engine/scenario/scenario.hpp"
 
 namespace minav::engine {
 
-/// A planar robot pose: position in metres, heading in radians (counter-clockwise from +x).
-struct Pose2 {
-  double x = 0.0;
-  double y = 0.0;
-  double yaw_rad = 0.0;
-};
-
 /// A unicycle velocity command (what the robot's base is asked to do).
-struct DriveCommand {
-  double v_mps = 0.0;
-  double omega_radps = 0.0;
-};
+using DriveCommand = BodyVelocity;
 
 /// Immutable parameters of the teach driver (TeachConfig's driver fields).
 struct PurePursuitParams {
@@ -49,7 +41,7 @@ struct PurePursuitState {
 /// last waypoint or once past it. |omega| never exceeds max_angular_speed_radps (the speed is
 /// lowered instead). `dt_s` is the time until the next step (the acceleration limit).
 [[nodiscard]] DriveCommand pure_pursuit_step(const PurePursuitParams& params, const Polyline& path,
-                                             PurePursuitState& state, const Pose2& pose,
+                                             PurePursuitState& state, const Pose2D& pose,
                                              double dt_s);
 
 }  // namespace minav::engine

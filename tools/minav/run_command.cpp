@@ -75,8 +75,8 @@ std::vector<engine::KeyImageRecord> key_image_records(const navigation::KeyImage
     record.frame = static_cast<int>(key.source_frame);
     if (key.pose) {
       record.t_s = key.pose->time_s;
-      record.pose.x = key.pose->x_m;
-      record.pose.y = key.pose->y_m;
+      record.pose.x_m = key.pose->x_m;
+      record.pose.y_m = key.pose->y_m;
       const Eigen::Quaterniond q(key.pose->qw, key.pose->qx, key.pose->qy, key.pose->qz);
       record.pose.yaw_rad = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
                                        1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));

@@ -15,19 +15,19 @@ namespace {
 using minav::engine::DriveCommand;
 using minav::engine::Point2;
 using minav::engine::Polyline;
-using minav::engine::Pose2;
+using minav::engine::Pose2D;
 using minav::engine::PurePursuitParams;
 using minav::engine::PurePursuitState;
 
 struct Drive {
-  std::vector<Pose2> poses;
+  std::vector<Pose2D> poses;
   std::vector<DriveCommand> commands;
   bool finished = false;
   double time_s = 0.0;
 };
 
 /// Drives a kinematic unicycle (exact arc integration) with the teach driver at a fixed step.
-Drive drive(const PurePursuitParams& params, const std::vector<Point2>& waypoints, Pose2 pose,
+Drive drive(const PurePursuitParams& params, const std::vector<Point2>& waypoints, Pose2D pose,
             double dt_s = 1.0 / 240.0, double max_time_s = 300.0) {
   const Polyline path(waypoints);
   PurePursuitState state;
@@ -44,11 +44,11 @@ Drive drive(const PurePursuitParams& params, const std::vector<Point2>& waypoint
     const double yaw1 = pose.yaw_rad + c.omega_radps * dt_s;
     if (std::abs(c.omega_radps) > 1e-12) {
       const double r = c.v_mps / c.omega_radps;
-      pose.x += r * (std::sin(yaw1) - std::sin(pose.yaw_rad));
-      pose.y -= r * (std::cos(yaw1) - std::cos(pose.yaw_rad));
+      pose.x_m += r * (std::sin(yaw1) - std::sin(pose.yaw_rad));
+      pose.y_m -= r * (std::cos(yaw1) - std::cos(pose.yaw_rad));
     } else {
-      pose.x += c.v_mps * dt_s * std::cos(pose.yaw_rad);
-      pose.y += c.v_mps * dt_s * std::sin(pose.yaw_rad);
+      pose.x_m += c.v_mps * dt_s * std::cos(pose.yaw_rad);
+      pose.y_m += c.v_mps * dt_s * std::sin(pose.yaw_rad);
     }
     pose.yaw_rad = yaw1;
     d.poses.push_back(pose);
@@ -59,20 +59,20 @@ Drive drive(const PurePursuitParams& params, const std::vector<Point2>& waypoint
 double max_deviation(const Drive& d, const std::vector<Point2>& waypoints) {
   const Polyline path(waypoints);
   double worst = 0.0;
-  for (const Pose2& p : d.poses) {
+  for (const Pose2D& p : d.poses) {
     // Distance to the polyline itself (not its extensions): clamp the arc to [0, length].
-    const auto proj = path.project({p.x, p.y});
+    const auto proj = path.project({p.x_m, p.y_m});
     double dist = std::abs(proj.lateral_m);
     if (proj.arc_m < 0.0 || proj.arc_m > path.length_m()) {
       const Point2 end = proj.arc_m < 0.0 ? waypoints.front() : waypoints.back();
-      dist = std::hypot(p.x - end.x, p.y - end.y);
+      dist = std::hypot(p.x_m - end.x, p.y_m - end.y);
     }
     worst = std::max(worst, dist);
   }
   return worst;
 }
 
-Pose2 start_of(const std::vector<Point2>& w) {
+Pose2D start_of(const std::vector<Point2>& w) {
   return {w[0].x, w[0].y, std::atan2(w[1].y - w[0].y, w[1].x - w[0].x)};
 }
 
@@ -86,8 +86,8 @@ TEST(TeachDriver, FollowsRightAngleCornersWithinAFewCentimetresAndStopsAtTheEnd)
   // Pure pursuit rounds a 90 degree corner by about 0.37 lookahead (4.4 cm with the defaults).
   EXPECT_LT(deviation, 0.05) << "max distance to the taught polyline";
   EXPECT_GT(deviation, 0.01) << "a rounded corner, not a corner cut to the exact vertex";
-  const Pose2& last = d.poses.back();
-  EXPECT_LT(std::hypot(last.x - 5.0, last.y - 5.0), params.goal_tolerance_m + 0.002);
+  const Pose2D& last = d.poses.back();
+  EXPECT_LT(std::hypot(last.x_m - 5.0, last.y_m - 5.0), params.goal_tolerance_m + 0.002);
   double v_max = 0.0;
   for (const DriveCommand& c : d.commands) {
     v_max = std::max(v_max, c.v_mps);
@@ -109,7 +109,7 @@ TEST(TeachDriver, SlowsDownIntoCorners) {
   double v_at_corner = 1.0;
   double best = 1e9;
   for (std::size_t i = 0; i < d.poses.size(); ++i) {
-    const double dist = std::hypot(d.poses[i].x - 4.0, d.poses[i].y);
+    const double dist = std::hypot(d.poses[i].x_m - 4.0, d.poses[i].y_m);
     if (dist < best) {
       best = dist;
       v_at_corner = d.commands[i].v_mps;
@@ -127,9 +127,9 @@ TEST(TeachDriver, ConvergesFromAnOffsetStart) {
   const std::vector<Point2> path{{0, 0}, {6, 0}};
   const Drive d = drive(params, path, {0.0, 0.15, 10.0 * std::numbers::pi / 180.0});
   ASSERT_TRUE(d.finished);
-  for (const Pose2& p : d.poses) {
-    if (p.x > 2.0) {
-      EXPECT_LT(std::abs(p.y), 0.01) << "at x = " << p.x;
+  for (const Pose2D& p : d.poses) {
+    if (p.x_m > 2.0) {
+      EXPECT_LT(std::abs(p.y_m), 0.01) << "at x = " << p.x_m;
     }
   }
 }
@@ -141,8 +141,8 @@ TEST(TeachDriver, IsDeterministicAndStateIsCopyable) {
   const Drive b = drive(params, path, start_of(path));
   ASSERT_EQ(a.poses.size(), b.poses.size());
   for (std::size_t i = 0; i < a.poses.size(); ++i) {
-    ASSERT_EQ(a.poses[i].x, b.poses[i].x);
-    ASSERT_EQ(a.poses[i].y, b.poses[i].y);
+    ASSERT_EQ(a.poses[i].x_m, b.poses[i].x_m);
+    ASSERT_EQ(a.poses[i].y_m, b.poses[i].y_m);
   }
   // Copying the state and stepping both copies gives the same command.
   const Polyline line(path);
