@@ -7,7 +7,10 @@ if(MINAV_WERROR)
 endif()
 if(MINAV_SANITIZE)
   target_compile_options(minav_project_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (std::regex,
+    # std::function) once the sanitizers instrument it.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(minav_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
