@@ -206,7 +206,19 @@ class PhaseRecorder {
     return onset;
   }
 
-  void finish(const PhysicsWorld& physics, const std::string& reason, int frame) {
+  // Why the phase ends after this step ("" to go on): a contact of the chassis or the step budget.
+  std::string end_after_step(const PhysicsWorld& physics, int frame, std::int64_t step_budget) {
+    if (check_collision(physics, frame))
+      return "collision";
+    if (physics.step_count() >= step_budget)
+      return "timeout";
+    return "";
+  }
+
+  void finish(const PhysicsWorld& physics, const std::string& reason, int frame,
+              Clock::time_point start) {
+    result_.timing.sim_time_s = physics.time_s();
+    result_.timing.wall_time_s = seconds_since(start);
     // The final pose is always part of the trajectory.
     if (result_.ground_truth.empty() || result_.ground_truth.back().t_s < physics.time_s()) {
       result_.ground_truth.push_back(physics.ground_truth());
@@ -278,14 +290,9 @@ PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt199
       physics.set_command(command.v_mps, command.omega_radps);
       physics.step();
     }
-    if (recorder.check_collision(physics, result.frames - 1))
-      end_reason = "collision";
-    if (physics.step_count() >= step_budget)
-      end_reason = "timeout";
+    end_reason = recorder.end_after_step(physics, result.frames - 1, step_budget);
   }
-  recorder.finish(*sim.physics, end_reason, result.frames - 1);
-  result.timing.sim_time_s = sim.physics->time_s();
-  result.timing.wall_time_s = seconds_since(start);
+  recorder.finish(*sim.physics, end_reason, result.frames - 1, start);
   return result;
 }
 
@@ -353,14 +360,9 @@ PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller, s
       sim.move_walkers(t + dt);
       physics.step();
     }
-    if (recorder.check_collision(physics, result.frames - 1))
-      end_reason = "collision";
-    if (physics.step_count() >= step_budget)
-      end_reason = "timeout";
+    end_reason = recorder.end_after_step(physics, result.frames - 1, step_budget);
   }
-  recorder.finish(*sim.physics, end_reason, result.frames - 1);
-  result.timing.sim_time_s = sim.physics->time_s();
-  result.timing.wall_time_s = seconds_since(start);
+  recorder.finish(*sim.physics, end_reason, result.frames - 1, start);
   return result;
 }
 
