@@ -1,5 +1,6 @@
 # minav_core: what every layer shares (error types, the log sink). Depends on nothing.
 add_library(minav_core
+  camera_intrinsics.cpp
   error.cpp
   log.cpp)
 add_library(minav::core ALIAS minav_core)

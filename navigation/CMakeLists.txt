@@ -1,6 +1,6 @@
 # minav_navigation: image -> (v, omega). Depends on OpenCV and Eigen only, never on engine/.
 add_library(minav_navigation
-  camera_intrinsics.cpp)
+  navigator.cpp)
 add_library(minav::navigation ALIAS minav_navigation)
 set_target_properties(minav_navigation PROPERTIES EXPORT_NAME navigation)
 target_include_directories(minav_navigation PUBLIC
@@ -18,4 +18,3 @@ add_subdirectory(localization)
 add_subdirectory(control)
 
 # The navigator ties memory, localization and control together.
-target_sources(minav_navigation PRIVATE navigator.cpp)

@@ -8,35 +8,10 @@
 
 namespace minav::render {
 
-PinholeCamera PinholeCamera::from_hfov(int width, int height, double hfov_deg) {
-  if (!(hfov_deg > 0.0 && hfov_deg < 180.0)) {
-    throw InputError("hfov_deg: expected a value in (0, 180), got " + std::to_string(hfov_deg));
-  }
-  PinholeCamera k;
-  k.width = width;
-  k.height = height;
-  k.fx = 0.5 * width / std::tan(0.5 * hfov_deg * std::numbers::pi / 180.0);
-  k.fy = k.fx;
-  k.cx = 0.5 * (width - 1);
-  k.cy = 0.5 * (height - 1);
-  k.validate();
-  return k;
-}
-
-void PinholeCamera::validate() const {
-  if (width <= 0 || height <= 0 || width > 8192 || height > 8192) {
-    throw InputError("camera: image size must be in [1, 8192], got " + std::to_string(width) + "x" +
-                     std::to_string(height));
-  }
-  if (!(fx > 0.0) || !(fy > 0.0)) {
-    throw InputError("camera: focal lengths fx, fy must be > 0");
-  }
-}
-
-bool PinholeCamera::project(const Eigen::Vector3d& p_C, Eigen::Vector2d& uv) const {
+bool project(const PinholeCamera& camera, const Eigen::Vector3d& p_C, Eigen::Vector2d& uv) {
   if (p_C.z() <= 0.0)
     return false;
-  uv = {fx * p_C.x() / p_C.z() + cx, fy * p_C.y() / p_C.z() + cy};
+  uv = {camera.fx * p_C.x() / p_C.z() + camera.cx, camera.fy * p_C.y() / p_C.z() + camera.cy};
   return true;
 }
 

@@ -7,26 +7,15 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/camera_intrinsics.hpp"
+
 namespace minav::render {
 
-/// Pinhole intrinsics in pixels (same convention as navigation's CameraIntrinsics).
-struct PinholeCamera {
-  int width = 640;
-  int height = 480;
-  double fx = 0.0;
-  double fy = 0.0;
-  double cx = 0.0;
-  double cy = 0.0;
+/// Pinhole intrinsics in pixels: the same model the navigation stack uses (core/).
+using PinholeCamera = minav::CameraIntrinsics;
 
-  /// Square pixels, principal point at the image centre ((w - 1) / 2, (h - 1) / 2).
-  [[nodiscard]] static PinholeCamera from_hfov(int width, int height, double hfov_deg);
-
-  /// Throws minav::InputError when not usable (non-positive size or focal length).
-  void validate() const;
-
-  /// Projects a point of the camera frame; false when it is not in front of the camera.
-  bool project(const Eigen::Vector3d& p_C, Eigen::Vector2d& uv) const;
-};
+/// Projects a point of the camera frame; false when it is not in front of the camera.
+bool project(const PinholeCamera& camera, const Eigen::Vector3d& p_C, Eigen::Vector2d& uv);
 
 /// Where the camera sits on the robot. The default is the paper's setup: optical axis
 /// horizontal, looking forward.

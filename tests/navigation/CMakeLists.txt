@@ -1,4 +1,3 @@
-minav_add_test(navigation_camera_test SOURCES camera_intrinsics_test.cpp LIBS minav_navigation)
 add_subdirectory(mi)
 add_subdirectory(registration)
 add_subdirectory(memory)

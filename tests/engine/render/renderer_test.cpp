@@ -77,7 +77,7 @@ TEST(Renderer, MarkerRendersWherePinholeIntrinsicsPredict) {
     render::Renderer r(w, k);
     const cv::Mat img = r.render_gray(X_WC);
     Eigen::Vector2d uv;
-    ASSERT_TRUE(k.project(X_WC.inverse() * p_W, uv));
+    ASSERT_TRUE(render::project(k, X_WC.inverse() * p_W, uv));
     const Eigen::Vector2d c = centroid(img);
     EXPECT_NEAR(c.x(), uv.x(), 0.5) << "hfov " << hfov;
     EXPECT_NEAR(c.y(), uv.y(), 0.5) << "hfov " << hfov;
@@ -105,7 +105,7 @@ TEST(Renderer, ExplicitIntrinsicsWithOffCentrePrincipalPoint) {
   render::Renderer r(w, k);
   const Eigen::Isometry3d X_WC = camera_at(0.0, 0.0, 0.0);
   Eigen::Vector2d uv;
-  ASSERT_TRUE(k.project(X_WC.inverse() * p_W, uv));
+  ASSERT_TRUE(render::project(k, X_WC.inverse() * p_W, uv));
   const Eigen::Vector2d c = centroid(r.render_gray(X_WC));
   EXPECT_NEAR(c.x(), uv.x(), 0.5);
   EXPECT_NEAR(c.y(), uv.y(), 0.5);
@@ -224,7 +224,7 @@ TEST(Renderer, WalkerOccludesThePixelsItShould) {
 
   auto pixel = [&](const Eigen::Vector3d& p_W) {
     Eigen::Vector2d uv;
-    EXPECT_TRUE(k.project(X_WC.inverse() * p_W, uv));
+    EXPECT_TRUE(render::project(k, X_WC.inverse() * p_W, uv));
     const cv::Point px(static_cast<int>(std::lround(uv.x())),
                        static_cast<int>(std::lround(uv.y())));
     EXPECT_TRUE(cv::Rect(0, 0, k.width, k.height).contains(px)) << p_W.transpose();

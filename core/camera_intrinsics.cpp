@@ -1,4 +1,4 @@
-#include "navigation/camera_intrinsics.hpp"
+#include "core/camera_intrinsics.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -6,7 +6,7 @@
 
 #include "core/error.hpp"
 
-namespace minav::navigation {
+namespace minav {
 
 CameraIntrinsics CameraIntrinsics::from_hfov(int width, int height, double hfov_deg) {
   if (!(hfov_deg > 0.0 && hfov_deg < 180.0)) {
@@ -37,13 +37,13 @@ CameraIntrinsics CameraIntrinsics::scaled(double factor) const {
 }
 
 void CameraIntrinsics::validate() const {
-  if (width <= 0 || height <= 0) {
-    throw InputError("camera: expected a positive width and height, got " + std::to_string(width) +
-                     " x " + std::to_string(height));
+  if (width <= 0 || height <= 0 || width > 8192 || height > 8192) {
+    throw InputError("camera: expected a width and height in [1, 8192], got " +
+                     std::to_string(width) + " x " + std::to_string(height));
   }
   if (!(fx > 0.0) || !(fy > 0.0)) {
     throw InputError("camera: expected positive focal lengths fx, fy");
   }
 }
 
-}  // namespace minav::navigation
+}  // namespace minav

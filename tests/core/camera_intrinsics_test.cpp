@@ -1,4 +1,4 @@
-#include "navigation/camera_intrinsics.hpp"
+#include "core/camera_intrinsics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 namespace {
 
-using minav::navigation::CameraIntrinsics;
+using minav::CameraIntrinsics;
 
 TEST(CameraIntrinsics, FromHfovPutsTheImageEdgeAtHalfTheFieldOfView) {
   const CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, 60.0);
