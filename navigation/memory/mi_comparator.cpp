@@ -16,6 +16,14 @@ constexpr long kRecentFrames = 2;
 
 }  // namespace
 
+RegistrationOptions MiComparatorOptions::tracking() {
+  RegistrationOptions o = RegistrationOptions::fine();
+  o.search_x_px = 24.0;
+  o.search_y_px = 8.0;
+  o.tolerance_px = 0.05;
+  return o;
+}
+
 void MiComparatorOptions::validate() const {
   if (bins < 2 || bins > 64) {
     throw InputError("mi.bins: expected a value in [2, 64], got " + std::to_string(bins));
@@ -34,6 +42,7 @@ void MiComparatorOptions::validate() const {
   try {
     fine.validate();
     coarse.validate();
+    track.validate();
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("mi registration options: ") + e.what());
   }
@@ -44,8 +53,8 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
   camera_.validate();
   options_.validate();
   // The registrations use the prepared references: same bins, no more levels.
-  options_.fine.bins = options_.coarse.bins = options_.bins;
-  options_.fine.levels = options_.coarse.levels = options_.levels;
+  options_.fine.bins = options_.coarse.bins = options_.track.bins = options_.bins;
+  options_.fine.levels = options_.coarse.levels = options_.track.levels = options_.levels;
   omega_level_ = std::max(options_.omega_level, 0);
   while ((camera_.width >> (coarse_level_ + 1)) >= options_.coarse_min_width_px)
     ++coarse_level_;
@@ -151,8 +160,11 @@ Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
   if (current_.empty())
     throw std::logic_error("MiComparator: compare before set_current");
   Key& key = keys_.at(reference);
-  const RegistrationOptions& opts =
-      mode == RegistrationMode::kFine ? options_.fine : options_.coarse;
+  const bool tracking =
+      mode == RegistrationMode::kFine && key.last && key.registered_frame >= frame_ - kRecentFrames;
+  const RegistrationOptions& opts = mode == RegistrationMode::kCoarse ? options_.coarse
+                                    : tracking                        ? options_.track
+                                                                      : options_.fine;
   const Translation guess = initial_guess(reference, mode);
   if (mode == RegistrationMode::kCoarse && coarse_level_ > 0) {
     // On the reduced images; translations in full-resolution pixels outside.

@@ -1,9 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <opencv2/core/mat.hpp>
 #include <optional>
-#include <vector>
 
 #include "navigation/camera_intrinsics.hpp"
 #include "navigation/memory/image_comparator.hpp"
@@ -37,6 +37,15 @@ struct MiComparatorOptions {
   int coarse_min_width_px = 160;
   RegistrationOptions fine = RegistrationOptions::fine();
   RegistrationOptions coarse = RegistrationOptions::coarse();
+  /// A fine comparison with a key image registered on one of the last two frames (mapping: every
+  /// learning frame against the last key image) starts from that translation and only searches
+  /// around it: consecutive frames differ by a few pixels (about 12 px per frame in a 0.3 rad/s
+  /// turn at 15 Hz), so a +-24 px window keeps a wide margin, and 0.05 px is far below what the
+  /// selection thresholds resolve (0.005 deg of heading).
+  RegistrationOptions track = tracking();
+
+  /// The default `track` options: fine() with a +-24 x +-8 px search and a 0.05 px tolerance.
+  [[nodiscard]] static RegistrationOptions tracking();
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;
@@ -87,7 +96,9 @@ class MiComparator final : public ImageComparator {
 
   CameraIntrinsics camera_;
   MiComparatorOptions options_;
-  std::vector<Key> keys_;
+  // A deque: adding a key image never moves (copies) the prepared ones. cv::Mat's move is not
+  // noexcept, so a std::vector would copy every ReferenceImage on each reallocation.
+  std::deque<Key> keys_;
   RegistrationWorkspace workspace_;
   cv::Mat current_;
   cv::Mat current_omega_level_;  // current image at the ω level

@@ -1,6 +1,7 @@
 #include "tools/minav/run_clients.hpp"
 
 #include <chrono>
+#include <stdexcept>
 
 namespace minav::cli {
 namespace {
@@ -66,11 +67,14 @@ navigation::NavigatorParameters navigator_parameters(const engine::Scenario& sce
 
 MappingSink::MappingSink(const engine::Scenario& scenario)
     : camera_(camera_intrinsics(scenario.camera)),
-      comparator_(camera_, comparator_options(scenario)),
-      selector_(mapping_parameters(scenario), camera_, comparator_) {}
+      comparator_(
+          std::make_unique<navigation::MiComparator>(camera_, comparator_options(scenario))),
+      selector_(std::in_place, mapping_parameters(scenario), camera_, *comparator_) {}
 
 void MappingSink::on_teach_frame(int frame, double t_s, const cv::Mat& gray,
                                  const engine::StampedPose& robot) {
+  if (!selector_)
+    throw std::logic_error("MappingSink: a teach frame after finish");
   const auto start = std::chrono::steady_clock::now();
   navigation::KeyImagePose pose;
   pose.time_s = t_s;
@@ -82,14 +86,14 @@ void MappingSink::on_teach_frame(int frame, double t_s, const cv::Mat& gray,
   pose.qz = robot.orientation.z();
   pose.qw = robot.orientation.w();
   frame_times_s_.push_back(t_s);
-  if (selector_.add_frame(gray, pose)) {
-    const navigation::SelectionRecord& record = selector_.records().back();
+  if (selector_->add_frame(gray, pose)) {
+    const navigation::SelectionRecord& record = selector_->records().back();
     engine::RunEvent event;
     event.t_s = t_s;
     event.phase = engine::RunPhase::kMapping;
     event.kind = engine::RunEventKind::kKeyImage;
     event.frame = frame;
-    event.key_n = static_cast<int>(comparator_.reference_count()) - 1;
+    event.key_n = static_cast<int>(comparator_->reference_count()) - 1;
     event.key_p = record.reason == navigation::SelectionReason::kFirst
                       ? -1
                       : static_cast<int>(record.key_reference);
@@ -102,9 +106,13 @@ void MappingSink::on_teach_frame(int frame, double t_s, const cv::Mat& gray,
 }
 
 navigation::KeyImageMap MappingSink::finish() {
+  if (!selector_)
+    throw std::logic_error("MappingSink: finish called twice");
   const auto start = std::chrono::steady_clock::now();
-  const std::size_t keys_before = comparator_.reference_count();
-  navigation::KeyImageMap map = selector_.finish();
+  const std::size_t keys_before = comparator_->reference_count();
+  navigation::KeyImageMap map = selector_->finish();
+  selector_.reset();
+  comparator_.reset();
   if (map.key_images.size() > keys_before && !frame_times_s_.empty()) {
     engine::RunEvent event;
     event.t_s = frame_times_s_.back();

@@ -34,7 +34,8 @@ class MappingSink final : public engine::TeachFrameSink {
   void on_teach_frame(int frame, double t_s, const cv::Mat& gray,
                       const engine::StampedPose& robot) override;
 
-  /// Ends the sequence and returns the memory (the last frame becomes a key image).
+  /// Ends the sequence and returns the memory (the last frame becomes a key image). The prepared
+  /// key images are released: the navigator prepares its own.
   [[nodiscard]] navigation::KeyImageMap finish();
 
   /// One key_image event per selected frame (the last one is added by finish()).
@@ -44,8 +45,8 @@ class MappingSink final : public engine::TeachFrameSink {
 
  private:
   navigation::CameraIntrinsics camera_;
-  navigation::MiComparator comparator_;
-  navigation::KeyImageSelector selector_;
+  std::unique_ptr<navigation::MiComparator> comparator_;
+  std::optional<navigation::KeyImageSelector> selector_;
   std::vector<engine::RunEvent> events_;
   std::vector<double> frame_times_s_;
   double wall_time_s_ = 0.0;
