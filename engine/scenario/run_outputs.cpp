@@ -169,6 +169,19 @@ void write_localization_csv(const std::filesystem::path& file,
   write_text(file, out.str(), "localization scores");
 }
 
+void write_navigation_csv(const std::filesystem::path& file,
+                          const std::vector<NavigationFrame>& frames) {
+  std::ostringstream out;
+  out << "t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,v_mps,omega_radps\n";
+  for (const NavigationFrame& f : frames) {
+    out << cell(f.t_s) << ',' << f.frame << ',' << text_cell(f.state) << ',' << f.key_p << ','
+        << f.key_n << ',' << f.key_nn << ',' << cell(f.mi_n) << ',' << cell(f.nmi_n) << ','
+        << cell(f.mi_nn) << ',' << cell(f.nmi_nn) << ',' << cell(f.v_mps) << ','
+        << cell(f.omega_radps) << '\n';
+  }
+  write_text(file, out.str(), "navigation log");
+}
+
 void write_walkers_csv(const std::filesystem::path& file,
                        const std::vector<WalkerSample>& samples) {
   std::ostringstream out;

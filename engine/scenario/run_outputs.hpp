@@ -111,6 +111,22 @@ struct LocalizationScore {
   std::string role;  ///< "P", "N" or "" (the chosen I_P and I_N).
 };
 
+/// What the navigator decided on one repeat camera frame (navigation.csv).
+struct NavigationFrame {
+  double t_s = 0.0;
+  int frame = 0;
+  std::string state;  ///< "localizing", "navigating", "lost" or "finished".
+  int key_p = -1;
+  int key_n = -1;
+  int key_nn = -1;
+  double mi_n = kNoValue;  ///< Registered MI(I_a, I_N), nats.
+  double nmi_n = kNoValue;
+  double mi_nn = kNoValue;
+  double nmi_nn = kNoValue;
+  double v_mps = 0.0;  ///< Commanded forward velocity.
+  double omega_radps = 0.0;
+};
+
 /// A walker's ground-truth position during the repeat (walkers.csv).
 struct WalkerSample {
   double t_s = 0.0;
@@ -131,6 +147,9 @@ void write_keyimages_csv(const std::filesystem::path& file,
 /// localization.csv: key_image,mi,role
 void write_localization_csv(const std::filesystem::path& file,
                             const std::vector<LocalizationScore>& scores);
+/// navigation.csv: t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,v_mps,omega_radps
+void write_navigation_csv(const std::filesystem::path& file,
+                          const std::vector<NavigationFrame>& frames);
 /// walkers.csv: t_s,walker,x_m,y_m
 void write_walkers_csv(const std::filesystem::path& file, const std::vector<WalkerSample>& samples);
 /// drift.csv: t_s,travelled_m,along_m,lateral_m (the samples of score_lateral_drift)

@@ -49,6 +49,7 @@ struct RunPaths {
   [[nodiscard]] std::filesystem::path keyimages_csv() const { return dir / "keyimages.csv"; }
   [[nodiscard]] std::filesystem::path keyimages_dir() const { return dir / "keyimages"; }
   [[nodiscard]] std::filesystem::path localization() const { return dir / "localization.csv"; }
+  [[nodiscard]] std::filesystem::path navigation() const { return dir / "navigation.csv"; }
   [[nodiscard]] std::filesystem::path walkers() const { return dir / "walkers.csv"; }
   [[nodiscard]] std::filesystem::path drift() const { return dir / "drift.csv"; }
   /// keyimages/key_0007.png for key image 7 (relative to the run folder, as in keyimages.csv; the

@@ -22,6 +22,10 @@ void SwitchingParameters::validate() const {
     throw InputError("switching.passed_mi_drop_fraction: expected a value in [0, 1), got " +
                      std::to_string(passed_mi_drop_fraction));
   }
+  if (!(drop_min_rise_fraction >= 0.0 && drop_min_rise_fraction < 10.0)) {
+    throw InputError("switching.drop_min_rise_fraction: expected a value in [0, 10), got " +
+                     std::to_string(drop_min_rise_fraction));
+  }
   if (!(end_mi_drop_fraction > 0.0 && end_mi_drop_fraction < 1.0)) {
     throw InputError("switching.end_mi_drop_fraction: expected a value in (0, 1), got " +
                      std::to_string(end_mi_drop_fraction));
@@ -48,8 +52,18 @@ std::optional<std::size_t> KeyImageSwitcher::next_next() const {
 void KeyImageSwitcher::reset_evidence() {
   switch_count_ = 0;
   end_count_ = 0;
-  end_peak_mi_ = 0.0;
   next_peak_mi_ = 0.0;
+  next_start_mi_ = 0.0;
+}
+
+bool KeyImageSwitcher::track_peak(double mi, double drop_fraction) {
+  if (!std::isfinite(mi))
+    return false;
+  if (next_start_mi_ <= 0.0)
+    next_start_mi_ = mi;
+  next_peak_mi_ = std::max(next_peak_mi_, mi);
+  const bool risen = next_peak_mi_ >= (1.0 + parameters_.drop_min_rise_fraction) * next_start_mi_;
+  return risen && mi < (1.0 - drop_fraction) * next_peak_mi_;
 }
 
 SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
@@ -57,8 +71,7 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   const double eps = parameters_.epsilon;
   if (!next_next()) {
     // End of the memory: I_N is the last image of the learning sequence. Stop once past it.
-    end_peak_mi_ = std::max(end_peak_mi_, to_next.mi);
-    const bool dropped = to_next.mi < (1.0 - parameters_.end_mi_drop_fraction) * end_peak_mi_;
+    const bool dropped = track_peak(to_next.mi, parameters_.end_mi_drop_fraction);
     const bool lost_sight = !(to_next.nmi >= eps);
     end_count_ = (dropped || lost_sight) ? end_count_ + 1 : 0;
     return end_count_ >= parameters_.hold_frames ? SwitchDecision::kEnd : SwitchDecision::kKeep;
@@ -71,10 +84,8 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   if (!both_low)
     blind_switch_armed_ = true;
   const bool blind_allowed = both_low && blind_switch_armed_;
-  if (std::isfinite(to_next.mi))
-    next_peak_mi_ = std::max(next_peak_mi_, to_next.mi);
-  const bool passed = parameters_.passed_mi_drop_fraction > 0.0 &&
-                      to_next.mi < (1.0 - parameters_.passed_mi_drop_fraction) * next_peak_mi_;
+  const bool dropped = track_peak(to_next.mi, parameters_.passed_mi_drop_fraction);
+  const bool passed = parameters_.passed_mi_drop_fraction > 0.0 && dropped;
   if (mi_order || blind_allowed || passed) {
     ++switch_count_;
   } else {

@@ -22,6 +22,12 @@ struct SwitchingParameters {
   /// Without it a robot that lags in a turn keeps matching I_N's heading better than I_NN's and
   /// drives on past the turn (the MI order never flips). 0 disables it.
   double passed_mi_drop_fraction = 0.05;
+  /// The two drop rules above only count a maximum that stands this fraction above the first
+  /// M̂I(I_a, I_N) seen after I_N became the target: the robot has approached I_N's place and
+  /// left it. Without it the frame-to-frame jitter of M̂I (a few percent while the robot is still
+  /// far from I_N and its heading swings after a switch) reads as a passed maximum and ends the
+  /// memory early (seen in the room scenarios half a metre before the last key image).
+  double drop_min_rise_fraction = 0.1;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;
@@ -62,13 +68,17 @@ class KeyImageSwitcher {
   void reset_evidence();
 
  private:
+  // Follows M̂I(I_a, I_N): true when it has fallen drop_fraction below a maximum that rose at
+  // least drop_min_rise_fraction above its first value.
+  bool track_peak(double mi, double drop_fraction);
+
   SwitchingParameters parameters_;
   std::size_t key_count_ = 0;
   std::size_t previous_ = 0;
-  int switch_count_ = 0;  // consecutive frames meeting a switching criterion
-  int end_count_ = 0;     // consecutive frames meeting the arrival criterion
-  double end_peak_mi_ = 0.0;
-  double next_peak_mi_ = 0.0;  // maximum of M̂I(I_a, I_N) since I_N became the target
+  int switch_count_ = 0;        // consecutive frames meeting a switching criterion
+  int end_count_ = 0;           // consecutive frames meeting the arrival criterion
+  double next_peak_mi_ = 0.0;   // maximum of M̂I(I_a, I_N) since I_N became the target
+  double next_start_mi_ = 0.0;  // the first finite M̂I(I_a, I_N) since then (0 = none yet)
   bool blind_switch_armed_ = true;
 };
 

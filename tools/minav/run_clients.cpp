@@ -167,6 +167,21 @@ engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s, co
   }
   last_state_ = command.state;
 
+  engine::NavigationFrame record;
+  record.t_s = t_s;
+  record.frame = frame;
+  record.state = navigation::to_string(command.state);
+  record.key_p = command.previous;
+  record.key_n = command.next;
+  record.key_nn = command.next_next;
+  record.mi_n = command.mi_next;
+  record.nmi_n = command.nmi_next;
+  record.mi_nn = command.mi_next_next;
+  record.nmi_nn = command.nmi_next_next;
+  record.v_mps = command.v_mps;
+  record.omega_radps = command.omega_radps;
+  frames_.push_back(std::move(record));
+
   engine::ControllerOutput output;
   output.command = {command.v_mps, command.omega_radps};
   output.finished = command.state == NavigatorState::kFinished;

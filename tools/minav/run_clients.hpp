@@ -60,6 +60,8 @@ class NavigatorController final : public engine::RepeatController {
   engine::ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray) override;
 
   [[nodiscard]] const std::vector<engine::RunEvent>& events() const { return events_; }
+  /// One record per camera frame (navigation.csv).
+  [[nodiscard]] const std::vector<engine::NavigationFrame>& frames() const { return frames_; }
   /// The registered MI of the first frame with every key image, and the chosen I_P, I_N.
   [[nodiscard]] const std::vector<engine::LocalizationScore>& localization() const {
     return localization_;
@@ -69,6 +71,7 @@ class NavigatorController final : public engine::RepeatController {
   navigation::Navigator navigator_;
   std::vector<engine::RunEvent> events_;
   std::vector<engine::LocalizationScore> localization_;
+  std::vector<engine::NavigationFrame> frames_;
   navigation::NavigatorState last_state_ = navigation::NavigatorState::kLocalizing;
 };
 

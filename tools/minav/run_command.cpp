@@ -139,6 +139,7 @@ int run_scenario(const RunOptions& options) {
     append(events, controller.events());
     append(events, repeat.events);
     engine::write_localization_csv(out.localization(), controller.localization());
+    engine::write_navigation_csv(out.navigation(), controller.frames());
     if (repeat.end_reason != "finished") {
       run_failures.push_back("the repeat ended on " + repeat.end_reason +
                              " before the navigator reached the end of the memory");

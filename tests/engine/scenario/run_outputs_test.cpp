@@ -109,6 +109,21 @@ TEST(RunCsv, OtherTablesHaveTheirDocumentedHeaders) {
             "index,frame,t_s,x_m,y_m,yaw_rad,image\n0,0,0,1,2,0.5,keyimages/0000.png\n");
   write_localization_csv(dir / "localization.csv", {{0, 0.5, "P"}, {1, 0.75, "N"}, {2, 0.125, ""}});
   EXPECT_EQ(slurp(dir / "localization.csv"), "key_image,mi,role\n0,0.5,P\n1,0.75,N\n2,0.125,\n");
+  NavigationFrame f;
+  f.t_s = 0.4;
+  f.frame = 2;
+  f.state = "navigating";
+  f.key_p = 0;
+  f.key_n = 1;
+  f.key_nn = 2;
+  f.mi_n = 0.5;
+  f.nmi_n = 0.75;
+  f.v_mps = 0.08;
+  f.omega_radps = -0.125;
+  write_navigation_csv(dir / "navigation.csv", {f});
+  EXPECT_EQ(slurp(dir / "navigation.csv"),
+            "t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,v_mps,omega_radps\n"
+            "0.4,2,navigating,0,1,2,0.5,0.75,,,0.08,-0.125\n");
   write_walkers_csv(dir / "walkers.csv", {{0.2, 1, 3.0, -0.5}});
   EXPECT_EQ(slurp(dir / "walkers.csv"), "t_s,walker,x_m,y_m\n0.2,1,3,-0.5\n");
   write_drift_csv(dir / "drift.csv", {{0.1, 0.3, 0.25, -0.0625}});

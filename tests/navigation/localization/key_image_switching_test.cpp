@@ -82,6 +82,37 @@ TEST(KeyImageSwitching, StopsAfterPassingTheLastKeyImage) {
   EXPECT_EQ(s.update(with(1.15, 0.58), std::nullopt), SwitchDecision::kEnd);
 }
 
+TEST(KeyImageSwitching, JitterFarFromTheLastKeyImageIsNotArrival) {
+  // As measured half a metre before the last key image of the room: M̂I hovers around 0.32 with
+  // a few percent of jitter. The drops below the running maximum are not an arrival, because the
+  // maximum never rose above where M̂I started.
+  KeyImageSwitcher s(SwitchingParameters{}, 3, 1);
+  for (double mi : {0.315, 0.325, 0.311, 0.3148, 0.309, 0.322, 0.310, 0.308}) {
+    EXPECT_EQ(s.update(with(mi, 2.0 * mi), std::nullopt), SwitchDecision::kKeep) << mi;
+  }
+  // The robot then approaches the place: M̂I rises by a third, and drops once past it.
+  for (double mi : {0.33, 0.36, 0.40, 0.42}) {
+    EXPECT_EQ(s.update(with(mi, 2.0 * mi), std::nullopt), SwitchDecision::kKeep) << mi;
+  }
+  EXPECT_EQ(s.update(with(0.40, 0.8), std::nullopt), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.39, 0.78), std::nullopt), SwitchDecision::kEnd);
+}
+
+TEST(KeyImageSwitching, JitterIsNotAPassedKeyImage) {
+  // The passed-maximum rule needs the same rise: the MI order keeps deciding meanwhile.
+  KeyImageSwitcher s(SwitchingParameters{}, 5, 0);
+  for (double mi : {0.4636, 0.469, 0.4725, 0.4486, 0.4480, 0.4470}) {
+    EXPECT_EQ(s.update(with(mi, 2.0 * mi), with(0.33, 0.6)), SwitchDecision::kKeep) << mi;
+  }
+  EXPECT_EQ(s.previous(), 0u);
+  for (double mi : {0.5, 0.55, 0.56}) {
+    EXPECT_EQ(s.update(with(mi, 2.0 * mi), with(0.33, 0.6)), SwitchDecision::kKeep) << mi;
+  }
+  EXPECT_EQ(s.update(with(0.52, 1.04), with(0.33, 0.6)), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.51, 1.02), with(0.33, 0.6)), SwitchDecision::kSwitchPassed);
+  EXPECT_EQ(s.previous(), 1u);
+}
+
 TEST(KeyImageSwitching, StopsWhenTheLastKeyImageIsOutOfSight) {
   KeyImageSwitcher s(SwitchingParameters{}, 2, 0);
   EXPECT_EQ(s.update(with(0.2, 0.1), std::nullopt), SwitchDecision::kKeep);
