@@ -53,7 +53,9 @@ struct RunMetrics {
   PhaseTiming teach;
   PhaseTiming mapping;
   PhaseTiming repeat;
-  PhaseProfile teach_profile;   ///< Where the teach phase's wall time went (client: mapping).
+  PhaseProfile teach_profile;  ///< Where the teach phase's wall time went (client: mapping).
+  /// Wall time of the mapping thread, which runs alongside the teach loop.
+  double mapping_thread_s = 0.0;
   PhaseProfile repeat_profile;  ///< Where the repeat phase's wall time went (client: navigation).
   int collisions = 0;
   int lost_frames = 0;

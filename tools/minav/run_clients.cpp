@@ -65,50 +65,122 @@ navigation::NavigatorParameters navigator_parameters(const engine::Scenario& sce
   return parameters;
 }
 
+namespace {
+
+// Frames waiting for the mapping thread at most (640 x 480: 300 kB each).
+constexpr std::size_t kQueuedFrames = 8;
+
+}  // namespace
+
 MappingSink::MappingSink(const engine::Scenario& scenario)
     : camera_(camera_intrinsics(scenario.camera)),
       comparator_(
           std::make_unique<navigation::MiComparator>(camera_, comparator_options(scenario))),
-      selector_(std::in_place, mapping_parameters(scenario), camera_, *comparator_) {}
+      selector_(std::in_place, mapping_parameters(scenario), camera_, *comparator_),
+      worker_([this] { work(); }) {}
+
+MappingSink::~MappingSink() {
+  {
+    const std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (worker_.joinable())
+    worker_.join();
+}
 
 void MappingSink::on_teach_frame(int frame, double t_s, const cv::Mat& gray,
                                  const engine::StampedPose& robot) {
   if (!selector_)
     throw std::logic_error("MappingSink: a teach frame after finish");
   const auto start = std::chrono::steady_clock::now();
-  navigation::KeyImagePose pose;
-  pose.time_s = t_s;
-  pose.x_m = robot.position_m.x();
-  pose.y_m = robot.position_m.y();
-  pose.z_m = robot.position_m.z();
-  pose.qx = robot.orientation.x();
-  pose.qy = robot.orientation.y();
-  pose.qz = robot.orientation.z();
-  pose.qw = robot.orientation.w();
+  Frame f;
+  f.index = frame;
+  f.t_s = t_s;
+  f.pose.time_s = t_s;
+  f.pose.x_m = robot.position_m.x();
+  f.pose.y_m = robot.position_m.y();
+  f.pose.z_m = robot.position_m.z();
+  f.pose.qx = robot.orientation.x();
+  f.pose.qy = robot.orientation.y();
+  f.pose.qz = robot.orientation.z();
+  f.pose.qw = robot.orientation.w();
   frame_times_s_.push_back(t_s);
-  if (selector_->add_frame(gray, pose)) {
-    const navigation::SelectionRecord& record = selector_->records().back();
-    engine::RunEvent event;
-    event.t_s = t_s;
-    event.phase = engine::RunPhase::kMapping;
-    event.kind = engine::RunEventKind::kKeyImage;
-    event.frame = frame;
-    event.key_n = static_cast<int>(comparator_->reference_count()) - 1;
-    event.key_p = record.reason == navigation::SelectionReason::kFirst
-                      ? -1
-                      : static_cast<int>(record.key_reference);
-    event.mi_p =
-        record.reason == navigation::SelectionReason::kFirst ? engine::kNoValue : record.nmi;
-    event.detail = selection_detail(record.reason);
-    events_.push_back(event);
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return queue_.size() < kQueuedFrames || failure_; });
+    if (failure_)
+      std::rethrow_exception(failure_);
+    if (!spare_.empty()) {
+      f.gray = std::move(spare_.back());
+      spare_.pop_back();
+    }
+    gray.copyTo(f.gray);  // the renderer reuses its image
+    queue_.push_back(std::move(f));
   }
-  wall_time_s_ += seconds_since(start);
+  changed_.notify_all();
+  wait_time_s_ += seconds_since(start);
+}
+
+void MappingSink::work() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+    if (queue_.empty())
+      return;  // closing, nothing left
+    Frame frame = std::move(queue_.front());
+    lock.unlock();
+    const auto start = std::chrono::steady_clock::now();
+    std::exception_ptr failure;
+    try {
+      select(frame);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    const double busy = seconds_since(start);
+    lock.lock();
+    busy_time_s_ += busy;
+    queue_.pop_front();  // popped only once processed: an empty queue means all are done
+    spare_.push_back(std::move(frame.gray));
+    if (failure) {
+      failure_ = failure;
+      queue_.clear();
+    }
+    changed_.notify_all();
+  }
+}
+
+void MappingSink::select(const Frame& frame) {
+  if (!selector_->add_frame(frame.gray, frame.pose))
+    return;
+  const navigation::SelectionRecord& record = selector_->records().back();
+  engine::RunEvent event;
+  event.t_s = frame.t_s;
+  event.phase = engine::RunPhase::kMapping;
+  event.kind = engine::RunEventKind::kKeyImage;
+  event.frame = frame.index;
+  event.key_n = static_cast<int>(comparator_->reference_count()) - 1;
+  event.key_p = record.reason == navigation::SelectionReason::kFirst
+                    ? -1
+                    : static_cast<int>(record.key_reference);
+  event.mi_p = record.reason == navigation::SelectionReason::kFirst ? engine::kNoValue : record.nmi;
+  event.detail = selection_detail(record.reason);
+  events_.push_back(event);
 }
 
 navigation::KeyImageMap MappingSink::finish() {
   if (!selector_)
     throw std::logic_error("MappingSink: finish called twice");
   const auto start = std::chrono::steady_clock::now();
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return queue_.empty(); });
+    closing_ = true;
+  }
+  changed_.notify_all();
+  worker_.join();
+  if (failure_)
+    std::rethrow_exception(failure_);
   const std::size_t keys_before = comparator_->reference_count();
   navigation::KeyImageMap map = selector_->finish();
   selector_.reset();
@@ -124,7 +196,7 @@ navigation::KeyImageMap MappingSink::finish() {
     event.detail = "last";
     events_.push_back(event);
   }
-  wall_time_s_ += seconds_since(start);
+  wait_time_s_ += seconds_since(start);
   return map;
 }
 

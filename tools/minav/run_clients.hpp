@@ -4,8 +4,13 @@
 // the simulated robot.
 
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "engine/scenario/run_outputs.hpp"
@@ -26,30 +31,59 @@ namespace minav::cli {
 [[nodiscard]] navigation::NavigatorParameters navigator_parameters(
     const engine::Scenario& scenario);
 
-/// Selects key images from the teach frames as they are rendered (section II.C).
+/// Selects key images from the teach frames as they are rendered (section II.C), on a thread of
+/// its own: the teach loop (physics, rendering) goes on while the frames are registered. Frames
+/// are processed one after the other in their order, so the memory is the same as inline; a
+/// queue of a few frames bounds the memory, and the teach loop waits when it is full.
 class MappingSink final : public engine::TeachFrameSink {
  public:
   explicit MappingSink(const engine::Scenario& scenario);
+  ~MappingSink() override;
+  MappingSink(const MappingSink&) = delete;
+  MappingSink& operator=(const MappingSink&) = delete;
 
   void on_teach_frame(int frame, double t_s, const cv::Mat& gray,
                       const engine::StampedPose& robot) override;
 
-  /// Ends the sequence and returns the memory (the last frame becomes a key image). The prepared
-  /// key images are released: the navigator prepares its own.
+  /// Waits for the queued frames, ends the sequence and returns the memory (the last frame
+  /// becomes a key image). Rethrows what the selection threw on a frame (e.g. InputError). The
+  /// prepared key images are released: the navigator prepares its own.
   [[nodiscard]] navigation::KeyImageMap finish();
 
-  /// One key_image event per selected frame (the last one is added by finish()).
+  /// One key_image event per selected frame (the last one is added by finish()); complete after
+  /// finish().
   [[nodiscard]] const std::vector<engine::RunEvent>& events() const { return events_; }
-  /// Wall time spent selecting key images.
-  [[nodiscard]] double wall_time_s() const { return wall_time_s_; }
+  /// Wall time the caller spent waiting for the mapping: in on_teach_frame when the queue was
+  /// full, and in finish().
+  [[nodiscard]] double wait_time_s() const { return wait_time_s_; }
+  /// Wall time the mapping thread spent selecting key images (alongside the teach loop).
+  [[nodiscard]] double busy_time_s() const { return busy_time_s_; }
 
  private:
+  struct Frame {
+    int index = 0;
+    double t_s = 0.0;
+    cv::Mat gray;
+    navigation::KeyImagePose pose;
+  };
+  void work();
+  void select(const Frame& frame);
+
   navigation::CameraIntrinsics camera_;
   std::unique_ptr<navigation::MiComparator> comparator_;
   std::optional<navigation::KeyImageSelector> selector_;
   std::vector<engine::RunEvent> events_;
   std::vector<double> frame_times_s_;
-  double wall_time_s_ = 0.0;
+  double wait_time_s_ = 0.0;
+  double busy_time_s_ = 0.0;
+
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Frame> queue_;
+  std::vector<cv::Mat> spare_;  // image buffers of processed frames, reused
+  bool closing_ = false;
+  std::exception_ptr failure_;
+  std::thread worker_;
 };
 
 /// Drives the repeat with the Navigator and records what it decides (events.csv).

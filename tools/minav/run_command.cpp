@@ -121,15 +121,18 @@ int run_scenario(const RunOptions& options) {
 
   engine::RunMetrics metrics;
   engine::PhaseResult repeat;
+  double teach_waits_s = mapping.wait_time_s();
   std::vector<std::string> run_failures;
   if (teach.end_reason == "finished") {
     const auto mapping_start = std::chrono::steady_clock::now();
+    teach_waits_s = mapping.wait_time_s();
     const navigation::KeyImageMap map = mapping.finish();
     navigation::save_map(map, out.keyimages_dir());
     engine::write_keyimages_csv(out.keyimages_csv(), key_image_records(map));
     metrics.key_images = static_cast<int>(map.key_images.size());
+    // The mapping runs alongside the teach loop: its phase is the time the run waited for it.
     metrics.mapping.wall_time_s =
-        mapping.wall_time_s() +
+        teach_waits_s +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - mapping_start).count();
     append(events, mapping.events());
 
@@ -173,7 +176,8 @@ int run_scenario(const RunOptions& options) {
   metrics.repeat_frames = repeat.frames;
   metrics.lost_frames = repeat.lost_frames;
   metrics.teach.sim_time_s = teach.timing.sim_time_s;
-  metrics.teach.wall_time_s = teach.timing.wall_time_s - mapping.wall_time_s();
+  metrics.teach.wall_time_s = teach.timing.wall_time_s - teach_waits_s;
+  metrics.mapping_thread_s = mapping.busy_time_s();
   metrics.repeat = repeat.timing;
   metrics.teach_profile = teach.profile;
   metrics.repeat_profile = repeat.profile;
