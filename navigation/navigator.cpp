@@ -159,6 +159,10 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s) {
   if (target_nn)
     d_next_next = comparator_->omega_derivatives(*target_nn);
   const VelocityCommand velocity = compute_velocity(parameters_.control, d_next, d_next_next);
+  if (has_maximum(d_next))
+    command.step_next_rad = newton_step(d_next);
+  if (d_next_next && has_maximum(*d_next_next))
+    command.step_next_next_rad = newton_step(*d_next_next);
 
   const bool bad_frame = velocity.terms_used == 0 || !(best_nmi >= parameters_.lost.nmi_floor);
   const bool was_lost = state_ == NavigatorState::kLost;

@@ -59,6 +59,10 @@ struct NavigationCommand {
   double nmi_next_next = kNan;
   bool switched = false;  ///< The key images advanced on this frame.
   bool turning = false;   ///< Reduced speed because of the commanded ω.
+  /// The heading steps of eq. (26) toward the MI maxima of I_N and I_NN (offset - L/H, rad,
+  /// positive = left); NaN where the term has no maximum (H >= 0) or does not exist.
+  double step_next_rad = kNan;
+  double step_next_next_rad = kNan;
   /// Registered M̂I with every key image; filled on the frame of the initial localization only.
   std::vector<double> localization_mi;
 };

@@ -173,12 +173,13 @@ void write_localization_csv(const std::filesystem::path& file,
 void write_navigation_csv(const std::filesystem::path& file,
                           const std::vector<NavigationFrame>& frames) {
   std::ostringstream out;
-  out << "t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,v_mps,omega_radps\n";
+  out << "t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,step_n_rad,step_nn_rad,v_mps,"
+         "omega_radps\n";
   for (const NavigationFrame& f : frames) {
     out << cell(f.t_s) << ',' << f.frame << ',' << text_cell(f.state) << ',' << f.key_p << ','
         << f.key_n << ',' << f.key_nn << ',' << cell(f.mi_n) << ',' << cell(f.nmi_n) << ','
-        << cell(f.mi_nn) << ',' << cell(f.nmi_nn) << ',' << cell(f.v_mps) << ','
-        << cell(f.omega_radps) << '\n';
+        << cell(f.mi_nn) << ',' << cell(f.nmi_nn) << ',' << cell(f.step_n_rad) << ','
+        << cell(f.step_nn_rad) << ',' << cell(f.v_mps) << ',' << cell(f.omega_radps) << '\n';
   }
   write_text(file, out.str(), "navigation log");
 }

@@ -125,7 +125,9 @@ struct NavigationFrame {
   double nmi_n = kNoValue;
   double mi_nn = kNoValue;
   double nmi_nn = kNoValue;
-  double v_mps = 0.0;  ///< Commanded forward velocity.
+  double step_n_rad = kNoValue;   ///< Heading step toward the MI maximum of I_N (eq. 26).
+  double step_nn_rad = kNoValue;  ///< ... of I_NN.
+  double v_mps = 0.0;             ///< Commanded forward velocity.
   double omega_radps = 0.0;
 };
 
@@ -149,7 +151,8 @@ void write_keyimages_csv(const std::filesystem::path& file,
 /// localization.csv: key_image,mi,role
 void write_localization_csv(const std::filesystem::path& file,
                             const std::vector<LocalizationScore>& scores);
-/// navigation.csv: t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,v_mps,omega_radps
+/// navigation.csv: t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,step_n_rad,
+/// step_nn_rad,v_mps,omega_radps
 void write_navigation_csv(const std::filesystem::path& file,
                           const std::vector<NavigationFrame>& frames);
 /// walkers.csv: t_s,walker,x_m,y_m

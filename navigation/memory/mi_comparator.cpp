@@ -24,6 +24,13 @@ RegistrationOptions MiComparatorOptions::tracking() {
   return o;
 }
 
+RegistrationOptions MiComparatorOptions::coarse_searching() {
+  RegistrationOptions o = RegistrationOptions::coarse();
+  o.search_x_px = 12.0;
+  o.search_y_px = 4.0;
+  return o;
+}
+
 void MiComparatorOptions::validate() const {
   if (bins < 2 || bins > 64) {
     throw InputError("mi.bins: expected a value in [2, 64], got " + std::to_string(bins));
@@ -35,6 +42,10 @@ void MiComparatorOptions::validate() const {
     throw InputError("mi.coarse_min_width_px: expected at least 16, got " +
                      std::to_string(coarse_min_width_px));
   }
+  if (!(zoom_step > 1.0 && zoom_step <= 1.2)) {
+    throw InputError("mi.zoom_step: expected a value in (1, 1.2], got " +
+                     std::to_string(zoom_step));
+  }
   if (omega_level < kCoarsestLevel || omega_level > 8) {
     throw InputError("mi.omega_level: expected -1 (coarsest) or a value in [0, 8], got " +
                      std::to_string(omega_level));
@@ -43,6 +54,7 @@ void MiComparatorOptions::validate() const {
     fine.validate();
     coarse.validate();
     track.validate();
+    coarse_first.validate();
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("mi registration options: ") + e.what());
   }
@@ -53,8 +65,11 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
   camera_.validate();
   options_.validate();
   // The registrations use the prepared references: same bins, no more levels.
-  options_.fine.bins = options_.coarse.bins = options_.track.bins = options_.bins;
-  options_.fine.levels = options_.coarse.levels = options_.track.levels = options_.levels;
+  for (RegistrationOptions* o :
+       {&options_.fine, &options_.coarse, &options_.track, &options_.coarse_first}) {
+    o->bins = options_.bins;
+    o->levels = options_.levels;
+  }
   omega_level_ = std::max(options_.omega_level, 0);
   while ((camera_.width >> (coarse_level_ + 1)) >= options_.coarse_min_width_px)
     ++coarse_level_;
@@ -95,7 +110,7 @@ void MiComparator::add_reference(const cv::Mat& image) {
     reduced.emplace(small, k, reference_options);
   }
   keys_.push_back(Key{image.clone(), ReferenceImage(image, camera_, reference_options),
-                      std::move(reduced), std::nullopt, std::nullopt, -1});
+                      std::move(reduced), std::nullopt, std::nullopt, -1, 1.0, std::nullopt, -1});
   const int coarsest = keys_.front().reference.stored_levels() - 1;
   if (options_.omega_level == MiComparatorOptions::kCoarsestLevel) {
     omega_level_ = 0;
@@ -208,6 +223,59 @@ Comparison MiComparator::compare_references(std::size_t a, std::size_t b) {
                        RegistrationMode::kFine);
 }
 
+namespace {
+
+// The affine map of a zoom by `zoom` about (cx, cy) followed by a shift (tx, ty): content at p in
+// the source lands at zoom (p - c) + c + t.
+cv::Matx23d zoom_shift(double zoom, double cx, double cy, double tx, double ty) {
+  return cv::Matx23d(zoom, 0.0, (1.0 - zoom) * cx + tx, 0.0, zoom, (1.0 - zoom) * cy + ty);
+}
+
+// The zoom range a key image is tracked in. The key images compared (I_N, I_NN) lie ahead, so the
+// current image is magnified onto them (zoom >= 1); left free, the estimate drifted below 1 near
+// the end wall of the room, where the MI varies little with the zoom, and biased the heading
+// again. 2: the key image seen from half the depth.
+constexpr double kMinZoom = 1.0;
+constexpr double kMaxZoom = 2.0;
+
+}  // namespace
+
+Translation MiComparator::track_zoom(Key& key) {
+  const double scale = std::ldexp(1.0, coarse_level_);
+  const cv::Mat& current = coarse_level_ > 0 ? current_coarse_ : current_;
+  const ReferenceImage& reference = coarse_level_ > 0 ? *key.reduced : key.reference;
+  const double cx = coarse_level_ > 0 ? coarse_camera_.cx : camera_.cx;
+  const double cy = coarse_level_ > 0 ? coarse_camera_.cy : camera_.cy;
+  // A stale estimate (the key image was out of use) restarts from no zoom and the translation
+  // registered on this frame.
+  if (!key.zoomed || key.zoom_frame < frame_ - kRecentFrames) {
+    key.zoom = 1.0;
+    key.zoomed = Translation{key.last->tx / scale, key.last->ty / scale};
+  }
+  double best_mi = -1.0;
+  double best_zoom = key.zoom;
+  Translation best = *key.zoomed;
+  for (const double factor : {1.0, 1.0 / options_.zoom_step, options_.zoom_step}) {
+    const double zoom = std::clamp(key.zoom * factor, kMinZoom, kMaxZoom);
+    cv::warpAffine(current, zoomed_, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
+                   cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    // The translation after the zoom, from the previous frame's (moved with the zoom change).
+    const Translation guess{key.zoomed->tx * factor, key.zoomed->ty * factor};
+    const RegistrationResult r =
+        register_translation(zoomed_, reference, options_.coarse, guess, &workspace_);
+    if (r.mi > best_mi) {
+      best_mi = r.mi;
+      best_zoom = zoom;
+      best = Translation{r.tx, r.ty};
+    }
+  }
+  key.zoom = best_zoom;
+  key.zoomed = best;
+
+  key.zoom_frame = frame_;
+  return Translation{best.tx * scale, best.ty * scale};
+}
+
 OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
   if (current_.empty())
     throw std::logic_error("MiComparator: derivatives before set_current");
@@ -219,12 +287,19 @@ OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
       (void)compare(reference, RegistrationMode::kCoarse);
     // Turning left moves content right: a key image whose content sits at +tx from the current
     // content is reached by turning left by atan(tx / fx).
+    double zoom = 1.0;
+    Translation t = *key.last;
+    if (options_.zoom_compensation) {
+      t = track_zoom(key);
+      zoom = key.zoom;
+    }
     const double scale = std::ldexp(1.0, -omega_level_);
-    const cv::Matx23d shift(1.0, 0.0, key.last->tx * scale, 0.0, 1.0, key.last->ty * scale);
-    cv::warpAffine(current_omega_level_, shifted_, shift, current_omega_level_.size(),
-                   cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    const CameraIntrinsics level_camera = camera_.scaled(scale);
+    cv::warpAffine(current_omega_level_, shifted_,
+                   zoom_shift(zoom, level_camera.cx, level_camera.cy, t.tx * scale, t.ty * scale),
+                   current_omega_level_.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     current = &shifted_;
-    offset_rad = std::atan(key.last->tx / camera_.fx);
+    offset_rad = std::atan(t.tx / camera_.fx);
   }
   const RotationDerivatives d = key.reference.rotation_derivatives(*current, omega_level_);
   // The exact Hessian is negative only within about a pixel of the MI maximum and turns positive

@@ -35,6 +35,17 @@ struct MiComparatorOptions {
   /// at least this wide (640 px -> 160 px): a heading needs no full-resolution sub-pixel
   /// accuracy, and the per-frame cost drops about 16-fold. Fine ones always use full resolution.
   int coarse_min_width_px = 160;
+  /// The heading of the ω law (offset and derivatives, eq. 22-25) is taken after compensating the
+  /// zoom between the current image and the key image (an addition to the paper). A key image
+  /// ahead on the path sees the scene magnified; the translation that maximizes MI under that
+  /// zoom follows the side with more texture, a heading bias that grows with the distance (in the
+  /// room, 0.05 rad toward I_NN 1 m ahead where the true heading error was -0.02 rad, which
+  /// the h2 term turned into a steady drift). Each key image keeps a zoom estimate, tracked from
+  /// frame to frame: the translation registration is tried at the zoom and at a zoom_step
+  /// smaller and larger, and the best MI wins; the zoom stays in [1, 2] (key images ahead).
+  /// Switching still uses the translation-only M̂I.
+  bool zoom_compensation = true;
+  double zoom_step = 1.02;
   RegistrationOptions fine = RegistrationOptions::fine();
   RegistrationOptions coarse = RegistrationOptions::coarse();
   /// A fine comparison with a key image registered on one of the last two frames (mapping: every
@@ -43,9 +54,17 @@ struct MiComparatorOptions {
   /// turn at 15 Hz), so a +-24 px window keeps a wide margin, and 0.05 px is far below what the
   /// selection thresholds resolve (0.005 deg of heading).
   RegistrationOptions track = tracking();
+  /// A coarse comparison with a key image not registered on one of the last two frames (the new
+  /// I_NN after a switch) starts from a guess composed through its predecessor; that guess can be
+  /// several pixels off, and a few Newton iterations from it can stop on a side maximum, which
+  /// then kicks the ω law on the switch frame. It searches around the guess first: +-12 x +-4 px
+  /// of the reduced image (160 px wide: about 65 evaluations at its 80 px search level).
+  RegistrationOptions coarse_first = coarse_searching();
 
   /// The default `track` options: fine() with a +-24 x +-8 px search and a 0.05 px tolerance.
   [[nodiscard]] static RegistrationOptions tracking();
+  /// The default `coarse_first` options: coarse() with a +-12 x +-4 px search.
+  [[nodiscard]] static RegistrationOptions coarse_searching();
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;
@@ -87,12 +106,18 @@ class MiComparator final : public ImageComparator {
     std::optional<Translation> last;        // registration of the latest frame compared with it
     std::optional<Translation> relative;    // this key registered to the previous key
     long registered_frame = -1;
+    double zoom = 1.0;                  // zoom of the current frame onto this key image
+    std::optional<Translation> zoomed;  // translation after that zoom (reduced-level pixels)
+    long zoom_frame = -1;               // frame of the zoom estimate
   };
 
   void check_image(const cv::Mat& image, const char* what) const;
   Comparison to_comparison(const RegistrationResult& r, double self_mi,
                            RegistrationMode mode) const;
   Translation initial_guess(std::size_t k, RegistrationMode mode);
+  // Tracks key k's zoom on this frame (zoom_compensation); returns the translation in
+  // full-resolution pixels after the zoom.
+  Translation track_zoom(Key& key);
 
   CameraIntrinsics camera_;
   MiComparatorOptions options_;
@@ -107,6 +132,7 @@ class MiComparator final : public ImageComparator {
   int coarse_level_ = 0;  // pyramid level of the coarse registrations
   CameraIntrinsics coarse_camera_;
   cv::Mat shifted_;      // scratch: the current image at the ω level, shifted
+  cv::Mat zoomed_;       // scratch: the current image at the coarse level, zoomed
   int omega_level_ = 0;  // effective ω level
   double current_self_mi_ = 0.0;
   long frame_ = -1;

@@ -250,6 +250,8 @@ engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s, co
   record.nmi_n = command.nmi_next;
   record.mi_nn = command.mi_next_next;
   record.nmi_nn = command.nmi_next_next;
+  record.step_n_rad = command.step_next_rad;
+  record.step_nn_rad = command.step_next_next_rad;
   record.v_mps = command.v_mps;
   record.omega_radps = command.omega_radps;
   frames_.push_back(std::move(record));

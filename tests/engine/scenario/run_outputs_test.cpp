@@ -122,8 +122,9 @@ TEST(RunCsv, OtherTablesHaveTheirDocumentedHeaders) {
   f.omega_radps = -0.125;
   write_navigation_csv(dir / "navigation.csv", {f});
   EXPECT_EQ(slurp(dir / "navigation.csv"),
-            "t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,v_mps,omega_radps\n"
-            "0.4,2,navigating,0,1,2,0.5,0.75,,,0.08,-0.125\n");
+            "t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,step_n_rad,step_nn_rad,"
+            "v_mps,omega_radps\n"
+            "0.4,2,navigating,0,1,2,0.5,0.75,,,,,0.08,-0.125\n");
   write_walkers_csv(dir / "walkers.csv", {{0.2, 1, 3.0, -0.5}});
   EXPECT_EQ(slurp(dir / "walkers.csv"), "t_s,walker,x_m,y_m\n0.2,1,3,-0.5\n");
   write_drift_csv(dir / "drift.csv", {{0.1, 0.3, 0.25, -0.0625}});
