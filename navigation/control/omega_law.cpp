@@ -27,6 +27,7 @@ void ControlParameters::validate() const {
   require_positive(turn_speed_mps, "turn_speed_mps");
   require_positive(turn_omega_threshold_radps, "turn_omega_threshold_radps");
   require_positive(max_omega_radps, "max_omega_radps");
+  require_positive(max_step_disagreement_rad, "max_step_disagreement_rad");
 }
 
 bool has_maximum(const OmegaDerivatives& d) {
@@ -48,7 +49,10 @@ VelocityCommand compute_velocity(const ControlParameters& p, const OmegaDerivati
     weight_sum += p.h1;
     ++command.terms_used;
   }
-  if (to_next_next && has_maximum(*to_next_next) && p.h2 > 0.0) {
+  const bool agrees =
+      !has_maximum(to_next) || !to_next_next ||
+      std::abs(newton_step(*to_next_next) - newton_step(to_next)) <= p.max_step_disagreement_rad;
+  if (to_next_next && has_maximum(*to_next_next) && p.h2 > 0.0 && agrees) {
     weighted_step += p.h2 * newton_step(*to_next_next);
     weight_sum += p.h2;
     ++command.terms_used;

@@ -15,6 +15,11 @@ struct ControlParameters {
   double turn_speed_mps = 0.05;              ///< Forward speed while turning.
   double turn_omega_threshold_radps = 0.05;  ///< |ω| above this counts as turning.
   double max_omega_radps = 0.5;              ///< ω is saturated to ± this (the robot's limit).
+  /// The I_NN term is left out when its heading step differs from I_N's by more than this (an
+  /// addition to the paper). Consecutive key images differ by a few degrees, so a larger gap means
+  /// the registration to I_NN sits on a false maximum (a periodic or bare view); in the runs it
+  /// was 0.2-0.3 rad just before the robot spun off its path. I_N, the nearer one, is kept.
+  double max_step_disagreement_rad = 0.15;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;
@@ -37,7 +42,8 @@ struct VelocityCommand {
 
 /// ω = -λ (h1 L(I_a, I_N)/H(I_a, I_N) + h2 L(I_a, I_NN)/H(I_a, I_NN)), eq. (26), each L/H ratio
 /// taken as the Newton step of newton_step() (derivatives evaluated at offset_rad, which the MI
-/// comparator sets from the registration); only the I_N term (eq. 25) when I_NN does not exist. A
+/// comparator sets from the registration); only the I_N term (eq. 25) when I_NN does not exist or
+/// its step is more than max_step_disagreement_rad away from I_N's. A
 /// term whose Hessian is not negative is left out and the weights of the others renormalized; with
 /// no term left, ω = 0 and terms_used = 0 (the navigator's "lost" guard decides what to do). v is
 /// speed_mps, or turn_speed_mps when the commanded |ω| exceeds the turn threshold; ω is saturated

@@ -441,6 +441,11 @@ def room_corridor(out):
     w.poster("chelsea.png", "y", 6.0, -1, 3.2, w=0.9, h=0.6)
     w.shelf(1.0, 0.0, 2.2, 0.4, 1.9, "+y")
     w.shelf(3.0, 0.0, 4.2, 0.4, 1.9, "+y")
+    # What the camera (0.45 m up) faces through the first turn: the wall x=6 below 1.1 m. Bare
+    # plaster there leaves the floor tiles' period as the only horizontal structure, and MI
+    # registration between the turn's key images becomes ambiguous.
+    w.shelf(5.65, 1.7, 6.0, 3.3, 0.9, "-x")
+    w.shelf(5.6, 3.6, 6.0, 5.5, 1.9, "-x")
     w.table(1.2, 4.0, 3.4, 5.0)
     w.monitor(2.3, 4.5, +1)
     w.crate(5.2, 0.1, 5.8, 0.6, 0.5)

@@ -38,6 +38,19 @@ TEST(OmegaLaw, WeightsTheNextAndNextNextKeyImages) {
               0.5 * (0.7 * 0.02 + 0.3 * 0.1), 1e-15);
 }
 
+TEST(OmegaLaw, AnINNStepFarFromINsIsLeftOut) {
+  ControlParameters p;  // max_step_disagreement_rad = 0.15
+  // As measured before a spin in the room-to-corridor turn: I_N +0.03 rad, I_NN -0.30 rad.
+  const VelocityCommand c = compute_velocity(p, peak_at(0.03), peak_at(-0.30));
+  EXPECT_DOUBLE_EQ(c.omega_radps, 0.03);
+  EXPECT_EQ(c.terms_used, 1);
+  // Within the bound both count (a turn: I_NN a few degrees further round).
+  EXPECT_NEAR(compute_velocity(p, peak_at(0.03), peak_at(0.17)).omega_radps,
+              0.7 * 0.03 + 0.3 * 0.17, 1e-15);
+  p.max_step_disagreement_rad = 0.0;
+  EXPECT_THROW(p.validate(), InputError);
+}
+
 TEST(OmegaLaw, TermsWithoutAMaximumAreLeftOut) {
   ControlParameters p;
   OmegaDerivatives flat = peak_at(0.2);
