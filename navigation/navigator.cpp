@@ -14,6 +14,10 @@ void NavigatorParameters::validate() const {
   switching.validate();
   control.validate();
   lost.validate();
+  if (switch_iterations < 1) {
+    throw InputError("navigator.switch_iterations: expected at least 1, got " +
+                     std::to_string(switch_iterations));
+  }
 }
 
 const char* to_string(NavigatorState state) {
@@ -49,12 +53,16 @@ Navigator::Navigator(std::unique_ptr<ImageComparator> comparator, const CameraIn
 
 namespace {
 
-std::unique_ptr<ImageComparator> mi_comparator_for(const KeyImageMap& map, int omega_level) {
+std::unique_ptr<ImageComparator> mi_comparator_for(const KeyImageMap& map,
+                                                   const NavigatorParameters& parameters) {
   map.validate();
   MiComparatorOptions options;
   options.bins = map.parameters.bins;
   options.levels = map.parameters.levels;
-  options.omega_level = omega_level;
+  options.omega_level = parameters.omega_level;
+  options.coarse.max_iterations = parameters.switch_iterations;
+  options.coarse_first.max_iterations = parameters.switch_iterations;
+  options.zoom_in_switching = parameters.zoom_in_switching;
   auto comparator = std::make_unique<MiComparator>(map.camera, options);
   for (const KeyImage& key : map.key_images)
     comparator->add_reference(key.image);
@@ -64,7 +72,7 @@ std::unique_ptr<ImageComparator> mi_comparator_for(const KeyImageMap& map, int o
 }  // namespace
 
 Navigator::Navigator(const KeyImageMap& map, const NavigatorParameters& parameters)
-    : Navigator(mi_comparator_for(map, parameters.omega_level), map.camera, parameters) {}
+    : Navigator(mi_comparator_for(map, parameters), map.camera, parameters) {}
 
 Navigator::~Navigator() = default;
 Navigator::Navigator(Navigator&&) noexcept = default;

@@ -25,6 +25,10 @@ struct NavigatorParameters {
   /// Pyramid level of the ω derivatives (see MiComparatorOptions::omega_level); the map
   /// constructor only. Bins and registration levels come from the map.
   int omega_level = MiComparatorOptions::kCoarsestLevel;
+  /// Iterations per level of the coarse registrations of switching (the map constructor only).
+  int switch_iterations = 4;
+  /// MiComparatorOptions::zoom_in_switching (the map constructor only).
+  bool zoom_in_switching = false;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;

@@ -212,6 +212,9 @@ struct Schema<NavigationConfig> {
         doc("coarse registration iterations when switching (paper: 3-4)").at_least(1).at_most(100));
     v.field("turn_omega_radps", n.turn_omega_radps,
             doc("|omega| above which the robot slows to turn_speed_mps [rad/s]").non_negative());
+    v.field("zoom_in_switching", n.zoom_in_switching,
+            doc("order I_N and I_NN by their zoom-compensated MI when switching (long "
+                "corridors whose far end fills the view)"));
     v.field("mapping", n.mapping, doc("key-image selection thresholds"));
   }
 };

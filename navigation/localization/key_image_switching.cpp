@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -22,9 +23,13 @@ void SwitchingParameters::validate() const {
     throw InputError("switching.passed_mi_drop_fraction: expected a value in [0, 1), got " +
                      std::to_string(passed_mi_drop_fraction));
   }
-  if (!(drop_min_rise_fraction >= 0.0 && drop_min_rise_fraction < 10.0)) {
-    throw InputError("switching.drop_min_rise_fraction: expected a value in [0, 10), got " +
-                     std::to_string(drop_min_rise_fraction));
+  for (const auto& [value, key] :
+       {std::pair{end_min_rise_fraction, "end_min_rise_fraction"},
+        std::pair{passed_min_rise_fraction, "passed_min_rise_fraction"}}) {
+    if (!(value >= 0.0 && value < 10.0)) {
+      throw InputError(std::string("switching.") + key + ": expected a value in [0, 10), got " +
+                       std::to_string(value));
+    }
   }
   if (!(end_mi_drop_fraction > 0.0 && end_mi_drop_fraction < 1.0)) {
     throw InputError("switching.end_mi_drop_fraction: expected a value in (0, 1), got " +
@@ -56,13 +61,13 @@ void KeyImageSwitcher::reset_evidence() {
   next_start_mi_ = 0.0;
 }
 
-bool KeyImageSwitcher::track_peak(double mi, double drop_fraction) {
+bool KeyImageSwitcher::track_peak(double mi, double drop_fraction, double min_rise_fraction) {
   if (!std::isfinite(mi))
     return false;
   if (next_start_mi_ <= 0.0)
     next_start_mi_ = mi;
   next_peak_mi_ = std::max(next_peak_mi_, mi);
-  const bool risen = next_peak_mi_ >= (1.0 + parameters_.drop_min_rise_fraction) * next_start_mi_;
+  const bool risen = next_peak_mi_ >= (1.0 + min_rise_fraction) * next_start_mi_;
   return risen && mi < (1.0 - drop_fraction) * next_peak_mi_;
 }
 
@@ -71,7 +76,8 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   const double eps = parameters_.epsilon;
   if (!next_next()) {
     // End of the memory: I_N is the last image of the learning sequence. Stop once past it.
-    const bool dropped = track_peak(to_next.mi, parameters_.end_mi_drop_fraction);
+    const bool dropped =
+        track_peak(to_next.mi, parameters_.end_mi_drop_fraction, parameters_.end_min_rise_fraction);
     const bool lost_sight = !(to_next.nmi >= eps);
     end_count_ = (dropped || lost_sight) ? end_count_ + 1 : 0;
     return end_count_ >= parameters_.hold_frames ? SwitchDecision::kEnd : SwitchDecision::kKeep;
@@ -79,12 +85,14 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   if (!to_next_next)
     throw std::invalid_argument("KeyImageSwitcher: I_NN exists but was not given");
   const Comparison& nn = *to_next_next;
-  const bool mi_order = nn.mi > to_next.mi;
+  const bool zoomed = std::isfinite(nn.mi_zoomed) && std::isfinite(to_next.mi_zoomed);
+  const bool mi_order = zoomed ? nn.mi_zoomed > to_next.mi_zoomed : nn.mi > to_next.mi;
   const bool both_low = !(nn.nmi >= eps) && !(to_next.nmi >= eps);
   if (!both_low)
     blind_switch_armed_ = true;
   const bool blind_allowed = both_low && blind_switch_armed_;
-  const bool dropped = track_peak(to_next.mi, parameters_.passed_mi_drop_fraction);
+  const bool dropped = track_peak(to_next.mi, parameters_.passed_mi_drop_fraction,
+                                  parameters_.passed_min_rise_fraction);
   const bool passed = parameters_.passed_mi_drop_fraction > 0.0 && dropped;
   if (mi_order || blind_allowed || passed) {
     ++switch_count_;

@@ -22,12 +22,14 @@ struct SwitchingParameters {
   /// Without it a robot that lags in a turn keeps matching I_N's heading better than I_NN's and
   /// drives on past the turn (the MI order never flips). 0 disables it.
   double passed_mi_drop_fraction = 0.05;
-  /// The two drop rules above only count a maximum that stands this fraction above the first
-  /// M̂I(I_a, I_N) seen after I_N became the target: the robot has approached I_N's place and
-  /// left it. Without it the frame-to-frame jitter of M̂I (a few percent while the robot is still
-  /// far from I_N and its heading swings after a switch) reads as a passed maximum and ends the
-  /// memory early (seen in the room scenarios half a metre before the last key image).
-  double drop_min_rise_fraction = 0.1;
+  /// The arrival rule only counts a maximum that stands this fraction above the first
+  /// M̂I(I_a, I_N) seen after the last key image became the target: the robot has approached
+  /// its place and left it. Without it the frame-to-frame jitter of M̂I (a few percent while the
+  /// robot is still far from it and its heading swings after the switch) reads as a passed
+  /// maximum and ends the memory early (seen in the room scenarios half a metre before the end).
+  double end_min_rise_fraction = 0.1;
+  /// The same for the passed-maximum switching rule (0: any maximum counts).
+  double passed_min_rise_fraction = 0.0;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;
@@ -69,8 +71,8 @@ class KeyImageSwitcher {
 
  private:
   // Follows M̂I(I_a, I_N): true when it has fallen drop_fraction below a maximum that rose at
-  // least drop_min_rise_fraction above its first value.
-  bool track_peak(double mi, double drop_fraction);
+  // least min_rise_fraction above its first value.
+  bool track_peak(double mi, double drop_fraction, double min_rise_fraction);
 
   SwitchingParameters parameters_;
   std::size_t key_count_ = 0;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <opencv2/core/mat.hpp>
 
 namespace minav::navigation {
@@ -11,8 +12,11 @@ enum class RegistrationMode { kCoarse, kFine };
 
 /// The outcome of registering the current image to one reference (key) image, eq. (8-9).
 struct Comparison {
-  double mi = 0.0;     ///< Registered mutual information M̂I(I_a, I_k), in nats.
-  double nmi = 0.0;    ///< M̂I(I_a, I_k) / MI(I_a, I_a), the normalization of section II.E.
+  double mi = 0.0;   ///< Registered mutual information M̂I(I_a, I_k), in nats.
+  double nmi = 0.0;  ///< M̂I(I_a, I_k) / MI(I_a, I_a), the normalization of section II.E.
+  /// M̂I after compensating the zoom between the images (coarse mode, when the comparator does
+  /// it; NaN otherwise). The switching rule orders I_N and I_NN by it when both have it.
+  double mi_zoomed = std::numeric_limits<double>::quiet_NaN();
   double tx_px = 0.0;  ///< Registered translation in full-resolution pixels (content moved right).
   double ty_px = 0.0;  ///< Registered translation in full-resolution pixels (content moved down).
   bool converged = false;

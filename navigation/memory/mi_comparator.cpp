@@ -110,7 +110,8 @@ void MiComparator::add_reference(const cv::Mat& image) {
     reduced.emplace(small, k, reference_options);
   }
   keys_.push_back(Key{image.clone(), ReferenceImage(image, camera_, reference_options),
-                      std::move(reduced), std::nullopt, std::nullopt, -1, 1.0, std::nullopt, -1});
+                      std::move(reduced), std::nullopt, std::nullopt, -1, 1.0, std::nullopt, -1,
+                      0.0});
   const int coarsest = keys_.front().reference.stored_levels() - 1;
   if (options_.omega_level == MiComparatorOptions::kCoarsestLevel) {
     omega_level_ = 0;
@@ -175,11 +176,11 @@ Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
   if (current_.empty())
     throw std::logic_error("MiComparator: compare before set_current");
   Key& key = keys_.at(reference);
-  const bool tracking =
-      mode == RegistrationMode::kFine && key.last && key.registered_frame >= frame_ - kRecentFrames;
-  const RegistrationOptions& opts = mode == RegistrationMode::kCoarse ? options_.coarse
-                                    : tracking                        ? options_.track
-                                                                      : options_.fine;
+  const bool recent = key.last && key.registered_frame >= frame_ - kRecentFrames;
+  const RegistrationOptions& opts = mode == RegistrationMode::kCoarse
+                                        ? (recent ? options_.coarse : options_.coarse_first)
+                                    : recent ? options_.track
+                                             : options_.fine;
   const Translation guess = initial_guess(reference, mode);
   if (mode == RegistrationMode::kCoarse && coarse_level_ > 0) {
     // On the reduced images; translations in full-resolution pixels outside.
@@ -191,13 +192,24 @@ Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
     r.ty *= scale;
     key.last = Translation{r.tx, r.ty};
     key.registered_frame = frame_;
-    return to_comparison(r, current_coarse_self_mi_, mode);
+    Comparison c = to_comparison(r, current_coarse_self_mi_, mode);
+    if (options_.zoom_compensation && options_.zoom_in_switching) {
+      (void)track_zoom(key);
+      c.mi_zoomed = std::max(c.mi, key.zoom_mi);
+    }
+    return c;
   }
   const RegistrationResult r =
       register_translation(current_, key.reference, opts, guess, &workspace_);
   key.last = Translation{r.tx, r.ty};
   key.registered_frame = frame_;
-  return to_comparison(r, current_self_mi_, mode);
+  Comparison c = to_comparison(r, current_self_mi_, mode);
+  if (mode == RegistrationMode::kCoarse && options_.zoom_compensation &&
+      options_.zoom_in_switching) {
+    (void)track_zoom(key);
+    c.mi_zoomed = std::max(c.mi, key.zoom_mi);
+  }
+  return c;
 }
 
 Comparison MiComparator::to_comparison(const RegistrationResult& r, double self_mi,
@@ -271,7 +283,7 @@ Translation MiComparator::track_zoom(Key& key) {
   }
   key.zoom = best_zoom;
   key.zoomed = best;
-
+  key.zoom_mi = best_mi;
   key.zoom_frame = frame_;
   return Translation{best.tx * scale, best.ty * scale};
 }
@@ -290,7 +302,10 @@ OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
     double zoom = 1.0;
     Translation t = *key.last;
     if (options_.zoom_compensation) {
-      t = track_zoom(key);
+      // Tracked once per frame (compare may have done it for the switching rule).
+      t = key.zoom_frame == frame_ ? Translation{key.zoomed->tx * std::ldexp(1.0, coarse_level_),
+                                                 key.zoomed->ty * std::ldexp(1.0, coarse_level_)}
+                                   : track_zoom(key);
       zoom = key.zoom;
     }
     const double scale = std::ldexp(1.0, -omega_level_);

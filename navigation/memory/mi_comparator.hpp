@@ -46,6 +46,9 @@ struct MiComparatorOptions {
   /// Switching still uses the translation-only M̂I.
   bool zoom_compensation = true;
   double zoom_step = 1.02;
+  /// The switching rule compares the zoom-compensated M̂I (the larger of it and the
+  /// translation-only one) instead of the translation-only M̂I.
+  bool zoom_in_switching = false;
   RegistrationOptions fine = RegistrationOptions::fine();
   RegistrationOptions coarse = RegistrationOptions::coarse();
   /// A fine comparison with a key image registered on one of the last two frames (mapping: every
@@ -109,6 +112,7 @@ class MiComparator final : public ImageComparator {
     double zoom = 1.0;                  // zoom of the current frame onto this key image
     std::optional<Translation> zoomed;  // translation after that zoom (reduced-level pixels)
     long zoom_frame = -1;               // frame of the zoom estimate
+    double zoom_mi = 0.0;               // MI at that zoom
   };
 
   void check_image(const cv::Mat& image, const char* what) const;

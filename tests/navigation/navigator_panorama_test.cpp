@@ -83,7 +83,9 @@ TEST(PanoramaNavigator, WithoutThePassedCriterionTheRobotDrivesPastTheTurn) {
   const Outcome o = drive(views, map, 1.0, 3.0 * kDeg, paper);
   std::printf("paper's criteria only: state %s at frame %.1f, heading error %.2f deg\n",
               to_string(o.last.state), o.p, o.heading_error_rad / kDeg);
-  EXPECT_NE(o.last.state, NavigatorState::kFinished);
+  // It does not stop at the end of the path (it may stop elsewhere once the last key image is
+  // out of sight).
+  EXPECT_GT(std::abs(o.p - (PanoramaPath::kFrames - 1)), 10.0);
   EXPECT_GT(std::abs(o.heading_error_rad), 20.0 * kDeg);
 }
 

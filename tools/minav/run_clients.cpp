@@ -61,6 +61,8 @@ navigation::NavigatorParameters navigator_parameters(const engine::Scenario& sce
   parameters.control.speed_mps = scenario.repeat.speed_mps;
   parameters.control.turn_speed_mps = scenario.repeat.turn_speed_mps;
   parameters.control.turn_omega_threshold_radps = nav.turn_omega_radps;
+  parameters.switch_iterations = nav.switch_iterations;
+  parameters.zoom_in_switching = nav.zoom_in_switching;
   parameters.validate();
   return parameters;
 }

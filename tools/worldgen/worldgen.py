@@ -390,6 +390,15 @@ def corridor_windows(out):
     for x in (8.0, 16.0, 24.0):
         w.notice_board("y", -Y, +1, x)
     w.shelf(29.0, -Y, 30.2, -Y + 0.35, 1.2, "+y")
+    # Furniture at irregular places, at the camera's height (0.45 m): the windows repeat every
+    # 2 m, and without something that does not, a view is much like the view 2 m further on.
+    for x0, x1, h in [(5.2, 6.4, 0.9), (9.3, 10.1, 1.2), (13.0, 14.6, 0.9), (17.4, 18.2, 1.9),
+                      (21.5, 23.0, 0.9), (25.0, 25.8, 1.2)]:
+        w.shelf(x0, -Y, x1, -Y + 0.35, h, "+y")
+    for x0, x1, h in [(6.1, 6.7, 0.5), (11.2, 12.4, 0.45), (15.3, 15.8, 0.35), (19.6, 20.5, 0.5),
+                      (26.2, 26.6, 0.4)]:
+        w.crate(x0, Y - 0.4, x1, Y - 0.05, h)
+        w.content.append(f"crate x∈[{x0:g},{x1:g}] under the windows, h={h:g}")
     # Along the corridor, plus one close to each end wall so that the ends are not dim.
     w.ceiling_lights([(x, 0.0) for x in [0.7, *np.arange(2.0, L, 3.0), L - 0.7]], H, 2.5)
     return w.write(out, f"{L:g} m (x) × {2 * Y:g} m (y) × {H:g} m, x∈[0,{L:g}], "

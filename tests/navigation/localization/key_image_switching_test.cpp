@@ -15,6 +15,24 @@ Comparison with(double mi, double nmi) {
   return c;
 }
 
+Comparison zoomed(double mi, double mi_zoomed) {
+  Comparison c = with(mi, 2.0 * mi);
+  c.mi_zoomed = mi_zoomed;
+  return c;
+}
+
+TEST(KeyImageSwitching, OrdersByTheZoomedMiWhenBothHaveIt) {
+  // In the corridor, a far I_NN whose view is mostly the far end can beat the nearer I_N on the
+  // translation-only M̂I (0.288 vs 0.238); compensating the zoom restores the order.
+  KeyImageSwitcher s(SwitchingParameters{}, 5, 0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.update(zoomed(0.238, 0.36), zoomed(0.288, 0.30)), SwitchDecision::kKeep);
+  }
+  // Only one of them zoomed: the translation-only values decide.
+  EXPECT_EQ(s.update(zoomed(0.238, 0.36), with(0.288, 0.5)), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(zoomed(0.238, 0.36), with(0.288, 0.5)), SwitchDecision::kSwitchMi);
+}
+
 TEST(KeyImageSwitching, MiOrderMustHoldForTwoConsecutiveFrames) {
   KeyImageSwitcher s(SwitchingParameters{}, 5, 0);
   EXPECT_EQ(s.next(), 1u);
@@ -99,8 +117,12 @@ TEST(KeyImageSwitching, JitterFarFromTheLastKeyImageIsNotArrival) {
 }
 
 TEST(KeyImageSwitching, JitterIsNotAPassedKeyImage) {
-  // The passed-maximum rule needs the same rise: the MI order keeps deciding meanwhile.
-  KeyImageSwitcher s(SwitchingParameters{}, 5, 0);
+  // With passed_min_rise_fraction set, the passed-maximum rule needs the same rise: the MI order
+  // keeps deciding meanwhile. (Off by default: lagging in a turn, M̂I(I_a, I_N) may never rise
+  // that much before it falls, and the rule is what gets the robot round; see the panorama test.)
+  SwitchingParameters p;
+  p.passed_min_rise_fraction = 0.1;
+  KeyImageSwitcher s(p, 5, 0);
   for (double mi : {0.4636, 0.469, 0.4725, 0.4486, 0.4480, 0.4470}) {
     EXPECT_EQ(s.update(with(mi, 2.0 * mi), with(0.33, 0.6)), SwitchDecision::kKeep) << mi;
   }
