@@ -21,6 +21,13 @@ using internal::ShaderVariant;
 
 namespace {
 
+// A spatially compact run of one mesh's triangles: the unit of culling and of depth ordering.
+struct Chunk {
+  std::size_t first_index = 0;
+  GLsizei index_count = 0;
+  Eigen::AlignedBox3f box;  // Mesh frame (world frame for static geometry).
+};
+
 struct GpuMesh {
   GLuint vao = 0;
   GLuint vbo = 0;
@@ -28,7 +35,22 @@ struct GpuMesh {
   GLsizei index_count = 0;
   int material = 0;
   bool baked = false;
+  std::vector<Chunk> chunks;
 };
+
+// One chunk to draw this frame.
+struct DrawItem {
+  float distance_m = 0.0f;  // From the eye to the chunk's box.
+  int order = 0;            // Upload order: ties break the same way on every frame.
+  const GpuMesh* mesh = nullptr;
+  const Chunk* chunk = nullptr;
+  const Eigen::Matrix4f* model = nullptr;
+};
+
+// Splits triangles into cells of a horizontal grid (by centroid) so that a frame can skip the
+// cells outside the view and draw the others nearest first: llvmpipe tests depth before it
+// shades, so a fragment hidden by a nearer surface already drawn costs no texture sampling.
+constexpr float kChunkCell_m = 2.0f;
 
 struct GpuMaterial {
   GLuint base_texture[2] = {0, 0};  // colour, gray
@@ -43,6 +65,7 @@ struct Program {
   GLint view_proj = -1, model = -1, eye = -1, num_lights = -1, light_pos = -1, light_color = -1,
         light_dir = -1, light_params = -1, ambient = -1, lighting_scale = -1, base_color = -1,
         emissive = -1, base_texture = -1, emissive_texture = -1;
+  std::uint64_t frame = 0;  // The frame whose per-frame uniforms it holds.
 };
 
 struct Target {
@@ -66,6 +89,7 @@ struct Renderer::Impl {
     world::WalkerSpec spec;
     std::vector<GpuMesh> meshes;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  // pose, as drawn this frame
   };
   std::vector<GpuWalker> walkers;
   GLuint white_texture[2] = {0, 0};
@@ -80,6 +104,9 @@ struct Renderer::Impl {
   std::map<int, Program> programs;
   Target gray_target, color_target;
   Eigen::Matrix4f projection;
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  std::vector<DrawItem> draws;  // reused from frame to frame
+  std::uint64_t frame = 0;
 
   void load_functions() {
 #define MINAV_GL_LOAD(type, name)                                      \
@@ -105,7 +132,7 @@ struct Renderer::Impl {
     return s;
   }
 
-  const Program& program(const ShaderVariant& v) {
+  Program& program(const ShaderVariant& v) {
     const int key = (v.per_fragment_lighting ? 1 : 0) | (v.emissive ? 2 : 0) | (v.gray ? 4 : 0) |
                     (v.baked_lighting ? 8 : 0);
     if (auto it = programs.find(key); it != programs.end())
@@ -226,15 +253,65 @@ struct Renderer::Impl {
     return sum;
   }
 
-  GpuMesh upload_mesh(const world::Mesh& m, int material_offset, bool bake) {
+  // The mesh's triangles reordered cell by cell (one chunk per cell, cells in a fixed order),
+  // each chunk with its own contiguous vertices (`vertices`: new index -> mesh index; vertices
+  // on a cell border are duplicated): llvmpipe processes a draw's whole index range. With
+  // chunk = false, one chunk holding all of them.
+  static std::vector<std::uint32_t> chunk_triangles(const world::Mesh& m, bool chunk,
+                                                    std::vector<Chunk>& chunks,
+                                                    std::vector<std::uint32_t>& vertices) {
+    const std::size_t n = m.indices.size() / 3;
+    std::vector<std::pair<std::int64_t, std::uint32_t>> keyed(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      std::int64_t key = 0;
+      if (chunk) {
+        const Eigen::Vector3f c =
+            (m.positions[m.indices[3 * t]] + m.positions[m.indices[3 * t + 1]] +
+             m.positions[m.indices[3 * t + 2]]) /
+            3.0f;
+        const auto ix = static_cast<std::int64_t>(std::floor(c.x() / kChunkCell_m));
+        const auto iy = static_cast<std::int64_t>(std::floor(c.y() / kChunkCell_m));
+        key = (ix + (1 << 20)) * (std::int64_t{1} << 22) + (iy + (1 << 20));
+      }
+      keyed[t] = {key, static_cast<std::uint32_t>(t)};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::uint32_t> out;
+    out.reserve(m.indices.size());
+    vertices.clear();
+    std::vector<std::size_t> owner(m.positions.size(), SIZE_MAX);  // chunk holding its copy
+    std::vector<std::uint32_t> renamed(m.positions.size(), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i == 0 || keyed[i].first != keyed[i - 1].first) {
+        chunks.push_back(Chunk{out.size(), 0, Eigen::AlignedBox3f()});
+      }
+      Chunk& c = chunks.back();
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t v = m.indices[3 * keyed[i].second + k];
+        if (owner[v] != chunks.size()) {
+          owner[v] = chunks.size();
+          renamed[v] = static_cast<std::uint32_t>(vertices.size());
+          vertices.push_back(v);
+        }
+        out.push_back(renamed[v]);
+        c.box.extend(m.positions[v]);
+      }
+      c.index_count += 3;
+    }
+    return out;
+  }
+
+  GpuMesh upload_mesh(const world::Mesh& m, int material_offset, bool bake, bool chunk) {
     GpuMesh g;
     g.material = m.material + material_offset;
     g.index_count = static_cast<GLsizei>(m.indices.size());
     g.baked = bake;
     const int floats = bake ? 14 : 8;
+    std::vector<std::uint32_t> vertices;
+    const std::vector<std::uint32_t> indices = chunk_triangles(m, chunk, g.chunks, vertices);
     std::vector<float> interleaved;
-    interleaved.reserve(m.positions.size() * static_cast<std::size_t>(floats));
-    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    interleaved.reserve(vertices.size() * static_cast<std::size_t>(floats));
+    for (const std::uint32_t i : vertices) {
       const Eigen::Vector2f uv = i < m.uvs.size() ? m.uvs[i] : Eigen::Vector2f::Zero();
       const Eigen::Vector3f n = i < m.normals.size() ? m.normals[i] : Eigen::Vector3f::UnitZ();
       interleaved.insert(interleaved.end(),
@@ -256,8 +333,8 @@ struct Renderer::Impl {
     gl.GenBuffers(1, &g.ibo);
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
-                  static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
-                  m.indices.data(), GL_STATIC_DRAW);
+                  static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                  GL_STATIC_DRAW);
     const GLsizei stride = floats * static_cast<GLsizei>(sizeof(float));
     gl.EnableVertexAttribArray(0);
     gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
@@ -336,6 +413,62 @@ struct Renderer::Impl {
     gl.Uniform1f(p.lighting_scale, static_cast<float>(lighting_scale));
   }
 
+  // The six clip planes of a view-projection (Gribb & Hartmann): a point p is inside when
+  // n . p + d >= 0 for every plane (n, d).
+  static std::array<Eigen::Vector4f, 6> frustum_planes(const Eigen::Matrix4f& view_proj) {
+    std::array<Eigen::Vector4f, 6> planes;
+    for (int i = 0; i < 3; ++i) {
+      planes[2 * i] = (view_proj.row(3) + view_proj.row(i)).transpose();
+      planes[2 * i + 1] = (view_proj.row(3) - view_proj.row(i)).transpose();
+    }
+    return planes;
+  }
+
+  // True when the box lies entirely on the outer side of one plane (conservative: a box near a
+  // frustum corner may be kept although invisible).
+  static bool outside(const std::array<Eigen::Vector4f, 6>& planes, const Eigen::AlignedBox3f& b) {
+    for (const Eigen::Vector4f& q : planes) {
+      const Eigen::Vector3f n = q.head<3>();
+      const Eigen::Vector3f far_corner = (n.array() >= 0.0f).select(b.max(), b.min());
+      if (n.dot(far_corner) + q.w() < 0.0f)
+        return true;
+    }
+    return false;
+  }
+
+  static Eigen::AlignedBox3f transformed(const Eigen::AlignedBox3f& b, const Eigen::Matrix4f& m) {
+    Eigen::AlignedBox3f out;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3f c = b.corner(static_cast<Eigen::AlignedBox3f::CornerType>(i));
+      out.extend((m * c.homogeneous()).head<3>());
+    }
+    return out;
+  }
+
+  // The visible chunks of the world and of the walkers, nearest first.
+  void collect_draws(const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& eye) {
+    const auto planes = frustum_planes(view_proj);
+    draws.clear();
+    int order = 0;
+    auto add = [&](const GpuMesh& m, const Eigen::Matrix4f* model) {
+      for (const Chunk& c : m.chunks) {
+        const Eigen::AlignedBox3f box = model == &identity ? c.box : transformed(c.box, *model);
+        if (!outside(planes, box))
+          draws.push_back(DrawItem{box.exteriorDistance(eye), order, &m, &c, model});
+        ++order;
+      }
+    };
+    for (const GpuMesh& m : meshes)
+      add(m, &identity);
+    for (const GpuWalker& w : walkers) {
+      for (const GpuMesh& m : w.meshes)
+        add(m, &w.model);
+    }
+    std::sort(draws.begin(), draws.end(), [](const DrawItem& a, const DrawItem& b) {
+      return a.distance_m < b.distance_m || (a.distance_m == b.distance_m && a.order < b.order);
+    });
+  }
+
   void draw(const Eigen::Isometry3d& X_WC, bool gray) {
     context->make_current();
     Target& target = gray ? gray_target : color_target;
@@ -352,48 +485,66 @@ struct Renderer::Impl {
 
     const Eigen::Matrix4f view_proj = projection * X_WC.inverse().matrix().cast<float>();
     const Eigen::Vector3f eye = X_WC.translation().cast<float>();
-    const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+    for (GpuWalker& w : walkers)
+      w.model = w.pose.matrix().cast<float>();
+    collect_draws(view_proj, eye);
+    ++frame;
 
-    // Two passes: lit-only materials, then emissive ones (another program).
-    for (int pass = 0; pass < 2; ++pass) {
-      const Program* p = nullptr;
-      auto draw_mesh = [&](const GpuMesh& m, const Eigen::Matrix4f& model) {
-        const GpuMaterial& mat = materials[static_cast<std::size_t>(m.material)];
-        if (mat.emissive_on != (pass == 1))
-          return;
-        ShaderVariant v;
-        v.per_fragment_lighting = options.per_fragment_lighting;
-        v.baked_lighting = m.baked;
-        v.emissive = pass == 1;
-        v.gray = gray;
-        const Program* wanted = &program(v);
-        if (p != wanted) {
-          p = wanted;
-          gl.UseProgram(p->id);
+    // State is set only when it changes between consecutive draws; per-frame uniforms once per
+    // program and frame (uniform values live in the program object).
+    Program* p = nullptr;
+    const Eigen::Matrix4f* model = nullptr;
+    const GpuMaterial* material = nullptr;
+    const GpuMesh* mesh = nullptr;
+    GLuint bound[2] = {0, 0};
+    auto bind = [&](int unit, GLuint texture) {
+      if (bound[unit] == texture)
+        return;
+      gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+      gl.BindTexture(GL_TEXTURE_2D, texture);
+      bound[unit] = texture;
+    };
+    for (const DrawItem& d : draws) {
+      const GpuMaterial& mat = materials[static_cast<std::size_t>(d.mesh->material)];
+      ShaderVariant v;
+      v.per_fragment_lighting = options.per_fragment_lighting;
+      v.baked_lighting = d.mesh->baked;
+      v.emissive = mat.emissive_on;
+      v.gray = gray;
+      Program* wanted = &program(v);
+      if (p != wanted) {
+        p = wanted;
+        gl.UseProgram(p->id);
+        if (p->frame != frame) {
+          p->frame = frame;
           gl.UniformMatrix4fv(p->view_proj, 1, GL_FALSE, view_proj.data());
           gl.Uniform3f(p->eye, eye.x(), eye.y(), eye.z());
           set_lights(*p);
         }
-        gl.UniformMatrix4fv(p->model, 1, GL_FALSE, model.data());
+        model = nullptr;
+        material = nullptr;
+      }
+      if (model != d.model) {
+        model = d.model;
+        gl.UniformMatrix4fv(p->model, 1, GL_FALSE, model->data());
+      }
+      if (material != &mat) {
+        material = &mat;
         gl.Uniform3f(p->base_color, mat.base_color.x(), mat.base_color.y(), mat.base_color.z());
-        gl.ActiveTexture(GL_TEXTURE0);
-        gl.BindTexture(GL_TEXTURE_2D, mat.base_texture[gray ? 1 : 0]);
-        if (pass == 1) {
+        if (v.emissive) {
           const Eigen::Vector3f e = mat.emissive * static_cast<float>(emissive_scale);
           gl.Uniform3f(p->emissive, e.x(), e.y(), e.z());
-          gl.ActiveTexture(GL_TEXTURE1);
-          gl.BindTexture(GL_TEXTURE_2D, mat.emissive_texture[gray ? 1 : 0]);
         }
-        gl.BindVertexArray(m.vao);
-        gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
-      };
-      for (const GpuMesh& m : meshes)
-        draw_mesh(m, identity);
-      for (const GpuWalker& w : walkers) {
-        const Eigen::Matrix4f model = w.pose.matrix().cast<float>();
-        for (const GpuMesh& m : w.meshes)
-          draw_mesh(m, model);
       }
+      bind(0, mat.base_texture[gray ? 1 : 0]);
+      if (v.emissive)
+        bind(1, mat.emissive_texture[gray ? 1 : 0]);
+      if (mesh != d.mesh) {
+        mesh = d.mesh;
+        gl.BindVertexArray(mesh->vao);
+      }
+      gl.DrawElements(GL_TRIANGLES, d.chunk->index_count, GL_UNSIGNED_INT,
+                      reinterpret_cast<const void*>(d.chunk->first_index * sizeof(std::uint32_t)));
     }
     gl.BindVertexArray(0);
   }
@@ -435,14 +586,14 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
   r.add_materials(world.materials);
   r.pack_lights(world);  // before the meshes: static lighting is baked into their vertices
   for (const world::Mesh& m : world.meshes)
-    r.meshes.push_back(r.upload_mesh(m, 0, !options.per_fragment_lighting));
+    r.meshes.push_back(r.upload_mesh(m, 0, !options.per_fragment_lighting, true));
   for (const world::Walker& w : world.walkers) {
     Impl::GpuWalker g;
     g.spec = w.spec;
     const int offset = static_cast<int>(r.materials.size());
     r.add_materials(w.materials);
     for (const world::Mesh& m : w.meshes)
-      g.meshes.push_back(r.upload_mesh(m, offset, false));
+      g.meshes.push_back(r.upload_mesh(m, offset, false, false));
     r.walkers.push_back(std::move(g));
   }
   set_time(0.0);

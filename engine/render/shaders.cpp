@@ -11,6 +11,11 @@ std::string header(const ShaderVariant& v) {
     s += "#define EMISSIVE 1\n";
   if (v.gray)
     s += "#define GRAY 1\n";
+  // Gray with per-vertex lighting: the texture is gray (one channel replicated), so the
+  // luminance of albedo * light factors into texture * (luminance of base colour * light),
+  // a single interpolated value instead of three.
+  if (v.gray && !v.per_fragment_lighting)
+    s += "#define GRAY_SCALAR 1\n";
   return s;
 }
 
@@ -62,9 +67,12 @@ uniform float u_lighting_scale;
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
 out vec2 v_uv;
-#ifdef PER_FRAGMENT_LIGHTING
+#if defined(PER_FRAGMENT_LIGHTING)
 out vec3 v_position;
 out vec3 v_normal;
+#elif defined(GRAY_SCALAR)
+uniform vec3 u_base_color;
+out float v_gray;
 #else
 out vec3 v_light;
 #endif
@@ -75,10 +83,17 @@ void main() {
 #if defined(PER_FRAGMENT_LIGHTING)
   v_position = p.xyz;
   v_normal = n;
-#elif defined(BAKED_LIGHTING)
-  v_light = (dot(n, u_eye - p.xyz) >= 0.0 ? a_light_front : a_light_back) * u_lighting_scale;
 #else
-  v_light = lighting(p.xyz, n);
+#if defined(BAKED_LIGHTING)
+  vec3 light = (dot(n, u_eye - p.xyz) >= 0.0 ? a_light_front : a_light_back) * u_lighting_scale;
+#else
+  vec3 light = lighting(p.xyz, n);
+#endif
+#if defined(GRAY_SCALAR)
+  v_gray = dot(u_base_color * light, vec3(0.299, 0.587, 0.114));
+#else
+  v_light = light;
+#endif
 #endif
   gl_Position = u_view_proj * p;
 }
@@ -86,9 +101,11 @@ void main() {
 
 constexpr const char* kFragmentBody = R"(
 in vec2 v_uv;
-#ifdef PER_FRAGMENT_LIGHTING
+#if defined(PER_FRAGMENT_LIGHTING)
 in vec3 v_position;
 in vec3 v_normal;
+#elif defined(GRAY_SCALAR)
+in float v_gray;
 #else
 in vec3 v_light;
 #endif
@@ -100,6 +117,13 @@ uniform vec3 u_emissive;
 #endif
 out vec4 o_color;
 void main() {
+#if defined(GRAY_SCALAR)
+  float g = texture(u_base_texture, v_uv).r * v_gray;
+#ifdef EMISSIVE
+  g += texture(u_emissive_texture, v_uv).r * dot(u_emissive, vec3(0.299, 0.587, 0.114));
+#endif
+  o_color = vec4(g, g, g, 1.0);
+#else
 #ifdef PER_FRAGMENT_LIGHTING
   vec3 light = lighting(v_position, normalize(v_normal));
 #else
@@ -113,6 +137,7 @@ void main() {
   o_color = vec4(vec3(dot(c, vec3(0.299, 0.587, 0.114))), 1.0);
 #else
   o_color = vec4(c, 1.0);
+#endif
 #endif
 }
 )";
