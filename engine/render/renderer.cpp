@@ -58,6 +58,9 @@ struct GpuMaterial {
   Eigen::Vector3f base_color{1, 1, 1};
   Eigen::Vector3f emissive{0, 0, 0};
   bool emissive_on = false;
+  // Which textures exist; a missing one is white_texture and the shader does not sample it.
+  bool base_textured = false;
+  bool emissive_textured = false;
 };
 
 struct Program {
@@ -134,7 +137,8 @@ struct Renderer::Impl {
 
   Program& program(const ShaderVariant& v) {
     const int key = (v.per_fragment_lighting ? 1 : 0) | (v.emissive ? 2 : 0) | (v.gray ? 4 : 0) |
-                    (v.baked_lighting ? 8 : 0);
+                    (v.baked_lighting ? 8 : 0) | (v.base_texture ? 16 : 0) |
+                    (v.emissive_texture ? 32 : 0);
     if (auto it = programs.find(key); it != programs.end())
       return it->second;
     Program p;
@@ -186,6 +190,7 @@ struct Renderer::Impl {
     // Image row 0 is the top; OpenGL's t = 0 is the bottom row (assimp flips glTF's v to match).
     cv::Mat flipped;
     cv::flip(rgb, flipped, 0);
+
     cv::Mat data;
     if (gray) {
       cv::cvtColor(flipped, data, cv::COLOR_RGB2GRAY);
@@ -214,6 +219,8 @@ struct Renderer::Impl {
       g.base_color = m.base_color;
       g.emissive = m.emissive;
       g.emissive_on = m.is_emissive();
+      g.base_textured = !m.base_color_texture.empty();
+      g.emissive_textured = !m.emissive_texture.empty();
       for (int gray = 0; gray < 2; ++gray) {
         g.base_texture[gray] = m.base_color_texture.empty()
                                    ? white_texture[gray]
@@ -454,7 +461,7 @@ struct Renderer::Impl {
       for (const Chunk& c : m.chunks) {
         const Eigen::AlignedBox3f box = model == &identity ? c.box : transformed(c.box, *model);
         if (!outside(planes, box))
-          draws.push_back(DrawItem{box.exteriorDistance(eye), order, &m, &c, model});
+          draws.push_back(DrawItem{(box.center() - eye).norm(), order, &m, &c, model});
         ++order;
       }
     };
@@ -510,6 +517,8 @@ struct Renderer::Impl {
       v.per_fragment_lighting = options.per_fragment_lighting;
       v.baked_lighting = d.mesh->baked;
       v.emissive = mat.emissive_on;
+      v.base_texture = mat.base_textured;
+      v.emissive_texture = mat.emissive_textured;
       v.gray = gray;
       Program* wanted = &program(v);
       if (p != wanted) {
@@ -536,8 +545,9 @@ struct Renderer::Impl {
           gl.Uniform3f(p->emissive, e.x(), e.y(), e.z());
         }
       }
-      bind(0, mat.base_texture[gray ? 1 : 0]);
-      if (v.emissive)
+      if (v.base_texture)
+        bind(0, mat.base_texture[gray ? 1 : 0]);
+      if (v.emissive && v.emissive_texture)
         bind(1, mat.emissive_texture[gray ? 1 : 0]);
       if (mesh != d.mesh) {
         mesh = d.mesh;

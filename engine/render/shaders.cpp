@@ -11,6 +11,10 @@ std::string header(const ShaderVariant& v) {
     s += "#define EMISSIVE 1\n";
   if (v.gray)
     s += "#define GRAY 1\n";
+  if (v.base_texture)
+    s += "#define BASE_TEXTURE 1\n";
+  if (v.emissive_texture)
+    s += "#define EMISSIVE_TEXTURE 1\n";
   // Gray with per-vertex lighting: the texture is gray (one channel replicated), so the
   // luminance of albedo * light factors into texture * (luminance of base colour * light),
   // a single interpolated value instead of three.
@@ -118,9 +122,17 @@ uniform vec3 u_emissive;
 out vec4 o_color;
 void main() {
 #if defined(GRAY_SCALAR)
+#ifdef BASE_TEXTURE
   float g = texture(u_base_texture, v_uv).r * v_gray;
+#else
+  float g = v_gray;
+#endif
 #ifdef EMISSIVE
-  g += texture(u_emissive_texture, v_uv).r * dot(u_emissive, vec3(0.299, 0.587, 0.114));
+  float e = dot(u_emissive, vec3(0.299, 0.587, 0.114));
+#ifdef EMISSIVE_TEXTURE
+  e *= texture(u_emissive_texture, v_uv).r;
+#endif
+  g += e;
 #endif
   o_color = vec4(g, g, g, 1.0);
 #else
@@ -129,9 +141,17 @@ void main() {
 #else
   vec3 light = v_light;
 #endif
+#ifdef BASE_TEXTURE
   vec3 c = u_base_color * texture(u_base_texture, v_uv).rgb * light;
+#else
+  vec3 c = u_base_color * light;
+#endif
 #ifdef EMISSIVE
+#ifdef EMISSIVE_TEXTURE
   c += u_emissive * texture(u_emissive_texture, v_uv).rgb;
+#else
+  c += u_emissive;
+#endif
 #endif
 #ifdef GRAY
   o_color = vec4(vec3(dot(c, vec3(0.299, 0.587, 0.114))), 1.0);

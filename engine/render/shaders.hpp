@@ -13,6 +13,10 @@ struct ShaderVariant {
   /// the front and on the back face); only the lighting scale is applied per frame.
   bool baked_lighting = false;
   bool emissive = false;
+  /// The base colour has a texture (else the constant factor alone, no sampling).
+  bool base_texture = true;
+  /// Emissive materials: the emissive colour has a texture.
+  bool emissive_texture = true;
   bool gray = true;
 };
 
