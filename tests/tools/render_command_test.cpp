@@ -4,9 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -15,13 +17,13 @@ struct Result {
   std::string stderr_text;
 };
 
-Result run_minav(const std::string& args) {
+Result run_minav(const std::string& args, const std::string& env = "") {
   // One file per test case: ctest runs them in parallel processes.
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const auto err = std::filesystem::temp_directory_path() /
                    (std::string("minav_render_test_") + info->name() + ".stderr");
-  const std::string cmd =
-      std::string(MINAV_BINARY_DIR) + "/bin/minav " + args + " >/dev/null 2>" + err.string();
+  const std::string cmd = env + " " + std::string(MINAV_BINARY_DIR) + "/bin/minav " + args +
+                          " >/dev/null 2>" + err.string();
   const int status = std::system(cmd.c_str());
   std::ifstream in(err);
   std::stringstream ss;
@@ -78,6 +80,25 @@ TEST(RenderCommand, BadPoseExitsTwo) {
                              "/worlds/room/room.glb --pose 1,2 --out /nonexistent_dir/x.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.stderr_text.find("--pose"), std::string::npos) << r.stderr_text;
+}
+
+// llvmpipe splits the frame into tiles among LP_NUM_THREADS threads (0: none, the calling
+// thread rasterizes); the image must not depend on how, nor on the draw order of a view.
+TEST(RenderCommand, SameBytesForAnyNumberOfRasterizerThreads) {
+  std::vector<cv::Mat> images;
+  for (const char* threads : {"0", "1", "3"}) {
+    const auto out = std::filesystem::temp_directory_path() /
+                     (std::string("minav_render_threads_") + threads + ".png");
+    std::filesystem::remove(out);
+    const Result r = run_minav("render " + std::string(MINAV_SOURCE_DIR) +
+                                   "/worlds/room/room.glb --pose 3,2,45 --out " + out.string(),
+                               std::string("LP_NUM_THREADS=") + threads);
+    ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+    images.push_back(cv::imread(out.string(), cv::IMREAD_UNCHANGED));
+    ASSERT_FALSE(images.back().empty());
+  }
+  EXPECT_EQ(cv::norm(images[0], images[1], cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(images[0], images[2], cv::NORM_INF), 0.0);
 }
 
 }  // namespace
