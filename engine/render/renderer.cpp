@@ -204,9 +204,10 @@ struct Renderer::Impl {
                     data.data);
     }
     gl.GenerateMipmap(GL_TEXTURE_2D);
-    gl.TexParameteri(
-        GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
-        options.trilinear_filtering ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
+    const GLint min_filter = options.trilinear_filtering    ? GL_LINEAR_MIPMAP_LINEAR
+                             : options.nearest_minification ? GL_NEAREST_MIPMAP_NEAREST
+                                                            : GL_LINEAR_MIPMAP_NEAREST;
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
@@ -580,6 +581,10 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
                    const RenderOptions& options)
     : impl_(std::make_unique<Impl>()) {
   camera.validate();
+  if (options.trilinear_filtering && options.nearest_minification) {
+    throw std::invalid_argument(
+        "RenderOptions: trilinear_filtering and nearest_minification exclude each other");
+  }
   Impl& r = *impl_;
   r.camera = camera;
   r.options = options;

@@ -25,6 +25,11 @@ struct RenderOptions {
   /// Trilinear texture filtering (GL_LINEAR_MIPMAP_LINEAR); off (default, faster on llvmpipe):
   /// bilinear within the nearest mipmap level (GL_LINEAR_MIPMAP_NEAREST).
   bool trilinear_filtering = false;
+  /// Opt-in speed over quality: minified texels nearest within the nearest mipmap level
+  /// (GL_NEAREST_MIPMAP_NEAREST; magnified ones stay bilinear). About a quarter less CPU per
+  /// frame on llvmpipe, but blocky texels where a surface is seen at a grazing angle (floors).
+  /// Exclusive with trilinear_filtering.
+  bool nearest_minification = false;
   /// Background value where nothing is drawn (0..1).
   double background = 0.0;
 };
@@ -36,7 +41,8 @@ struct RenderOptions {
 class Renderer {
  public:
   /// Uploads the world's meshes, textures (with mipmaps) and walkers. Throws
-  /// std::runtime_error when no OpenGL 3.3 context can be created.
+  /// std::runtime_error when no OpenGL 3.3 context can be created, std::invalid_argument when
+  /// both trilinear_filtering and nearest_minification are set.
   Renderer(const world::World& world, const PinholeCamera& camera,
            const RenderOptions& options = {});
   ~Renderer();

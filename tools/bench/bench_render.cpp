@@ -34,13 +34,10 @@ constexpr Case kCases[] = {{"room", 1.0, 1.5, 6.5, 1.5, 0.0},
                            {"room_corridor", 5.0, 3.0, 5.0, 7.1, 90.0},
                            {"corridor_windows", 1.0, 0.0, 29.5, 0.0, 0.0}};
 
-void render_world(benchmark::State& state, const Case& c, bool per_fragment, bool trilinear) {
+void render_world(benchmark::State& state, const Case& c, render::RenderOptions options) {
   const std::string path =
       std::string(MINAV_SOURCE_DIR) + "/worlds/" + c.name + "/" + c.name + ".glb";
   const world::World w = world::load_world(path);
-  render::RenderOptions options;
-  options.per_fragment_lighting = per_fragment;
-  options.trilinear_filtering = trilinear;
   if (const char* b = std::getenv("MINAV_GL_BACKEND")) {
     options.backend = render::parse_gl_backend(b);
   }
@@ -69,16 +66,22 @@ void render_world(benchmark::State& state, const Case& c, bool per_fragment, boo
 int main(int argc, char** argv) {
   struct Variant {
     const char* name;
-    bool per_fragment, trilinear;
+    bool per_fragment, trilinear, nearest_min;
   };
-  const Variant variants[] = {{"gray640x480", false, false},
-                              {"gray640x480_trilinear", false, true},
-                              {"gray640x480_per_fragment", true, false}};
+  const Variant variants[] = {{"gray640x480", false, false, false},
+                              {"gray640x480_trilinear", false, true, false},
+                              {"gray640x480_per_fragment", true, false, false},
+                              {"gray640x480_nearest_min", false, false, true}};
   for (const Variant& v : variants) {
     for (const Case& c : kCases) {
-      benchmark::RegisterBenchmark(
-          (std::string(v.name) + "/" + c.name).c_str(),
-          [&c, v](benchmark::State& s) { render_world(s, c, v.per_fragment, v.trilinear); })
+      benchmark::RegisterBenchmark((std::string(v.name) + "/" + c.name).c_str(),
+                                   [&c, v](benchmark::State& s) {
+                                     render::RenderOptions o;
+                                     o.per_fragment_lighting = v.per_fragment;
+                                     o.trilinear_filtering = v.trilinear;
+                                     o.nearest_minification = v.nearest_min;
+                                     render_world(s, c, o);
+                                   })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }

@@ -32,6 +32,8 @@ struct RenderArgs {
   double camera_pitch_deg = 0.0;
   bool color = false;
   bool per_fragment = false;
+  bool trilinear = false;
+  bool nearest_min = false;
   std::string backend = "osmesa";
   std::string up_axis = "y";
   render::CameraEffects effects;
@@ -77,6 +79,11 @@ int run_render(const RenderArgs& a) {
   render::RenderOptions ro;
   ro.backend = render::parse_gl_backend(a.backend);
   ro.per_fragment_lighting = a.per_fragment;
+  if (a.trilinear && a.nearest_min) {
+    throw InputError("--trilinear and --nearest-minification exclude each other");
+  }
+  ro.trilinear_filtering = a.trilinear;
+  ro.nearest_minification = a.nearest_min;
   const auto camera = render::PinholeCamera::from_hfov(a.width, a.height, a.hfov_deg);
   render::Renderer renderer(w, camera, ro);
   renderer.set_lighting_scale(a.lighting);
@@ -146,6 +153,10 @@ Command add_render_command(CLI::App& root) {
   app->add_option("--seed", args->seed, "Seed of the camera-effect noise");
   app->add_flag("--per-fragment-lighting", args->per_fragment,
                 "Light per fragment, not per vertex");
+  app->add_flag("--trilinear", args->trilinear,
+                "Trilinear texture filtering (default: bilinear in the nearest mipmap level)");
+  app->add_flag("--nearest-minification", args->nearest_min,
+                "Faster, blockier: minified texels nearest in the nearest mipmap level");
   return Command{app, [args] { return run_render(*args); }};
 }
 

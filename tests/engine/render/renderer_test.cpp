@@ -181,6 +181,33 @@ TEST(Renderer, SamePoseGivesIdenticalBytes) {
   EXPECT_EQ(cv::norm(c1, c2, cv::NORM_INF), 0.0);
 }
 
+TEST(Renderer, FilteringOptionsExcludeEachOther) {
+  const world::World w = world::load_world(std::string(MINAV_SOURCE_DIR) + "/worlds/room/room.glb");
+  render::RenderOptions o;
+  o.trilinear_filtering = true;
+  o.nearest_minification = true;
+  EXPECT_THROW(render::Renderer(w, render::PinholeCamera::from_hfov(64, 48, 60.0), o),
+               std::invalid_argument);
+}
+
+// The filters change the texels a pixel averages, not what is where: the same view stays close.
+TEST(Renderer, FilteringVariantsGiveTheSameView) {
+  const world::World w = world::load_world(std::string(MINAV_SOURCE_DIR) + "/worlds/room/room.glb");
+  const auto k = render::PinholeCamera::from_hfov(320, 240, 60.0);
+  render::Renderer plain(w, k);
+  render::RenderOptions o;
+  o.nearest_minification = true;
+  render::Renderer nearest(w, k, o);
+  const Eigen::Isometry3d X_WC = camera_at(2.0, 1.5, 0.0);
+  const cv::Mat a = plain.render_gray(X_WC);
+  const cv::Mat b = nearest.render_gray(X_WC);
+  EXPECT_GT(cv::norm(a, b, cv::NORM_INF), 0.0);  // the option takes effect
+  EXPECT_NEAR(cv::mean(a)[0], cv::mean(b)[0], 1.0);
+  cv::Mat diff;
+  cv::absdiff(a, b, diff);
+  EXPECT_LT(cv::mean(diff)[0], 5.0);
+}
+
 TEST(Renderer, GrayMatchesLuminanceOfColour) {
   const world::World w = world::load_world(std::string(MINAV_SOURCE_DIR) + "/worlds/room/room.glb");
   render::Renderer r(w, render::PinholeCamera::from_hfov(160, 120, 60.0));
