@@ -2,6 +2,7 @@
 target_sources(minav_engine PRIVATE
   camera.cpp
   camera_effects.cpp
+  chunks.cpp
   gl_context.cpp
   image_stats.cpp
   renderer.cpp

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/log.hpp"
+#include "engine/render/chunks.hpp"
 #include "engine/render/gl_api.hpp"
 #include "engine/render/shaders.hpp"
 
@@ -21,13 +22,6 @@ using internal::ShaderVariant;
 
 namespace {
 
-// A spatially compact run of one mesh's triangles: the unit of culling and of depth ordering.
-struct Chunk {
-  std::size_t first_index = 0;
-  GLsizei index_count = 0;
-  Eigen::AlignedBox3f box;  // Mesh frame (world frame for static geometry).
-};
-
 struct GpuMesh {
   GLuint vao = 0;
   GLuint vbo = 0;
@@ -35,21 +29,22 @@ struct GpuMesh {
   GLsizei index_count = 0;
   int material = 0;
   bool baked = false;
-  std::vector<Chunk> chunks;
+  std::vector<internal::Chunk> chunks;
 };
 
 // One chunk to draw this frame.
 struct DrawItem {
-  float distance_m = 0.0f;  // From the eye to the chunk's box.
+  float distance_m = 0.0f;  // From the eye to the centre of the chunk's box.
   int order = 0;            // Upload order: ties break the same way on every frame.
   const GpuMesh* mesh = nullptr;
-  const Chunk* chunk = nullptr;
+  const internal::Chunk* chunk = nullptr;
   const Eigen::Matrix4f* model = nullptr;
 };
 
-// Splits triangles into cells of a horizontal grid (by centroid) so that a frame can skip the
-// cells outside the view and draw the others nearest first: llvmpipe tests depth before it
-// shades, so a fragment hidden by a nearer surface already drawn costs no texture sampling.
+// Static geometry is cut into cells of this size (chunks.hpp) so that a frame can skip the cells
+// outside the view and draw the others nearest first: llvmpipe tests depth before it shades,
+// so a fragment hidden by a nearer surface already drawn costs no texture sampling. Smaller
+// cells order better but cost more draws (2 m: about 35 draws for a view of the room).
 constexpr float kChunkCell_m = 2.0f;
 
 struct GpuMaterial {
@@ -261,54 +256,6 @@ struct Renderer::Impl {
     return sum;
   }
 
-  // The mesh's triangles reordered cell by cell (one chunk per cell, cells in a fixed order),
-  // each chunk with its own contiguous vertices (`vertices`: new index -> mesh index; vertices
-  // on a cell border are duplicated): llvmpipe processes a draw's whole index range. With
-  // chunk = false, one chunk holding all of them.
-  static std::vector<std::uint32_t> chunk_triangles(const world::Mesh& m, bool chunk,
-                                                    std::vector<Chunk>& chunks,
-                                                    std::vector<std::uint32_t>& vertices) {
-    const std::size_t n = m.indices.size() / 3;
-    std::vector<std::pair<std::int64_t, std::uint32_t>> keyed(n);
-    for (std::size_t t = 0; t < n; ++t) {
-      std::int64_t key = 0;
-      if (chunk) {
-        const Eigen::Vector3f c =
-            (m.positions[m.indices[3 * t]] + m.positions[m.indices[3 * t + 1]] +
-             m.positions[m.indices[3 * t + 2]]) /
-            3.0f;
-        const auto ix = static_cast<std::int64_t>(std::floor(c.x() / kChunkCell_m));
-        const auto iy = static_cast<std::int64_t>(std::floor(c.y() / kChunkCell_m));
-        key = (ix + (1 << 20)) * (std::int64_t{1} << 22) + (iy + (1 << 20));
-      }
-      keyed[t] = {key, static_cast<std::uint32_t>(t)};
-    }
-    std::sort(keyed.begin(), keyed.end());
-    std::vector<std::uint32_t> out;
-    out.reserve(m.indices.size());
-    vertices.clear();
-    std::vector<std::size_t> owner(m.positions.size(), SIZE_MAX);  // chunk holding its copy
-    std::vector<std::uint32_t> renamed(m.positions.size(), 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i == 0 || keyed[i].first != keyed[i - 1].first) {
-        chunks.push_back(Chunk{out.size(), 0, Eigen::AlignedBox3f()});
-      }
-      Chunk& c = chunks.back();
-      for (int k = 0; k < 3; ++k) {
-        const std::uint32_t v = m.indices[3 * keyed[i].second + k];
-        if (owner[v] != chunks.size()) {
-          owner[v] = chunks.size();
-          renamed[v] = static_cast<std::uint32_t>(vertices.size());
-          vertices.push_back(v);
-        }
-        out.push_back(renamed[v]);
-        c.box.extend(m.positions[v]);
-      }
-      c.index_count += 3;
-    }
-    return out;
-  }
-
   GpuMesh upload_mesh(const world::Mesh& m, int material_offset, bool bake, bool chunk) {
     GpuMesh g;
     g.material = m.material + material_offset;
@@ -316,7 +263,8 @@ struct Renderer::Impl {
     g.baked = bake;
     const int floats = bake ? 14 : 8;
     std::vector<std::uint32_t> vertices;
-    const std::vector<std::uint32_t> indices = chunk_triangles(m, chunk, g.chunks, vertices);
+    const std::vector<std::uint32_t> indices =
+        internal::chunk_triangles(m, chunk ? kChunkCell_m : 0.0f, g.chunks, vertices);
     std::vector<float> interleaved;
     interleaved.reserve(vertices.size() * static_cast<std::size_t>(floats));
     for (const std::uint32_t i : vertices) {
@@ -421,47 +369,16 @@ struct Renderer::Impl {
     gl.Uniform1f(p.lighting_scale, static_cast<float>(lighting_scale));
   }
 
-  // The six clip planes of a view-projection (Gribb & Hartmann): a point p is inside when
-  // n . p + d >= 0 for every plane (n, d).
-  static std::array<Eigen::Vector4f, 6> frustum_planes(const Eigen::Matrix4f& view_proj) {
-    std::array<Eigen::Vector4f, 6> planes;
-    for (int i = 0; i < 3; ++i) {
-      planes[2 * i] = (view_proj.row(3) + view_proj.row(i)).transpose();
-      planes[2 * i + 1] = (view_proj.row(3) - view_proj.row(i)).transpose();
-    }
-    return planes;
-  }
-
-  // True when the box lies entirely on the outer side of one plane (conservative: a box near a
-  // frustum corner may be kept although invisible).
-  static bool outside(const std::array<Eigen::Vector4f, 6>& planes, const Eigen::AlignedBox3f& b) {
-    for (const Eigen::Vector4f& q : planes) {
-      const Eigen::Vector3f n = q.head<3>();
-      const Eigen::Vector3f far_corner = (n.array() >= 0.0f).select(b.max(), b.min());
-      if (n.dot(far_corner) + q.w() < 0.0f)
-        return true;
-    }
-    return false;
-  }
-
-  static Eigen::AlignedBox3f transformed(const Eigen::AlignedBox3f& b, const Eigen::Matrix4f& m) {
-    Eigen::AlignedBox3f out;
-    for (int i = 0; i < 8; ++i) {
-      const Eigen::Vector3f c = b.corner(static_cast<Eigen::AlignedBox3f::CornerType>(i));
-      out.extend((m * c.homogeneous()).head<3>());
-    }
-    return out;
-  }
-
   // The visible chunks of the world and of the walkers, nearest first.
   void collect_draws(const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& eye) {
-    const auto planes = frustum_planes(view_proj);
+    const auto planes = internal::frustum_planes(view_proj);
     draws.clear();
     int order = 0;
     auto add = [&](const GpuMesh& m, const Eigen::Matrix4f* model) {
-      for (const Chunk& c : m.chunks) {
-        const Eigen::AlignedBox3f box = model == &identity ? c.box : transformed(c.box, *model);
-        if (!outside(planes, box))
+      for (const internal::Chunk& c : m.chunks) {
+        const Eigen::AlignedBox3f box =
+            model == &identity ? c.box : internal::transformed(c.box, *model);
+        if (!internal::outside(planes, box))
           draws.push_back(DrawItem{(box.center() - eye).norm(), order, &m, &c, model});
         ++order;
       }
@@ -554,7 +471,7 @@ struct Renderer::Impl {
         mesh = d.mesh;
         gl.BindVertexArray(mesh->vao);
       }
-      gl.DrawElements(GL_TRIANGLES, d.chunk->index_count, GL_UNSIGNED_INT,
+      gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(d.chunk->index_count), GL_UNSIGNED_INT,
                       reinterpret_cast<const void*>(d.chunk->first_index * sizeof(std::uint32_t)));
     }
     gl.BindVertexArray(0);
