@@ -1,4 +1,7 @@
-// Frames per second of the renderer: 640 x 480 gray with readback, one benchmark per world.
+// Frames per second of the renderer: 640 x 480 gray with readback, one benchmark per world and
+// variant (default, trilinear, per-fragment lighting, nearest_minification). On a shared machine
+// read cpu_ms_per_frame (CPU of the whole process, all llvmpipe threads) rather than the CPU
+// column, which counts the calling thread only.
 // Run: build/bin/bench_render [--benchmark_filter=room] (LP_NUM_THREADS sets llvmpipe threads).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
