@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/log.hpp"
+#include "engine/render/chunks.hpp"
 #include "engine/render/gl_api.hpp"
 #include "engine/render/shaders.hpp"
 
@@ -28,7 +29,23 @@ struct GpuMesh {
   GLsizei index_count = 0;
   int material = 0;
   bool baked = false;
+  std::vector<internal::Chunk> chunks;
 };
+
+// One chunk to draw this frame.
+struct DrawItem {
+  float distance_m = 0.0f;  // From the eye to the centre of the chunk's box.
+  int order = 0;            // Upload order: ties break the same way on every frame.
+  const GpuMesh* mesh = nullptr;
+  const internal::Chunk* chunk = nullptr;
+  const Eigen::Matrix4f* model = nullptr;
+};
+
+// Static geometry is cut into cells of this size (chunks.hpp) so that a frame can skip the cells
+// outside the view and draw the others nearest first: llvmpipe tests depth before it shades,
+// so a fragment hidden by a nearer surface already drawn costs no texture sampling. Smaller
+// cells order better but cost more draws (2 m: about 35 draws for a view of the room).
+constexpr float kChunkCell_m = 2.0f;
 
 struct GpuMaterial {
   GLuint base_texture[2] = {0, 0};  // colour, gray
@@ -36,6 +53,9 @@ struct GpuMaterial {
   Eigen::Vector3f base_color{1, 1, 1};
   Eigen::Vector3f emissive{0, 0, 0};
   bool emissive_on = false;
+  // Which textures exist; a missing one is white_texture and the shader does not sample it.
+  bool base_textured = false;
+  bool emissive_textured = false;
 };
 
 struct Program {
@@ -43,6 +63,7 @@ struct Program {
   GLint view_proj = -1, model = -1, eye = -1, num_lights = -1, light_pos = -1, light_color = -1,
         light_dir = -1, light_params = -1, ambient = -1, lighting_scale = -1, base_color = -1,
         emissive = -1, base_texture = -1, emissive_texture = -1;
+  std::uint64_t frame = 0;  // The frame whose per-frame uniforms it holds.
 };
 
 struct Target {
@@ -66,6 +87,7 @@ struct Renderer::Impl {
     world::WalkerSpec spec;
     std::vector<GpuMesh> meshes;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  // pose, as drawn this frame
   };
   std::vector<GpuWalker> walkers;
   GLuint white_texture[2] = {0, 0};
@@ -80,6 +102,9 @@ struct Renderer::Impl {
   std::map<int, Program> programs;
   Target gray_target, color_target;
   Eigen::Matrix4f projection;
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  std::vector<DrawItem> draws;  // reused from frame to frame
+  std::uint64_t frame = 0;
 
   void load_functions() {
 #define MINAV_GL_LOAD(type, name)                                      \
@@ -105,9 +130,10 @@ struct Renderer::Impl {
     return s;
   }
 
-  const Program& program(const ShaderVariant& v) {
+  Program& program(const ShaderVariant& v) {
     const int key = (v.per_fragment_lighting ? 1 : 0) | (v.emissive ? 2 : 0) | (v.gray ? 4 : 0) |
-                    (v.baked_lighting ? 8 : 0);
+                    (v.baked_lighting ? 8 : 0) | (v.base_texture ? 16 : 0) |
+                    (v.emissive_texture ? 32 : 0);
     if (auto it = programs.find(key); it != programs.end())
       return it->second;
     Program p;
@@ -159,6 +185,7 @@ struct Renderer::Impl {
     // Image row 0 is the top; OpenGL's t = 0 is the bottom row (assimp flips glTF's v to match).
     cv::Mat flipped;
     cv::flip(rgb, flipped, 0);
+
     cv::Mat data;
     if (gray) {
       cv::cvtColor(flipped, data, cv::COLOR_RGB2GRAY);
@@ -172,9 +199,10 @@ struct Renderer::Impl {
                     data.data);
     }
     gl.GenerateMipmap(GL_TEXTURE_2D);
-    gl.TexParameteri(
-        GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
-        options.trilinear_filtering ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
+    const GLint min_filter = options.trilinear_filtering    ? GL_LINEAR_MIPMAP_LINEAR
+                             : options.nearest_minification ? GL_NEAREST_MIPMAP_NEAREST
+                                                            : GL_LINEAR_MIPMAP_NEAREST;
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
@@ -187,6 +215,8 @@ struct Renderer::Impl {
       g.base_color = m.base_color;
       g.emissive = m.emissive;
       g.emissive_on = m.is_emissive();
+      g.base_textured = !m.base_color_texture.empty();
+      g.emissive_textured = !m.emissive_texture.empty();
       for (int gray = 0; gray < 2; ++gray) {
         g.base_texture[gray] = m.base_color_texture.empty()
                                    ? white_texture[gray]
@@ -226,15 +256,18 @@ struct Renderer::Impl {
     return sum;
   }
 
-  GpuMesh upload_mesh(const world::Mesh& m, int material_offset, bool bake) {
+  GpuMesh upload_mesh(const world::Mesh& m, int material_offset, bool bake, bool chunk) {
     GpuMesh g;
     g.material = m.material + material_offset;
     g.index_count = static_cast<GLsizei>(m.indices.size());
     g.baked = bake;
     const int floats = bake ? 14 : 8;
+    std::vector<std::uint32_t> vertices;
+    const std::vector<std::uint32_t> indices =
+        internal::chunk_triangles(m, chunk ? kChunkCell_m : 0.0f, g.chunks, vertices);
     std::vector<float> interleaved;
-    interleaved.reserve(m.positions.size() * static_cast<std::size_t>(floats));
-    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    interleaved.reserve(vertices.size() * static_cast<std::size_t>(floats));
+    for (const std::uint32_t i : vertices) {
       const Eigen::Vector2f uv = i < m.uvs.size() ? m.uvs[i] : Eigen::Vector2f::Zero();
       const Eigen::Vector3f n = i < m.normals.size() ? m.normals[i] : Eigen::Vector3f::UnitZ();
       interleaved.insert(interleaved.end(),
@@ -256,8 +289,8 @@ struct Renderer::Impl {
     gl.GenBuffers(1, &g.ibo);
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
-                  static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
-                  m.indices.data(), GL_STATIC_DRAW);
+                  static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                  GL_STATIC_DRAW);
     const GLsizei stride = floats * static_cast<GLsizei>(sizeof(float));
     gl.EnableVertexAttribArray(0);
     gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
@@ -336,6 +369,31 @@ struct Renderer::Impl {
     gl.Uniform1f(p.lighting_scale, static_cast<float>(lighting_scale));
   }
 
+  // The visible chunks of the world and of the walkers, nearest first.
+  void collect_draws(const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& eye) {
+    const auto planes = internal::frustum_planes(view_proj);
+    draws.clear();
+    int order = 0;
+    auto add = [&](const GpuMesh& m, const Eigen::Matrix4f* model) {
+      for (const internal::Chunk& c : m.chunks) {
+        const Eigen::AlignedBox3f box =
+            model == &identity ? c.box : internal::transformed(c.box, *model);
+        if (!internal::outside(planes, box))
+          draws.push_back(DrawItem{(box.center() - eye).norm(), order, &m, &c, model});
+        ++order;
+      }
+    };
+    for (const GpuMesh& m : meshes)
+      add(m, &identity);
+    for (const GpuWalker& w : walkers) {
+      for (const GpuMesh& m : w.meshes)
+        add(m, &w.model);
+    }
+    std::sort(draws.begin(), draws.end(), [](const DrawItem& a, const DrawItem& b) {
+      return a.distance_m < b.distance_m || (a.distance_m == b.distance_m && a.order < b.order);
+    });
+  }
+
   void draw(const Eigen::Isometry3d& X_WC, bool gray) {
     context->make_current();
     Target& target = gray ? gray_target : color_target;
@@ -352,48 +410,69 @@ struct Renderer::Impl {
 
     const Eigen::Matrix4f view_proj = projection * X_WC.inverse().matrix().cast<float>();
     const Eigen::Vector3f eye = X_WC.translation().cast<float>();
-    const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+    for (GpuWalker& w : walkers)
+      w.model = w.pose.matrix().cast<float>();
+    collect_draws(view_proj, eye);
+    ++frame;
 
-    // Two passes: lit-only materials, then emissive ones (another program).
-    for (int pass = 0; pass < 2; ++pass) {
-      const Program* p = nullptr;
-      auto draw_mesh = [&](const GpuMesh& m, const Eigen::Matrix4f& model) {
-        const GpuMaterial& mat = materials[static_cast<std::size_t>(m.material)];
-        if (mat.emissive_on != (pass == 1))
-          return;
-        ShaderVariant v;
-        v.per_fragment_lighting = options.per_fragment_lighting;
-        v.baked_lighting = m.baked;
-        v.emissive = pass == 1;
-        v.gray = gray;
-        const Program* wanted = &program(v);
-        if (p != wanted) {
-          p = wanted;
-          gl.UseProgram(p->id);
+    // State is set only when it changes between consecutive draws; per-frame uniforms once per
+    // program and frame (uniform values live in the program object).
+    Program* p = nullptr;
+    const Eigen::Matrix4f* model = nullptr;
+    const GpuMaterial* material = nullptr;
+    const GpuMesh* mesh = nullptr;
+    GLuint bound[2] = {0, 0};
+    auto bind = [&](int unit, GLuint texture) {
+      if (bound[unit] == texture)
+        return;
+      gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+      gl.BindTexture(GL_TEXTURE_2D, texture);
+      bound[unit] = texture;
+    };
+    for (const DrawItem& d : draws) {
+      const GpuMaterial& mat = materials[static_cast<std::size_t>(d.mesh->material)];
+      ShaderVariant v;
+      v.per_fragment_lighting = options.per_fragment_lighting;
+      v.baked_lighting = d.mesh->baked;
+      v.emissive = mat.emissive_on;
+      v.base_texture = mat.base_textured;
+      v.emissive_texture = mat.emissive_textured;
+      v.gray = gray;
+      Program* wanted = &program(v);
+      if (p != wanted) {
+        p = wanted;
+        gl.UseProgram(p->id);
+        if (p->frame != frame) {
+          p->frame = frame;
           gl.UniformMatrix4fv(p->view_proj, 1, GL_FALSE, view_proj.data());
           gl.Uniform3f(p->eye, eye.x(), eye.y(), eye.z());
           set_lights(*p);
         }
-        gl.UniformMatrix4fv(p->model, 1, GL_FALSE, model.data());
+        model = nullptr;
+        material = nullptr;
+      }
+      if (model != d.model) {
+        model = d.model;
+        gl.UniformMatrix4fv(p->model, 1, GL_FALSE, model->data());
+      }
+      if (material != &mat) {
+        material = &mat;
         gl.Uniform3f(p->base_color, mat.base_color.x(), mat.base_color.y(), mat.base_color.z());
-        gl.ActiveTexture(GL_TEXTURE0);
-        gl.BindTexture(GL_TEXTURE_2D, mat.base_texture[gray ? 1 : 0]);
-        if (pass == 1) {
+        if (v.emissive) {
           const Eigen::Vector3f e = mat.emissive * static_cast<float>(emissive_scale);
           gl.Uniform3f(p->emissive, e.x(), e.y(), e.z());
-          gl.ActiveTexture(GL_TEXTURE1);
-          gl.BindTexture(GL_TEXTURE_2D, mat.emissive_texture[gray ? 1 : 0]);
         }
-        gl.BindVertexArray(m.vao);
-        gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
-      };
-      for (const GpuMesh& m : meshes)
-        draw_mesh(m, identity);
-      for (const GpuWalker& w : walkers) {
-        const Eigen::Matrix4f model = w.pose.matrix().cast<float>();
-        for (const GpuMesh& m : w.meshes)
-          draw_mesh(m, model);
       }
+      if (v.base_texture)
+        bind(0, mat.base_texture[gray ? 1 : 0]);
+      if (v.emissive && v.emissive_texture)
+        bind(1, mat.emissive_texture[gray ? 1 : 0]);
+      if (mesh != d.mesh) {
+        mesh = d.mesh;
+        gl.BindVertexArray(mesh->vao);
+      }
+      gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(d.chunk->index_count), GL_UNSIGNED_INT,
+                      reinterpret_cast<const void*>(d.chunk->first_index * sizeof(std::uint32_t)));
     }
     gl.BindVertexArray(0);
   }
@@ -419,6 +498,10 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
                    const RenderOptions& options)
     : impl_(std::make_unique<Impl>()) {
   camera.validate();
+  if (options.trilinear_filtering && options.nearest_minification) {
+    throw std::invalid_argument(
+        "RenderOptions: trilinear_filtering and nearest_minification exclude each other");
+  }
   Impl& r = *impl_;
   r.camera = camera;
   r.options = options;
@@ -435,14 +518,14 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
   r.add_materials(world.materials);
   r.pack_lights(world);  // before the meshes: static lighting is baked into their vertices
   for (const world::Mesh& m : world.meshes)
-    r.meshes.push_back(r.upload_mesh(m, 0, !options.per_fragment_lighting));
+    r.meshes.push_back(r.upload_mesh(m, 0, !options.per_fragment_lighting, true));
   for (const world::Walker& w : world.walkers) {
     Impl::GpuWalker g;
     g.spec = w.spec;
     const int offset = static_cast<int>(r.materials.size());
     r.add_materials(w.materials);
     for (const world::Mesh& m : w.meshes)
-      g.meshes.push_back(r.upload_mesh(m, offset, false));
+      g.meshes.push_back(r.upload_mesh(m, offset, false, false));
     r.walkers.push_back(std::move(g));
   }
   set_time(0.0);

@@ -11,6 +11,15 @@ std::string header(const ShaderVariant& v) {
     s += "#define EMISSIVE 1\n";
   if (v.gray)
     s += "#define GRAY 1\n";
+  if (v.base_texture)
+    s += "#define BASE_TEXTURE 1\n";
+  if (v.emissive_texture)
+    s += "#define EMISSIVE_TEXTURE 1\n";
+  // Gray with per-vertex lighting: the texture is gray (one channel replicated), so the
+  // luminance of albedo * light factors into texture * (luminance of base colour * light),
+  // a single interpolated value instead of three.
+  if (v.gray && !v.per_fragment_lighting)
+    s += "#define GRAY_SCALAR 1\n";
   return s;
 }
 
@@ -62,9 +71,12 @@ uniform float u_lighting_scale;
 uniform mat4 u_view_proj;
 uniform mat4 u_model;
 out vec2 v_uv;
-#ifdef PER_FRAGMENT_LIGHTING
+#if defined(PER_FRAGMENT_LIGHTING)
 out vec3 v_position;
 out vec3 v_normal;
+#elif defined(GRAY_SCALAR)
+uniform vec3 u_base_color;
+out float v_gray;
 #else
 out vec3 v_light;
 #endif
@@ -75,10 +87,17 @@ void main() {
 #if defined(PER_FRAGMENT_LIGHTING)
   v_position = p.xyz;
   v_normal = n;
-#elif defined(BAKED_LIGHTING)
-  v_light = (dot(n, u_eye - p.xyz) >= 0.0 ? a_light_front : a_light_back) * u_lighting_scale;
 #else
-  v_light = lighting(p.xyz, n);
+#if defined(BAKED_LIGHTING)
+  vec3 light = (dot(n, u_eye - p.xyz) >= 0.0 ? a_light_front : a_light_back) * u_lighting_scale;
+#else
+  vec3 light = lighting(p.xyz, n);
+#endif
+#if defined(GRAY_SCALAR)
+  v_gray = dot(u_base_color * light, vec3(0.299, 0.587, 0.114));
+#else
+  v_light = light;
+#endif
 #endif
   gl_Position = u_view_proj * p;
 }
@@ -86,9 +105,11 @@ void main() {
 
 constexpr const char* kFragmentBody = R"(
 in vec2 v_uv;
-#ifdef PER_FRAGMENT_LIGHTING
+#if defined(PER_FRAGMENT_LIGHTING)
 in vec3 v_position;
 in vec3 v_normal;
+#elif defined(GRAY_SCALAR)
+in float v_gray;
 #else
 in vec3 v_light;
 #endif
@@ -100,19 +121,43 @@ uniform vec3 u_emissive;
 #endif
 out vec4 o_color;
 void main() {
+#if defined(GRAY_SCALAR)
+#ifdef BASE_TEXTURE
+  float g = texture(u_base_texture, v_uv).r * v_gray;
+#else
+  float g = v_gray;
+#endif
+#ifdef EMISSIVE
+  float e = dot(u_emissive, vec3(0.299, 0.587, 0.114));
+#ifdef EMISSIVE_TEXTURE
+  e *= texture(u_emissive_texture, v_uv).r;
+#endif
+  g += e;
+#endif
+  o_color = vec4(g, g, g, 1.0);
+#else
 #ifdef PER_FRAGMENT_LIGHTING
   vec3 light = lighting(v_position, normalize(v_normal));
 #else
   vec3 light = v_light;
 #endif
+#ifdef BASE_TEXTURE
   vec3 c = u_base_color * texture(u_base_texture, v_uv).rgb * light;
+#else
+  vec3 c = u_base_color * light;
+#endif
 #ifdef EMISSIVE
+#ifdef EMISSIVE_TEXTURE
   c += u_emissive * texture(u_emissive_texture, v_uv).rgb;
+#else
+  c += u_emissive;
+#endif
 #endif
 #ifdef GRAY
   o_color = vec4(vec3(dot(c, vec3(0.299, 0.587, 0.114))), 1.0);
 #else
   o_color = vec4(c, 1.0);
+#endif
 #endif
 }
 )";
