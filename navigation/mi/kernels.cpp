@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/core/base.hpp>
 #include <stdexcept>
 #include <string>
+
+#include "navigation/mi/simd.hpp"
 
 namespace minav::navigation::internal {
 
@@ -90,6 +93,8 @@ constexpr int kFlushRows = 64;
 
 // Translation, K = 2. M = 1 (value), 3 (gradient), 9 (Hessian): per pixel
 // [q, q gx, q gy, q gx^2, q gx gy, q gy^2, q gxx, q gxy, q gyy], q the sample weight.
+// Each row goes through vectorizable passes (vertical then horizontal cubic convolution, base bins,
+// B-spline weights times q, table cells), then one scatter pass of M four-float additions per pixel.
 template <int M>
 void translation_kernel(const ReferenceImage::Level& ref, int bins, const PaddedImage& cur,
                         double tx, double ty, int row_step, HistogramScratch& scratch,
@@ -120,85 +125,84 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
   count = 0.0;
   if (x_lo > x_hi || y_lo > y_hi)
     return;
+  const int cols = x_hi - x_lo + 1;
   // Interior columns (border weight 1): s in [0, w - 1].
   const int xi_lo = std::max(x_lo, ax == 0.0f ? -ix : -ix + 1);
   const int xi_hi = std::min(x_hi, w - 1 - ix - (ax == 0.0f ? 0 : 1));
   const float vmax = static_cast<float>(bins - 1);
   Aggregator<M> agg{scratch.table.data(), scratch.table_d.data(), bins,
                     static_cast<size_t>(256) * bins * 4 * M};
-  // Column border weights (constant over the call) and the interpolated row, in vectorizable
-  // passes before the scatter loop.
-  if (scratch.column_weight.size() < static_cast<size_t>(w)) {
-    scratch.column_weight.resize(static_cast<size_t>(w));
-    scratch.row_values.resize(static_cast<size_t>(w));
-    scratch.row_bins.resize(static_cast<size_t>(w));
-    scratch.row_weights.resize(static_cast<size_t>(w) * 4);
-  }
+  scratch.ensure_rows(w);
+  // Column border weights (constant over the call); their sum times the row weight is the
+  // row's sample count.
   float* colw = scratch.column_weight.data();
-  for (int x = x_lo; x <= x_hi; ++x) {
-    colw[x] = (x < xi_lo || x > xi_hi) ? border_weight(static_cast<float>(x + ix) + ax, w) : 1.0f;
+  double col_sum = 0.0;
+  for (int k = 0; k < cols; ++k) {
+    const int x = x_lo + k;
+    colw[k] = (x < xi_lo || x > xi_hi) ? border_weight(static_cast<float>(x + ix) + ax, w) : 1.0f;
+    col_sum += colw[k];
   }
-  float* rowv = scratch.row_values.data();
+  for (int k = cols; k < cols + 4; ++k)
+    colw[k] = 0.0f;  // padding of the last group of four
+  float* __restrict tmp = scratch.row_tmp.data();
+  float* __restrict rw = scratch.row_weights.data();
+  int* __restrict cells = scratch.row_cells.data();
+  float* __restrict table = scratch.table.data();
   int rows = 0;
   for (int y = y_lo; y <= y_hi; y += row_step) {
     const float wrow = border_weight(static_cast<float>(y + iy) + ay, h);
-    const float* r0 = cur.origin() + static_cast<ptrdiff_t>(y + iy - 1) * stride + ix - 1;
+    const float* r0 = cur.origin() + static_cast<ptrdiff_t>(y + iy - 1) * stride + x_lo + ix - 1;
     const float* r1 = r0 + stride;
     const float* r2 = r1 + stride;
     const float* r3 = r2 + stride;
-    for (int x = x_lo; x <= x_hi; ++x) {
-      const float c0 = wy[0] * r0[x] + wy[1] * r1[x] + wy[2] * r2[x] + wy[3] * r3[x];
-      const float c1 =
-          wy[0] * r0[x + 1] + wy[1] * r1[x + 1] + wy[2] * r2[x + 1] + wy[3] * r3[x + 1];
-      const float c2 =
-          wy[0] * r0[x + 2] + wy[1] * r1[x + 2] + wy[2] * r2[x + 2] + wy[3] * r3[x + 2];
-      const float c3 =
-          wy[0] * r0[x + 3] + wy[1] * r1[x + 3] + wy[2] * r2[x + 3] + wy[3] * r3[x + 3];
-      // cubic convolution may overshoot: clamp to the scaled range
-      rowv[x] = std::min(std::max(wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3, 0.0f), vmax);
-    }
-    const size_t row = static_cast<size_t>(y) * w;
+    // Vertical taps, then horizontal (the same float operations as the 4 x 4 sum per pixel).
+    for (int k = 0; k < cols + 3; ++k)
+      tmp[k] = wy[0] * r0[k] + wy[1] * r1[k] + wy[2] * r2[k] + wy[3] * r3[k];
+    for (int k = cols + 3; k < cols + 7; ++k)
+      tmp[k] = 0.0f;  // the vector pass below reads up to 3 columns past the row
+    const size_t row = static_cast<size_t>(y) * w + static_cast<size_t>(x_lo);
     const uint8_t* code = ref.code.data() + row;
-    double row_count = 0.0;
-    // Current base bins and B-spline weights of the row (vectorizable).
-    int* rb = scratch.row_bins.data();
-    float* rw = scratch.row_weights.data();
-    for (int x = x_lo; x <= x_hi; ++x) {
-      int b = static_cast<int>(rowv[x]);
+    // Four pixels at a time: value, base bin, weights times q, table cell.
+    for (int k = 0; k < cols; k += 4) {
+      const v4f v = clamp4(wx[0] * load4(tmp + k) + wx[1] * load4(tmp + k + 1) +
+                               wx[2] * load4(tmp + k + 2) + wx[3] * load4(tmp + k + 3),
+                           0.0f, vmax);
+      v4i b = __builtin_convertvector(v, v4i);
       b = b > bins - 1 ? bins - 1 : b;
-      const float f = rowv[x] - static_cast<float>(b);
-      rb[x] = b;
-      const float f2 = f * f, f3 = f2 * f, g = 1.0f - f;
-      rw[4 * x + 0] = g * g * g * (1.0f / 6.0f);
-      rw[4 * x + 1] = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
-      rw[4 * x + 2] = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
-      rw[4 * x + 3] = f3 * (1.0f / 6.0f);
+      const v4f f = v - __builtin_convertvector(b, v4f);
+      const v4f q = wrow * load4(colw + k);
+      v4f w0, w1, w2, w3;
+      bspline_weights4(f, w0, w1, w2, w3);
+      store_transposed(rw + 4 * k, q * w0, q * w1, q * w2, q * w3);
+      const v4i c = {code[k], code[k + 1], code[k + 2], code[k + 3]};
+      const v4i cell = (c * bins + b) * (4 * M);
+      std::memcpy(cells + k, &cell, sizeof cell);
     }
-    for (int x = x_lo; x <= x_hi; ++x) {
-      const int b0 = rb[x];
-      const float* wb = rw + 4 * x;
-      const float q = wrow * colw[x];
-      row_count += q;
-      float p[M];
-      p[0] = q;
+    const float* gx = ref.gx.data() + row;
+    const float* gy = ref.gy.data() + row;
+    const float* gxx = ref.gxx.data() + row;
+    const float* gxy = ref.gxy.data() + row;
+    const float* gyy = ref.gyy.data() + row;
+    for (int k = 0; k < cols; ++k) {
+      float* c = table + cells[k];
+      const v4f wq = load4(rw + 4 * k);
+      add4(c, wq);
       if constexpr (M > 1) {
-        const size_t i = row + static_cast<size_t>(x);
-        const float jx = ref.gx[i];
-        const float jy = ref.gy[i];
-        p[1] = q * jx;
-        p[2] = q * jy;
+        const v4f wgx = splat4(gx[k]) * wq;
+        const v4f wgy = splat4(gy[k]) * wq;
+        add4(c + 4, wgx);
+        add4(c + 8, wgy);
         if constexpr (M > 3) {
-          p[3] = p[1] * jx;
-          p[4] = p[1] * jy;
-          p[5] = p[2] * jy;
-          p[6] = q * ref.gxx[i];
-          p[7] = q * ref.gxy[i];
-          p[8] = q * ref.gyy[i];
+          add4(c + 12, gx[k], wgx);
+          add4(c + 16, gy[k], wgx);
+          add4(c + 20, gy[k], wgy);
+          add4(c + 24, gxx[k], wq);
+          add4(c + 28, gxy[k], wq);
+          add4(c + 32, gyy[k], wq);
         }
       }
-      agg.add(code[x], b0, wb, p);
     }
-    count += row_count;
+    count += static_cast<double>(wrow) * col_sum;
     if (++rows % kFlushRows == 0)
       agg.flush();
   }
@@ -253,6 +257,19 @@ void HistogramScratch::ensure(int bins, int stride, int values) {
     table_d.resize(tsize);
   std::fill(table.begin(), table.begin() + static_cast<ptrdiff_t>(tsize), 0.0f);
   std::fill(table_d.begin(), table_d.begin() + static_cast<ptrdiff_t>(tsize), 0.0);
+}
+
+void HistogramScratch::ensure_rows(int width) {
+  const size_t w = static_cast<size_t>(width);
+  // Room for a last group of four pixels past the width (vector passes).
+  if (row_tmp.size() < w + 8) {
+    column_weight.resize(w + 4);
+    row_values.resize(w + 4);
+    row_tmp.resize(w + 8);
+    row_bins.resize(w + 4);
+    row_cells.resize(w + 4);
+    row_weights.resize(4 * w + 16);
+  }
 }
 
 double mi_from_joint(const double* h, int n, double count) {
@@ -387,10 +404,7 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
       bspline_weights(f, lut_w[g]);
     }
   }
-  if (scratch.row_bins.size() < static_cast<size_t>(w)) {
-    scratch.row_bins.resize(static_cast<size_t>(w));
-    scratch.row_weights.resize(static_cast<size_t>(w) * 4);
-  }
+  scratch.ensure_rows(w);
   int* rb = scratch.row_bins.data();
   float* rw = scratch.row_weights.data();
   const float vmax = static_cast<float>(bins - 1);
