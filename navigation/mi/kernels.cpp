@@ -67,28 +67,6 @@ struct Aggregator {
   }
 };
 
-// Reference Parzen weights per gray code c (v = c (bins - 1) / 255).
-struct CodeTable {
-  int a0[256];
-  double w[256][4], d[256][4], d2[256][4];
-  explicit CodeTable(int bins) {
-    const double scale = static_cast<double>(bins - 1) / 255.0;
-    for (int c = 0; c < 256; ++c) {
-      const double v = c * scale;
-      a0[c] = std::clamp(static_cast<int>(std::floor(v)), 0, bins - 1);
-      bspline_weights_d2(v - a0[c], w[c], d[c], d2[c]);
-    }
-  }
-};
-
-const CodeTable& code_table(int bins) {
-  static thread_local std::vector<std::unique_ptr<CodeTable>> tables(65);
-  auto& t = tables[static_cast<size_t>(bins)];
-  if (!t)
-    t = std::make_unique<CodeTable>(bins);
-  return *t;
-}
-
 constexpr int kFlushRows = 64;
 
 // Translation, K = 2. M = 1 (value), 3 (gradient), 9 (Hessian): per pixel
@@ -244,6 +222,23 @@ void expand_translation(int bins, const double* td, double* total) {
 }
 
 }  // namespace
+
+CodeTable::CodeTable(int bins) {
+  const double scale = static_cast<double>(bins - 1) / 255.0;
+  for (int c = 0; c < 256; ++c) {
+    const double v = c * scale;
+    a0[c] = std::clamp(static_cast<int>(std::floor(v)), 0, bins - 1);
+    bspline_weights_d2(v - a0[c], w[c], d[c], d2[c]);
+  }
+}
+
+const CodeTable& code_table(int bins) {
+  static thread_local std::vector<std::unique_ptr<CodeTable>> tables(65);
+  auto& t = tables[static_cast<size_t>(bins)];
+  if (!t)
+    t = std::make_unique<CodeTable>(bins);
+  return *t;
+}
 
 void HistogramScratch::ensure(int bins, int stride, int values) {
   const size_t size = static_cast<size_t>(padded(bins)) * padded(bins) * stride;

@@ -29,6 +29,17 @@ struct HistogramScratch {
   void ensure_rows(int width);
 };
 
+/// Parzen weights of the reference per gray code c (v = c (bins - 1) / 255, eq. 7): base bin a0
+/// and the 4 cubic B-spline weights with their first and second derivatives (eq. 13-15).
+struct CodeTable {
+  int a0[256];
+  double w[256][4], d[256][4], d2[256][4];
+  explicit CodeTable(int bins);
+};
+
+/// The table for `bins` (built once per thread).
+const CodeTable& code_table(int bins);
+
 /// Result of one evaluation with K = 2 parameters (translation) or K = 1 (rotation).
 struct Evaluation {
   double mi = 0.0;
@@ -76,6 +87,14 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const Padd
 /// when not null) or `cur` (scaled float intensities).
 void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur,
                        const uint8_t* cur8, HistogramScratch& scratch, Evaluation& out);
+
+/// Hessians at alignment of a prepared level against itself, both sides taken from the gray
+/// codes (exact at level 0 of an 8-bit image): d2 MI(ref, ref(x + delta)) / d delta2 at 0
+/// (row-major 2 x 2 into `translation`), and when `rotation` is not null and ref.rot_j / rot_s
+/// are filled, d2 MI(ref, ref warped by -theta) / d theta2 at 0. Per gray code sums, then the
+/// Parzen spreading (no per-pixel histogram work).
+void alignment_hessians(const ReferenceImage::Level& ref, int bins, double* translation,
+                        double* rotation);
 
 /// MI of two scaled-intensity arrays of n samples, sample i weighted by weight[i] (all 1 when
 /// weight is null). Used by the finite-difference tests as "the MI itself", with no image model.

@@ -55,11 +55,20 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
   // Pairs of gray levels first (65536 counters), then the Parzen spreading per pair: exact and
   // much cheaper than spreading every pixel.
   std::vector<uint32_t> pairs(256 * 256, 0);
-  for (int y = 0; y < current.rows; ++y) {
-    const uint8_t* c = current.ptr<uint8_t>(y);
-    const uint8_t* r = reference.ptr<uint8_t>(y);
-    for (int x = 0; x < current.cols; ++x)
-      ++pairs[static_cast<size_t>(r[x]) * 256 + c[x]];
+  if (current.data == reference.data && current.step == reference.step) {
+    // MI(I, I): only the diagonal pairs (the spreading below then does the same operations).
+    for (int y = 0; y < current.rows; ++y) {
+      const uint8_t* c = current.ptr<uint8_t>(y);
+      for (int x = 0; x < current.cols; ++x)
+        ++pairs[static_cast<size_t>(c[x]) * 257];
+    }
+  } else {
+    for (int y = 0; y < current.rows; ++y) {
+      const uint8_t* c = current.ptr<uint8_t>(y);
+      const uint8_t* r = reference.ptr<uint8_t>(y);
+      for (int x = 0; x < current.cols; ++x)
+        ++pairs[static_cast<size_t>(r[x]) * 256 + c[x]];
+    }
   }
   for (size_t gr = 0; gr < 256; ++gr) {
     for (size_t gc = 0; gc < 256; ++gc) {
@@ -82,8 +91,10 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
 void make_codes(ReferenceImage::Level& level, int bins) {
   const float to_code = 255.0f / static_cast<float>(bins - 1);
   level.code.resize(level.v.size());
+  // Rounded to the nearest code (v >= 0, no libm call: the loop vectorizes).
   for (size_t i = 0; i < level.v.size(); ++i) {
-    level.code[i] = static_cast<uint8_t>(std::clamp(std::lround(level.v[i] * to_code), 0L, 255L));
+    level.code[i] =
+        static_cast<uint8_t>(std::clamp(level.v[i] * to_code + 0.5f, 0.0f, 255.0f));
   }
 }
 
@@ -255,15 +266,6 @@ void ReferenceImage::build(const cv::Mat& reference) {
     level.v.assign(scaled.ptr<float>(0), scaled.ptr<float>(0) + scaled.total());
     make_codes(level, options_.bins);
     derivatives(level);
-    // The Hessian at alignment, d2 MI(ref, ref(x + delta)) / d delta2 at 0: negative definite,
-    // the fallback of the Newton steps where the exact Hessian is not (far from the maximum).
-    internal::HistogramScratch scratch;
-    internal::Evaluation e;
-    internal::PaddedImage self;
-    internal::pad_image(scaled, self);
-    internal::evaluate_translation(level, options_.bins, self, 0.0, 0.0, internal::Order::kHessian,
-                                   1, scratch, e);
-    level.self_translation_hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
     if (has_intrinsics_) {
       const CameraIntrinsics k = level_intrinsics(intrinsics_, l);
       level.xn.resize(static_cast<size_t>(level.width));
@@ -294,9 +296,14 @@ void ReferenceImage::build(const cv::Mat& reference) {
                                  dy * dy * level.gyy[i] + gx * hx + gy * hy);  // (17)
         }
       }
-      internal::evaluate_rotation(level, options_.bins, level.v.data(), nullptr, scratch, e);
-      level.self_rotation_hessian = e.hessian[0];
     }
+    // The Hessians at alignment, d2 MI(ref, ref(x + delta)) / d delta2 at 0 (negative definite,
+    // the fallback of the Newton steps where the exact Hessian is not, far from the maximum) and
+    // the same w.r.t. theta.
+    double th[4];
+    internal::alignment_hessians(level, options_.bins, th,
+                                 has_intrinsics_ ? &level.self_rotation_hessian : nullptr);
+    level.self_translation_hessian << th[0], th[1], th[2], th[3];
   }
   self_mi_ = joint_mi_8bit(reference, reference, options_.bins);
 }

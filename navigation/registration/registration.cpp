@@ -8,6 +8,7 @@
 #include <string>
 
 #include "navigation/mi/kernels.hpp"
+#include "navigation/registration/search.hpp"
 
 namespace minav::navigation {
 
@@ -49,19 +50,32 @@ bool exact_is_concave(const Evaluation& e) {
 // MI is convex along the cusp-like flanks of its peak, and the Hessian at alignment (negative
 // definite, precomputed on the reference) sets the direction and metric while `gain` adapts the
 // length. Steps are capped at kMaxStepPx.
-Eigen::Vector2d ascent_step(const Eigen::Vector2d& g, const Eigen::Matrix2d& hessian, double lambda,
-                            double gain) {
+Eigen::Vector2d ascent_step(const Eigen::Vector2d& g, const Eigen::Matrix2d& hessian, double gain) {
   const Eigen::Matrix2d a = -hessian;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(a);
   const double max_eig = std::max(std::abs(eig.eigenvalues()(1)), 1e-300);
-  Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(1e-3 * max_eig);
-  ev.array() += lambda * max_eig;
+  const Eigen::Vector2d ev = eig.eigenvalues().cwiseMax(1e-3 * max_eig);
   const Eigen::Matrix2d& v = eig.eigenvectors();
   Eigen::Vector2d d = gain * (v * (v.transpose() * g).cwiseQuotient(ev));
   const double norm = d.norm();
   if (norm > kMaxStepPx)
     d *= kMaxStepPx / norm;
   return d;
+}
+
+// BFGS update of a kept Hessian from an accepted step d and the change of the gradient dg, so that
+// it matches the curvature along d: near the maximum MI's peak is sharper than at the level's
+// start, and the start's Hessian alone makes the steps oscillate about the maximum. Skipped
+// unless MI is concave along d (the update then keeps the Hessian negative definite).
+void secant_update(Eigen::Matrix2d& hessian, const Eigen::Vector2d& d, const Eigen::Vector2d& dg) {
+  const Eigen::Matrix2d a = -hessian;  // positive definite
+  const Eigen::Vector2d y = -dg;
+  const double yd = y.dot(d);
+  const Eigen::Vector2d ad = a * d;
+  const double dad = d.dot(ad);
+  if (!(yd > 1e-12 * dad) || !(dad > 0.0))
+    return;
+  hessian = -(a - ad * ad.transpose() / dad + y * y.transpose() / yd);
 }
 
 }  // namespace
@@ -129,34 +143,18 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
   double ty = initial_guess.ty;
   Evaluation e;
 
-  // Exhaustive search over integer translations of the search level around the initial guess.
+  // Exhaustive search over integer translations of the search level around the initial guess,
+  // on a cheap quantized MI, then a parabola through the best shift's neighbours.
   if (search) {
     const double s = std::ldexp(1.0, search_level);
     const int rx = static_cast<int>(std::ceil(options.search_x_px / s));
     const int ry = static_cast<int>(std::ceil(options.search_y_px / s));
-    const ReferenceImage::Level& lvl = reference.level(search_level);
-    const internal::PaddedImage& cur = ws.padded[static_cast<size_t>(search_level)];
-    const double cx = std::round(tx / s);
-    const double cy = std::round(ty / s);
-    double best = -1.0;
-    double bx = cx;
-    double by = cy;
-    for (int j = -ry; j <= ry; ++j) {
-      for (int i = -rx; i <= rx; ++i) {
-        internal::evaluate_translation(lvl, options.bins, cur, cx + i, cy + j, Order::kValue, 1,
-                                       ws.scratch, e);
-        // Require enough overlap (a quarter of the image) so a sliver cannot win by chance.
-        if (e.count < 0.25 * lvl.width * lvl.height)
-          continue;
-        if (e.mi > best) {
-          best = e.mi;
-          bx = cx + i;
-          by = cy + j;
-        }
-      }
-    }
-    tx = bx * s;
-    ty = by * s;
+    const internal::SearchResult best = internal::search_integer_shifts(
+        reference.level(search_level), options.bins, ws.pyramid[static_cast<size_t>(search_level)],
+        static_cast<int>(std::round(tx / s)), static_cast<int>(std::round(ty / s)), rx, ry,
+        ws.search);
+    tx = best.tx * s;
+    ty = best.ty * s;
   }
 
   RegistrationResult result;
@@ -172,15 +170,16 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     // of a pixel of that level; the final tolerance applies at full resolution.
     const double level_tolerance =
         l == 0 ? options.tolerance_px : std::max(options.tolerance_px / s, kCoarseTolerancePx);
-    double lambda = 0.0;  // Levenberg-Marquardt damping of the exact Newton step
-    double gain = 1.0;    // length factor of the fallback step
+    double gain = 1.0;            // length factor of the fallback step
+    double radius = kMaxStepPx;   // trust radius of the exact Newton step (pixels of the level)
     bool converged = false;
     int it = 0;
-    // The exact Hessian is computed at the level's starting point and kept for the following
-    // steps (it changes little over sub-pixel steps; a full-resolution Hessian costs twice a
-    // gradient), so trial points only need MI and its gradient. Where it is not concave (the
-    // start is on a flank of the peak) the Hessian at alignment serves, with an adaptive gain,
-    // until a short step shows the peak is near: that trial point brings a fresh exact Hessian.
+    // Coarse levels are cheap: every trial point there brings a fresh exact Hessian (true Newton
+    // steps). At full resolution a Hessian costs about twice a gradient, so the one computed at
+    // the level's start is kept (the start is within a fraction of a pixel of the maximum, where
+    // it changes little). Where the exact Hessian is not concave (the start is on a flank of the
+    // peak) the Hessian at alignment serves, with an adaptive gain, until a short step shows the
+    // peak is near: that trial point brings a fresh exact Hessian.
     Eigen::Matrix2d hessian;
     hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
     bool exact = exact_is_concave(e);
@@ -188,16 +187,19 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
       hessian = lvl.self_translation_hessian;
     while (it < options.max_iterations) {
       const Eigen::Vector2d g(e.gradient[0], e.gradient[1]);
-      const Eigen::Vector2d d = ascent_step(g, hessian, exact ? lambda : 0.0, exact ? 1.0 : gain);
+      const Eigen::Vector2d natural = ascent_step(g, hessian, 1.0);
+      Eigen::Vector2d d = exact ? natural : ascent_step(g, hessian, gain);
+      if (exact && d.norm() > radius)
+        d *= radius / d.norm();
       ++it;
-      // Converged: the Newton step (or the fallback step at unit gain) is this short. A fallback
-      // whose gain collapsed after rejections means no nearby point has a larger MI.
-      const double natural = exact ? d.norm() : ascent_step(g, hessian, 0.0, 1.0).norm();
-      if (natural < level_tolerance || (!exact && gain < 1.0 / 256.0)) {
+      // Converged: the Newton step (or the fallback step at unit gain) is this short, or steps
+      // this short were rejected (no nearby point has a larger MI).
+      if (natural.norm() < level_tolerance || (exact && radius < level_tolerance) ||
+          (!exact && gain < 1.0 / 256.0)) {
         converged = true;
         break;
       }
-      const bool refresh = !exact && d.norm() < 0.5;
+      const bool refresh = l > 0 || (!exact && d.norm() < 0.5);
       Evaluation trial;
       internal::evaluate_translation(lvl, options.bins, cur, lx + d(0), ly + d(1),
                                      refresh ? Order::kHessian : Order::kGradient, 1, ws.scratch,
@@ -206,17 +208,23 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
         lx += d(0);
         ly += d(1);
         e = trial;
-        lambda *= 0.25;
+        radius = std::min(kMaxStepPx, std::max(radius, 2.0 * d.norm()));
         if (!exact)
           gain = std::min(2.0 * gain, 64.0);
         if (refresh && exact_is_concave(trial)) {
           exact = true;
-          lambda = 0.0;
           hessian << trial.hessian[0], trial.hessian[1], trial.hessian[2], trial.hessian[3];
+        } else if (exact && !refresh) {
+          secant_update(hessian, d, Eigen::Vector2d(trial.gradient[0], trial.gradient[1]) - g);
         }
       } else if (exact) {
-        // MI went down: reject the step, damp / shorten.
-        lambda = std::max(4.0 * lambda, 0.5);
+        // MI went down: reject the step and shorten it to the maximum of the parabola through
+        // MI and its slope at the start and MI at the rejected point (at most half of it).
+        const double slope = g.dot(d);
+        const double curvature = trial.mi - e.mi - slope;  // < -slope < 0
+        const double alpha = curvature < 0.0 ? std::clamp(-slope / (2.0 * curvature), 0.1, 0.5)
+                                             : 0.25;
+        radius = alpha * d.norm();
       } else {
         gain *= 0.25;
       }

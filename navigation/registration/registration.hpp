@@ -25,6 +25,7 @@
 
 #include "navigation/mi/kernels.hpp"
 #include "navigation/mi/mutual_information.hpp"
+#include "navigation/registration/search.hpp"
 
 namespace minav::navigation {
 
@@ -74,6 +75,7 @@ class RegistrationWorkspace {
   std::vector<cv::Mat> pyramid;               ///< Scaled float pyramid of the current image.
   std::vector<internal::PaddedImage> padded;  ///< The same levels with a replicated border.
   internal::HistogramScratch scratch;         ///< Joint and derivative histograms.
+  internal::SearchScratch search;             ///< The exhaustive search's buffers.
 };
 
 /// Registers `current` (8-bit gray, same size as the reference) to a prepared `reference`.
