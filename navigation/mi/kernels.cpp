@@ -400,45 +400,54 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
     }
   }
   scratch.ensure_rows(w);
-  int* rb = scratch.row_bins.data();
-  float* rw = scratch.row_weights.data();
+  int* __restrict cells = scratch.row_cells.data();
+  float* __restrict rw = scratch.row_weights.data();
+  float* __restrict table = scratch.table.data();
   const float vmax = static_cast<float>(bins - 1);
   for (int y = 0; y < h; ++y) {
     const size_t row = static_cast<size_t>(y) * w;
-    if (cur8 != nullptr) {
-      const uint8_t* c8 = cur8 + row;
-      const float* rj = ref.rot_j.data() + row;
-      const float* rs = ref.rot_s.data() + row;
-      const uint8_t* code = ref.code.data() + row;
-      for (int x = 0; x < w; ++x) {
-        const float j = rj[x];
-        const float p[M] = {1.0f, j, j * j, rs[x]};
-        agg.add(code[x], lut_b[c8[x]], lut_w[c8[x]], p);
-      }
-      if ((y + 1) % kFlushRows == 0)
-        agg.flush();
-      continue;
-    }
-    // Current base bins and B-spline weights of the row (vectorizable).
-    for (int x = 0; x < w; ++x) {
-      const float v = std::min(std::max(cur[row + static_cast<size_t>(x)], 0.0f), vmax);
-      int b = static_cast<int>(v);
-      b = b > bins - 1 ? bins - 1 : b;
-      const float f = v - static_cast<float>(b);
-      rb[x] = b;
-      const float f2 = f * f, f3 = f2 * f, g = 1.0f - f;
-      rw[4 * x + 0] = g * g * g * (1.0f / 6.0f);
-      rw[4 * x + 1] = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
-      rw[4 * x + 2] = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
-      rw[4 * x + 3] = f3 * (1.0f / 6.0f);
-    }
     const float* rj = ref.rot_j.data() + row;
     const float* rs = ref.rot_s.data() + row;
     const uint8_t* code = ref.code.data() + row;
-    for (int x = 0; x < w; ++x) {
-      const float j = rj[x];
-      const float p[M] = {1.0f, j, j * j, rs[x]};
-      agg.add(code[x], rb[x], rw + 4 * x, p);
+    if (cur8 != nullptr) {
+      const uint8_t* c8 = cur8 + row;
+      for (int x = 0; x < w; ++x) {
+        float* c = table + (static_cast<int>(code[x]) * bins + lut_b[c8[x]]) * (4 * M);
+        const v4f wb = load4(lut_w[c8[x]]);
+        const v4f wj = splat4(rj[x]) * wb;
+        add4(c, wb);
+        add4(c + 4, wj);
+        add4(c + 8, rj[x], wj);
+        add4(c + 12, rs[x], wb);
+      }
+    } else {
+      // Base bins, B-spline weights and table cells of four pixels at a time.
+      const float* v0 = cur + row;
+      for (int x = 0; x < w; x += 4) {
+        v4f v = splat4(0.0f);
+        v4i c = {0, 0, 0, 0};
+        for (int k = 0; k < 4 && x + k < w; ++k) {
+          v[k] = v0[x + k];
+          c[k] = code[x + k];
+        }
+        v = clamp4(v, 0.0f, vmax);
+        v4i b = __builtin_convertvector(v, v4i);
+        b = b > bins - 1 ? bins - 1 : b;
+        v4f w0, w1, w2, w3;
+        bspline_weights4(v - __builtin_convertvector(b, v4f), w0, w1, w2, w3);
+        store_transposed(rw + 4 * x, w0, w1, w2, w3);
+        const v4i cell = (c * bins + b) * (4 * M);
+        std::memcpy(cells + x, &cell, sizeof cell);
+      }
+      for (int x = 0; x < w; ++x) {
+        float* c = table + cells[x];
+        const v4f wb = load4(rw + 4 * x);
+        const v4f wj = splat4(rj[x]) * wb;
+        add4(c, wb);
+        add4(c + 4, wj);
+        add4(c + 8, rj[x], wj);
+        add4(c + 12, rs[x], wb);
+      }
     }
     if ((y + 1) % kFlushRows == 0)
       agg.flush();

@@ -45,11 +45,11 @@ bool exact_is_concave(const Evaluation& e) {
   return -e.hessian[0] > 0.0 && e.hessian[0] * e.hessian[3] - e.hessian[1] * e.hessian[2] > 0.0;
 }
 
-// Ascent step d = gain (A + lambda max_eig I)^-1 g with A = -hessian positive definite: the
-// exact Newton step where the exact Hessian is negative definite (near the maximum); farther away
-// MI is convex along the cusp-like flanks of its peak, and the Hessian at alignment (negative
-// definite, precomputed on the reference) sets the direction and metric while `gain` adapts the
-// length. Steps are capped at kMaxStepPx.
+// Ascent step d = gain A^-1 g with A = -hessian positive definite (eigenvalues floored at 1e-3 of
+// the largest): the exact Newton step where the exact Hessian is negative definite (near the
+// maximum); farther away MI is convex along the cusp-like flanks of its peak, and the Hessian at
+// alignment (negative definite, precomputed on the reference) sets the direction and metric while
+// `gain` adapts the length. Steps are capped at kMaxStepPx.
 Eigen::Vector2d ascent_step(const Eigen::Vector2d& g, const Eigen::Matrix2d& hessian, double gain) {
   const Eigen::Matrix2d a = -hessian;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(a);
@@ -158,7 +158,7 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
   }
 
   RegistrationResult result;
-  for (int l = top; l >= 0; --l) {
+  for (int l = search_level; l >= 0; --l) {
     const double s = std::ldexp(1.0, l);
     const ReferenceImage::Level& lvl = reference.level(l);
     const internal::PaddedImage& cur = ws.padded[static_cast<size_t>(l)];
@@ -175,9 +175,9 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     bool converged = false;
     int it = 0;
     // Coarse levels are cheap: every trial point there brings a fresh exact Hessian (true Newton
-    // steps). At full resolution a Hessian costs about twice a gradient, so the one computed at
-    // the level's start is kept (the start is within a fraction of a pixel of the maximum, where
-    // it changes little). Where the exact Hessian is not concave (the start is on a flank of the
+    // steps). On the two finest levels a Hessian costs about twice a gradient, so the one
+    // computed at the level's start is kept and corrected by BFGS updates (the start is within a
+    // fraction of a pixel of the maximum, where it changes little). Where the exact Hessian is not concave (the start is on a flank of the
     // peak) the Hessian at alignment serves, with an adaptive gain, until a short step shows the
     // peak is near: that trial point brings a fresh exact Hessian.
     Eigen::Matrix2d hessian;
@@ -199,7 +199,7 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
         converged = true;
         break;
       }
-      const bool refresh = l > 0 || (!exact && d.norm() < 0.5);
+      const bool refresh = l > 1 || (!exact && d.norm() < 0.5);
       Evaluation trial;
       internal::evaluate_translation(lvl, options.bins, cur, lx + d(0), ly + d(1),
                                      refresh ? Order::kHessian : Order::kGradient, 1, ws.scratch,

@@ -10,15 +10,22 @@
 // resolution). First an optional exhaustive search over integer translations of a coarse level
 // (about 80 px wide, below the Newton levels if need be) within +-search_x_px, +-search_y_px of
 // the initial guess picks the start: it is what gives the +-64 px convergence domain (plain Newton
-// reaches about +-16 px from zero at 2-4 levels). Then, at each level, Newton steps on the damped
+// reaches about +-16 px from zero at 2-4 levels). The search ranks the shifts by a cheap MI (the
+// intensities of that level quantized to 32 levels, pair counts per shift, then the Parzen
+// spreading) and refines the best one by a parabola through its neighbours. Then, from the
+// search level (or the top level without search) down to full resolution, Newton steps on the
 // exact Hessian of the Parzen MI (derivatives on the reference, inverse compositional, see
-// navigation/mi/mutual_information.hpp) computed at the level's start; where that Hessian is not
-// negative definite (far from the maximum MI is convex along the cusp-like flanks of its peak),
-// the reference's Hessian at alignment with an adaptive step gain instead, until the peak is near.
-// A step that lowers MI is rejected (more damping / a shorter step). Steps are capped at 2 px of
-// the level. Coarse levels stop at 0.05 px of their resolution; converged means the last level
-// stopped on `tolerance_px` (full-resolution pixels) before max_iterations. The current image is
-// sampled by cubic convolution, with a 3 px soft border so MI is continuous in the translation.
+// navigation/mi/mutual_information.hpp): on the coarse levels the Hessian is recomputed at every
+// trial point; on the two finest it is computed at the level's start and corrected by BFGS
+// updates from the gradients of accepted steps (a full-resolution Hessian costs about twice a
+// gradient). Where the exact Hessian is not negative definite (far from the maximum MI is convex
+// along the cusp-like flanks of its peak), the reference's Hessian at alignment with an adaptive
+// step gain serves instead, until the peak is near. A step that lowers MI is rejected and
+// shortened to the maximum of the parabola through MI and its slope along the step. Steps are
+// capped at 2 px of the level. Coarse levels stop at 0.05 px of their resolution; converged means
+// the last level stopped on `tolerance_px` (full-resolution pixels: the Newton step, or a rejected
+// step, is that short) before max_iterations. The current image is sampled by cubic convolution,
+// with a 3 px soft border so MI is continuous in the translation.
 
 #include <opencv2/core/mat.hpp>
 #include <vector>
