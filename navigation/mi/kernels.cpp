@@ -76,7 +76,7 @@ constexpr int kFlushRows = 64;
 template <int M>
 void translation_kernel(const ReferenceImage::Level& ref, int bins, const PaddedImage& cur,
                         double tx, double ty, int row_step, HistogramScratch& scratch,
-                        double& count) {
+                        double& count, int second_step = 1, double* second_count = nullptr) {
   const int w = ref.width;
   const int h = ref.height;
   const ptrdiff_t stride = cur.stride();
@@ -101,6 +101,8 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
   const int y_lo = std::max(0, static_cast<int>(std::floor(-kTaperPx - iy - ay)) + 1);
   const int y_hi = std::min(h - 1, static_cast<int>(std::ceil(h - 1 + kTaperPx - iy - ay)) - 1);
   count = 0.0;
+  if (second_count != nullptr)
+    *second_count = 0.0;
   if (x_lo > x_hi || y_lo > y_hi)
     return;
   const int cols = x_hi - x_lo + 1;
@@ -161,22 +163,34 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
     const float* gxx = ref.gxx.data() + row;
     const float* gxy = ref.gxy.data() + row;
     const float* gyy = ref.gyy.data() + row;
-    for (int k = 0; k < cols; ++k) {
-      float* c = table + cells[k];
-      const v4f wq = load4(rw + 4 * k);
-      add4(c, wq);
-      if constexpr (M > 1) {
+    // Rows without the second-order terms (second_step > 1) take the gradient's scatter only.
+    const bool second = M > 3 && rows % second_step == 0;
+    if (second) {
+      for (int k = 0; k < cols; ++k) {
+        float* c = table + cells[k];
+        const v4f wq = load4(rw + 4 * k);
         const v4f wgx = splat4(gx[k]) * wq;
         const v4f wgy = splat4(gy[k]) * wq;
+        add4(c, wq);
         add4(c + 4, wgx);
         add4(c + 8, wgy);
-        if constexpr (M > 3) {
-          add4(c + 12, gx[k], wgx);
-          add4(c + 16, gy[k], wgx);
-          add4(c + 20, gy[k], wgy);
-          add4(c + 24, gxx[k], wq);
-          add4(c + 28, gxy[k], wq);
-          add4(c + 32, gyy[k], wq);
+        add4(c + 12, gx[k], wgx);
+        add4(c + 16, gy[k], wgx);
+        add4(c + 20, gy[k], wgy);
+        add4(c + 24, gxx[k], wq);
+        add4(c + 28, gxy[k], wq);
+        add4(c + 32, gyy[k], wq);
+      }
+      if (second_count != nullptr)
+        *second_count += static_cast<double>(wrow) * col_sum;
+    } else {
+      for (int k = 0; k < cols; ++k) {
+        float* c = table + cells[k];
+        const v4f wq = load4(rw + 4 * k);
+        add4(c, wq);
+        if constexpr (M > 1) {
+          add4(c + 4, gx[k], wq);
+          add4(c + 8, gy[k], wq);
         }
       }
     }
@@ -190,7 +204,7 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
 // Spreads the (code, current bin) table over the padded joint histogram and its derivative
 // histograms (eq. 13-17): h += w_a T0, dh_k += phi'_a T_k, d2h_kl += phi''_a T_kl + phi'_a T_Hkl.
 template <int M>
-void expand_translation(int bins, const double* td, double* total) {
+void expand_translation(int bins, const double* td, double* total, double second_scale = 1.0) {
   constexpr int S = M == 1 ? 1 : (M == 3 ? 3 : 6);
   const int n = padded(bins);
   const CodeTable& ct = code_table(bins);
@@ -211,9 +225,9 @@ void expand_translation(int bins, const double* td, double* total) {
             o[2] += da * t(2);
           }
           if constexpr (M > 3) {
-            o[3] += d2a * t(3) + da * t(6);
-            o[4] += d2a * t(4) + da * t(7);
-            o[5] += d2a * t(5) + da * t(8);
+            o[3] += second_scale * (d2a * t(3) + da * t(6));
+            o[4] += second_scale * (d2a * t(4) + da * t(7));
+            o[5] += second_scale * (d2a * t(5) + da * t(8));
           }
         }
       }
@@ -371,11 +385,22 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const Padd
       translation_kernel<9>(ref, bins, cur, tx, ty, row_step, scratch, count);
       expand_translation<9>(bins, scratch.table_d.data(), scratch.total.data());
       break;
+    case Order::kHessianHalfRows: {
+      scratch.ensure(bins, stride, 9);
+      double second = 0.0;
+      translation_kernel<9>(ref, bins, cur, tx, ty, row_step, scratch, count, 2, &second);
+      // The second-order histograms of half the rows, scaled to all samples.
+      expand_translation<9>(bins, scratch.table_d.data(), scratch.total.data(),
+                            second > 0.0 ? count / second : 0.0);
+      break;
+    }
   }
   out = Evaluation{};
   out.count = count;
-  mi_from_histograms(scratch.total.data(), n, stride, order == Order::kValue ? 0 : 2,
-                     static_cast<int>(order), count, out.mi, out.gradient, out.hessian);
+  const int k = order == Order::kValue ? 0 : 2;
+  const int o = order == Order::kValue ? 0 : (order == Order::kGradient ? 1 : 2);
+  mi_from_histograms(scratch.total.data(), n, stride, k, o, count, out.mi, out.gradient,
+                     out.hessian);
 }
 
 void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur,

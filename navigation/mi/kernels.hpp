@@ -49,7 +49,16 @@ struct Evaluation {
 };
 
 /// What an evaluation computes.
-enum class Order { kValue = 0, kGradient = 1, kHessian = 2 };
+enum class Order {
+  kValue = 0,
+  kGradient = 1,
+  kHessian = 2,
+  /// The Hessian with its second-order histograms (eq. 12's H_p terms and L_p^T L_p's phi''
+  /// part) from every other row, scaled to all samples; MI, gradient and the marginals from all
+  /// rows. About the cost of a gradient plus half a Hessian: for the Newton metric at full
+  /// resolution, where the fixed point (zero gradient) stays that of all pixels.
+  kHessianHalfRows = 3,
+};
 
 /// Width of the soft border, in pixels of a level: a sample whose position s in the current image
 /// lies outside [0, size - 1] by d < kTaperPx still counts, with weight smoothstep(1 - d /

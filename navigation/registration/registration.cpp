@@ -164,8 +164,11 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     const internal::PaddedImage& cur = ws.padded[static_cast<size_t>(l)];
     double lx = tx / s;
     double ly = ty / s;
-    internal::evaluate_translation(lvl, options.bins, cur, lx, ly, Order::kHessian, 1, ws.scratch,
-                                   e);
+    // On the two finest levels the start's Hessian is only the metric of the steps (BFGS corrects
+    // it): its second-order histograms from half the rows suffice.
+    internal::evaluate_translation(lvl, options.bins, cur, lx, ly,
+                                   l <= 1 ? Order::kHessianHalfRows : Order::kHessian, 1,
+                                   ws.scratch, e);
     // Coarse levels only need to hand the next level a start well inside its basin: a twentieth
     // of a pixel of that level; the final tolerance applies at full resolution.
     const double level_tolerance =
