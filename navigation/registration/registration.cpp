@@ -195,9 +195,10 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
       if (exact && d.norm() > radius)
         d *= radius / d.norm();
       ++it;
-      // Converged: the Newton step (or the fallback step at unit gain) is this short, or steps
-      // this short were rejected (no nearby point has a larger MI).
-      if (natural.norm() < level_tolerance || (exact && radius < level_tolerance) ||
+      // Converged: the Newton step (or the fallback step at unit gain) is this short, or the
+      // trust radius fell below twice this length after rejected steps (no nearby point along
+      // the Newton direction has a larger MI: on natural images the peak is noisy at that scale).
+      if (natural.norm() < level_tolerance || (exact && radius < 2.0 * level_tolerance) ||
           (!exact && gain < 1.0 / 256.0)) {
         converged = true;
         break;

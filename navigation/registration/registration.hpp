@@ -23,8 +23,8 @@
 // step gain serves instead, until the peak is near. A step that lowers MI is rejected and
 // shortened to the maximum of the parabola through MI and its slope along the step. Steps are
 // capped at 2 px of the level. Coarse levels stop at 0.05 px of their resolution; converged means
-// the last level stopped on `tolerance_px` (full-resolution pixels: the Newton step, or a rejected
-// step, is that short) before max_iterations. The current image is sampled by cubic convolution,
+// the last level stopped on `tolerance_px` (full-resolution pixels: the Newton step is that short,
+// or steps shortened below twice that length still lowered MI) before max_iterations. The current image is sampled by cubic convolution,
 // with a 3 px soft border so MI is continuous in the translation.
 
 #include <opencv2/core/mat.hpp>
