@@ -54,34 +54,41 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
   std::vector<double> hist(static_cast<size_t>(n) * n, 0.0);
   // Pairs of gray levels first (65536 counters), then the Parzen spreading per pair: exact and
   // much cheaper than spreading every pixel.
-  std::vector<uint32_t> pairs(256 * 256, 0);
+  const auto spread = [&](size_t gr, size_t gc, uint32_t count) {
+    const size_t a0 = static_cast<size_t>(table.base[gr]);
+    const size_t b0 = static_cast<size_t>(table.base[gc]);
+    for (size_t a = 0; a < 4; ++a) {
+      const double wa = table.w[gr][a] * count;
+      for (size_t b = 0; b < 4; ++b) {
+        hist[(a0 + a) * static_cast<size_t>(n) + b0 + b] += wa * table.w[gc][b];
+      }
+    }
+  };
   if (current.data == reference.data && current.step == reference.step) {
-    // MI(I, I): only the diagonal pairs (the spreading below then does the same operations).
+    // MI(I, I): only the diagonal pairs, spread in the same order as below (same operations).
+    std::array<uint32_t, 256> counts{};
     for (int y = 0; y < current.rows; ++y) {
       const uint8_t* c = current.ptr<uint8_t>(y);
       for (int x = 0; x < current.cols; ++x)
-        ++pairs[static_cast<size_t>(c[x]) * 257];
+        ++counts[c[x]];
+    }
+    for (size_t g = 0; g < 256; ++g) {
+      if (counts[g] != 0)
+        spread(g, g, counts[g]);
     }
   } else {
+    std::vector<uint32_t> pairs(256 * 256, 0);
     for (int y = 0; y < current.rows; ++y) {
       const uint8_t* c = current.ptr<uint8_t>(y);
       const uint8_t* r = reference.ptr<uint8_t>(y);
       for (int x = 0; x < current.cols; ++x)
         ++pairs[static_cast<size_t>(r[x]) * 256 + c[x]];
     }
-  }
-  for (size_t gr = 0; gr < 256; ++gr) {
-    for (size_t gc = 0; gc < 256; ++gc) {
-      const uint32_t count = pairs[gr * 256 + gc];
-      if (count == 0)
-        continue;
-      const size_t a0 = static_cast<size_t>(table.base[gr]);
-      const size_t b0 = static_cast<size_t>(table.base[gc]);
-      for (size_t a = 0; a < 4; ++a) {
-        const double wa = table.w[gr][a] * count;
-        for (size_t b = 0; b < 4; ++b) {
-          hist[(a0 + a) * static_cast<size_t>(n) + b0 + b] += wa * table.w[gc][b];
-        }
+    for (size_t gr = 0; gr < 256; ++gr) {
+      for (size_t gc = 0; gc < 256; ++gc) {
+        const uint32_t count = pairs[gr * 256 + gc];
+        if (count != 0)
+          spread(gr, gc, count);
       }
     }
   }
@@ -92,9 +99,13 @@ void make_codes(ReferenceImage::Level& level, int bins) {
   const float to_code = 255.0f / static_cast<float>(bins - 1);
   level.code.resize(level.v.size());
   // Rounded to the nearest code (v >= 0, no libm call: the loop vectorizes).
+  const float* v = level.v.data();
+  uint8_t* code = level.code.data();
   for (size_t i = 0; i < level.v.size(); ++i) {
-    level.code[i] =
-        static_cast<uint8_t>(std::clamp(level.v[i] * to_code + 0.5f, 0.0f, 255.0f));
+    float c = v[i] * to_code + 0.5f;
+    c = c < 0.0f ? 0.0f : c;
+    c = c > 255.0f ? 255.0f : c;
+    code[i] = static_cast<uint8_t>(static_cast<int>(c));
   }
 }
 
