@@ -50,14 +50,6 @@ struct Aggregator {
   double* td;
   int bins;
   size_t size;
-  inline void add(int code, int b0, const float* wb, const float* p) {
-    float* cell = t + (static_cast<size_t>(code) * bins + static_cast<size_t>(b0)) * (4 * M);
-    // m-major cells (4 current bins contiguous per value): one 4-wide multiply-add per value.
-    for (int m = 0; m < M; ++m) {
-      for (int b = 0; b < 4; ++b)
-        cell[m * 4 + b] += p[m] * wb[b];
-    }
-  }
   // Float partial sums are moved to double every few rows (keeps the sums exact to ~1e-7).
   void flush() {
     for (size_t i = 0; i < size; ++i) {
@@ -273,9 +265,7 @@ void HistogramScratch::ensure_rows(int width) {
   // Room for a last group of four pixels past the width (vector passes).
   if (row_tmp.size() < w + 8) {
     column_weight.resize(w + 4);
-    row_values.resize(w + 4);
     row_tmp.resize(w + 8);
-    row_bins.resize(w + 4);
     row_cells.resize(w + 4);
     row_weights.resize(4 * w + 16);
   }

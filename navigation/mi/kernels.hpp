@@ -17,9 +17,7 @@ struct HistogramScratch {
   std::vector<double> table_d;       ///< The same table, double totals.
   std::vector<double> total;         ///< Padded joint histogram and derivatives (cells x stride).
   std::vector<float> column_weight;  ///< Border weight per column.
-  std::vector<float> row_values;     ///< Interpolated current row.
   std::vector<float> row_tmp;        ///< Vertically interpolated row (width + 3).
-  std::vector<int> row_bins;         ///< Its base bins.
   std::vector<int> row_cells;        ///< Table offsets of its pixels.
   std::vector<float> row_weights;    ///< Its 4 B-spline weights per pixel.
   /// Sizes (first use only) and zeroes the buffers for `stride` values per histogram cell and

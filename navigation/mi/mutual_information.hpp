@@ -143,9 +143,11 @@ class ReferenceImage {
     /// Per pixel dv/dtheta = grad v . L and d2v/dtheta2 = L^T (Hessian of v) L + grad v . H
     /// (eq. 16-17 with L, H of eq. 22-23 in pixels of this level; intrinsics only).
     std::vector<float> rot_j, rot_s;
-    /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of this level).
+    /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of this level), both
+    /// sides binned from the gray codes (exact at level 0 of an 8-bit image).
     Eigen::Matrix2d self_translation_hessian = Eigen::Matrix2d::Zero();
-    /// Hessian at alignment w.r.t. theta (needs intrinsics), see RotationDerivatives.
+    /// Hessian at alignment w.r.t. theta (needs intrinsics, gray codes on both sides as above),
+    /// see RotationDerivatives.
     double self_rotation_hessian = 0.0;
   };
   [[nodiscard]] const Level& level(int l) const { return levels_.at(static_cast<size_t>(l)); }
