@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/core/base.hpp>
 #include <stdexcept>
 #include <string>
+
+#include "navigation/mi/simd.hpp"
 
 namespace minav::navigation::internal {
 
@@ -47,14 +50,6 @@ struct Aggregator {
   double* td;
   int bins;
   size_t size;
-  inline void add(int code, int b0, const float* wb, const float* p) {
-    float* cell = t + (static_cast<size_t>(code) * bins + static_cast<size_t>(b0)) * (4 * M);
-    // m-major cells (4 current bins contiguous per value): one 4-wide multiply-add per value.
-    for (int m = 0; m < M; ++m) {
-      for (int b = 0; b < 4; ++b)
-        cell[m * 4 + b] += p[m] * wb[b];
-    }
-  }
   // Float partial sums are moved to double every few rows (keeps the sums exact to ~1e-7).
   void flush() {
     for (size_t i = 0; i < size; ++i) {
@@ -64,36 +59,16 @@ struct Aggregator {
   }
 };
 
-// Reference Parzen weights per gray code c (v = c (bins - 1) / 255).
-struct CodeTable {
-  int a0[256];
-  double w[256][4], d[256][4], d2[256][4];
-  explicit CodeTable(int bins) {
-    const double scale = static_cast<double>(bins - 1) / 255.0;
-    for (int c = 0; c < 256; ++c) {
-      const double v = c * scale;
-      a0[c] = std::clamp(static_cast<int>(std::floor(v)), 0, bins - 1);
-      bspline_weights_d2(v - a0[c], w[c], d[c], d2[c]);
-    }
-  }
-};
-
-const CodeTable& code_table(int bins) {
-  static thread_local std::vector<std::unique_ptr<CodeTable>> tables(65);
-  auto& t = tables[static_cast<size_t>(bins)];
-  if (!t)
-    t = std::make_unique<CodeTable>(bins);
-  return *t;
-}
-
 constexpr int kFlushRows = 64;
 
 // Translation, K = 2. M = 1 (value), 3 (gradient), 9 (Hessian): per pixel
 // [q, q gx, q gy, q gx^2, q gx gy, q gy^2, q gxx, q gxy, q gyy], q the sample weight.
+// Each row goes through vectorizable passes (vertical then horizontal cubic convolution, base bins,
+// B-spline weights times q, table cells), then one scatter pass of M four-float additions per pixel.
 template <int M>
 void translation_kernel(const ReferenceImage::Level& ref, int bins, const PaddedImage& cur,
                         double tx, double ty, int row_step, HistogramScratch& scratch,
-                        double& count) {
+                        double& count, int second_step = 1, double* second_count = nullptr) {
   const int w = ref.width;
   const int h = ref.height;
   const ptrdiff_t stride = cur.stride();
@@ -118,87 +93,100 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
   const int y_lo = std::max(0, static_cast<int>(std::floor(-kTaperPx - iy - ay)) + 1);
   const int y_hi = std::min(h - 1, static_cast<int>(std::ceil(h - 1 + kTaperPx - iy - ay)) - 1);
   count = 0.0;
+  if (second_count != nullptr)
+    *second_count = 0.0;
   if (x_lo > x_hi || y_lo > y_hi)
     return;
+  const int cols = x_hi - x_lo + 1;
   // Interior columns (border weight 1): s in [0, w - 1].
   const int xi_lo = std::max(x_lo, ax == 0.0f ? -ix : -ix + 1);
   const int xi_hi = std::min(x_hi, w - 1 - ix - (ax == 0.0f ? 0 : 1));
   const float vmax = static_cast<float>(bins - 1);
   Aggregator<M> agg{scratch.table.data(), scratch.table_d.data(), bins,
                     static_cast<size_t>(256) * bins * 4 * M};
-  // Column border weights (constant over the call) and the interpolated row, in vectorizable
-  // passes before the scatter loop.
-  if (scratch.column_weight.size() < static_cast<size_t>(w)) {
-    scratch.column_weight.resize(static_cast<size_t>(w));
-    scratch.row_values.resize(static_cast<size_t>(w));
-    scratch.row_bins.resize(static_cast<size_t>(w));
-    scratch.row_weights.resize(static_cast<size_t>(w) * 4);
-  }
+  scratch.ensure_rows(w);
+  // Column border weights (constant over the call); their sum times the row weight is the
+  // row's sample count.
   float* colw = scratch.column_weight.data();
-  for (int x = x_lo; x <= x_hi; ++x) {
-    colw[x] = (x < xi_lo || x > xi_hi) ? border_weight(static_cast<float>(x + ix) + ax, w) : 1.0f;
+  double col_sum = 0.0;
+  for (int k = 0; k < cols; ++k) {
+    const int x = x_lo + k;
+    colw[k] = (x < xi_lo || x > xi_hi) ? border_weight(static_cast<float>(x + ix) + ax, w) : 1.0f;
+    col_sum += colw[k];
   }
-  float* rowv = scratch.row_values.data();
+  for (int k = cols; k < cols + 4; ++k)
+    colw[k] = 0.0f;  // padding of the last group of four
+  float* __restrict tmp = scratch.row_tmp.data();
+  float* __restrict rw = scratch.row_weights.data();
+  int* __restrict cells = scratch.row_cells.data();
+  float* __restrict table = scratch.table.data();
   int rows = 0;
   for (int y = y_lo; y <= y_hi; y += row_step) {
     const float wrow = border_weight(static_cast<float>(y + iy) + ay, h);
-    const float* r0 = cur.origin() + static_cast<ptrdiff_t>(y + iy - 1) * stride + ix - 1;
+    const float* r0 = cur.origin() + static_cast<ptrdiff_t>(y + iy - 1) * stride + x_lo + ix - 1;
     const float* r1 = r0 + stride;
     const float* r2 = r1 + stride;
     const float* r3 = r2 + stride;
-    for (int x = x_lo; x <= x_hi; ++x) {
-      const float c0 = wy[0] * r0[x] + wy[1] * r1[x] + wy[2] * r2[x] + wy[3] * r3[x];
-      const float c1 =
-          wy[0] * r0[x + 1] + wy[1] * r1[x + 1] + wy[2] * r2[x + 1] + wy[3] * r3[x + 1];
-      const float c2 =
-          wy[0] * r0[x + 2] + wy[1] * r1[x + 2] + wy[2] * r2[x + 2] + wy[3] * r3[x + 2];
-      const float c3 =
-          wy[0] * r0[x + 3] + wy[1] * r1[x + 3] + wy[2] * r2[x + 3] + wy[3] * r3[x + 3];
-      // cubic convolution may overshoot: clamp to the scaled range
-      rowv[x] = std::min(std::max(wx[0] * c0 + wx[1] * c1 + wx[2] * c2 + wx[3] * c3, 0.0f), vmax);
-    }
-    const size_t row = static_cast<size_t>(y) * w;
+    // Vertical taps, then horizontal (the same float operations as the 4 x 4 sum per pixel).
+    for (int k = 0; k < cols + 3; ++k)
+      tmp[k] = wy[0] * r0[k] + wy[1] * r1[k] + wy[2] * r2[k] + wy[3] * r3[k];
+    for (int k = cols + 3; k < cols + 7; ++k)
+      tmp[k] = 0.0f;  // the vector pass below reads up to 3 columns past the row
+    const size_t row = static_cast<size_t>(y) * w + static_cast<size_t>(x_lo);
     const uint8_t* code = ref.code.data() + row;
-    double row_count = 0.0;
-    // Current base bins and B-spline weights of the row (vectorizable).
-    int* rb = scratch.row_bins.data();
-    float* rw = scratch.row_weights.data();
-    for (int x = x_lo; x <= x_hi; ++x) {
-      int b = static_cast<int>(rowv[x]);
+    // Four pixels at a time: value, base bin, weights times q, table cell.
+    for (int k = 0; k < cols; k += 4) {
+      const v4f v = clamp4(wx[0] * load4(tmp + k) + wx[1] * load4(tmp + k + 1) +
+                               wx[2] * load4(tmp + k + 2) + wx[3] * load4(tmp + k + 3),
+                           0.0f, vmax);
+      v4i b = __builtin_convertvector(v, v4i);
       b = b > bins - 1 ? bins - 1 : b;
-      const float f = rowv[x] - static_cast<float>(b);
-      rb[x] = b;
-      const float f2 = f * f, f3 = f2 * f, g = 1.0f - f;
-      rw[4 * x + 0] = g * g * g * (1.0f / 6.0f);
-      rw[4 * x + 1] = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
-      rw[4 * x + 2] = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
-      rw[4 * x + 3] = f3 * (1.0f / 6.0f);
+      const v4f f = v - __builtin_convertvector(b, v4f);
+      const v4f q = wrow * load4(colw + k);
+      v4f w0, w1, w2, w3;
+      bspline_weights4(f, w0, w1, w2, w3);
+      store_transposed(rw + 4 * k, q * w0, q * w1, q * w2, q * w3);
+      const v4i c = {code[k], code[k + 1], code[k + 2], code[k + 3]};
+      const v4i cell = (c * bins + b) * (4 * M);
+      std::memcpy(cells + k, &cell, sizeof cell);
     }
-    for (int x = x_lo; x <= x_hi; ++x) {
-      const int b0 = rb[x];
-      const float* wb = rw + 4 * x;
-      const float q = wrow * colw[x];
-      row_count += q;
-      float p[M];
-      p[0] = q;
-      if constexpr (M > 1) {
-        const size_t i = row + static_cast<size_t>(x);
-        const float jx = ref.gx[i];
-        const float jy = ref.gy[i];
-        p[1] = q * jx;
-        p[2] = q * jy;
-        if constexpr (M > 3) {
-          p[3] = p[1] * jx;
-          p[4] = p[1] * jy;
-          p[5] = p[2] * jy;
-          p[6] = q * ref.gxx[i];
-          p[7] = q * ref.gxy[i];
-          p[8] = q * ref.gyy[i];
+    const float* gx = ref.gx.data() + row;
+    const float* gy = ref.gy.data() + row;
+    const float* gxx = ref.gxx.data() + row;
+    const float* gxy = ref.gxy.data() + row;
+    const float* gyy = ref.gyy.data() + row;
+    // Rows without the second-order terms (second_step > 1) take the gradient's scatter only.
+    const bool second = M > 3 && rows % second_step == 0;
+    if (second) {
+      for (int k = 0; k < cols; ++k) {
+        float* c = table + cells[k];
+        const v4f wq = load4(rw + 4 * k);
+        const v4f wgx = splat4(gx[k]) * wq;
+        const v4f wgy = splat4(gy[k]) * wq;
+        add4(c, wq);
+        add4(c + 4, wgx);
+        add4(c + 8, wgy);
+        add4(c + 12, gx[k], wgx);
+        add4(c + 16, gy[k], wgx);
+        add4(c + 20, gy[k], wgy);
+        add4(c + 24, gxx[k], wq);
+        add4(c + 28, gxy[k], wq);
+        add4(c + 32, gyy[k], wq);
+      }
+      if (second_count != nullptr)
+        *second_count += static_cast<double>(wrow) * col_sum;
+    } else {
+      for (int k = 0; k < cols; ++k) {
+        float* c = table + cells[k];
+        const v4f wq = load4(rw + 4 * k);
+        add4(c, wq);
+        if constexpr (M > 1) {
+          add4(c + 4, gx[k], wq);
+          add4(c + 8, gy[k], wq);
         }
       }
-      agg.add(code[x], b0, wb, p);
     }
-    count += row_count;
+    count += static_cast<double>(wrow) * col_sum;
     if (++rows % kFlushRows == 0)
       agg.flush();
   }
@@ -208,7 +196,7 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
 // Spreads the (code, current bin) table over the padded joint histogram and its derivative
 // histograms (eq. 13-17): h += w_a T0, dh_k += phi'_a T_k, d2h_kl += phi''_a T_kl + phi'_a T_Hkl.
 template <int M>
-void expand_translation(int bins, const double* td, double* total) {
+void expand_translation(int bins, const double* td, double* total, double second_scale = 1.0) {
   constexpr int S = M == 1 ? 1 : (M == 3 ? 3 : 6);
   const int n = padded(bins);
   const CodeTable& ct = code_table(bins);
@@ -229,9 +217,9 @@ void expand_translation(int bins, const double* td, double* total) {
             o[2] += da * t(2);
           }
           if constexpr (M > 3) {
-            o[3] += d2a * t(3) + da * t(6);
-            o[4] += d2a * t(4) + da * t(7);
-            o[5] += d2a * t(5) + da * t(8);
+            o[3] += second_scale * (d2a * t(3) + da * t(6));
+            o[4] += second_scale * (d2a * t(4) + da * t(7));
+            o[5] += second_scale * (d2a * t(5) + da * t(8));
           }
         }
       }
@@ -240,6 +228,23 @@ void expand_translation(int bins, const double* td, double* total) {
 }
 
 }  // namespace
+
+CodeTable::CodeTable(int bins) {
+  const double scale = static_cast<double>(bins - 1) / 255.0;
+  for (int c = 0; c < 256; ++c) {
+    const double v = c * scale;
+    a0[c] = std::clamp(static_cast<int>(std::floor(v)), 0, bins - 1);
+    bspline_weights_d2(v - a0[c], w[c], d[c], d2[c]);
+  }
+}
+
+const CodeTable& code_table(int bins) {
+  static thread_local std::vector<std::unique_ptr<CodeTable>> tables(65);
+  auto& t = tables[static_cast<size_t>(bins)];
+  if (!t)
+    t = std::make_unique<CodeTable>(bins);
+  return *t;
+}
 
 void HistogramScratch::ensure(int bins, int stride, int values) {
   const size_t size = static_cast<size_t>(padded(bins)) * padded(bins) * stride;
@@ -253,6 +258,17 @@ void HistogramScratch::ensure(int bins, int stride, int values) {
     table_d.resize(tsize);
   std::fill(table.begin(), table.begin() + static_cast<ptrdiff_t>(tsize), 0.0f);
   std::fill(table_d.begin(), table_d.begin() + static_cast<ptrdiff_t>(tsize), 0.0);
+}
+
+void HistogramScratch::ensure_rows(int width) {
+  const size_t w = static_cast<size_t>(width);
+  // Room for a last group of four pixels past the width (vector passes).
+  if (row_tmp.size() < w + 8) {
+    column_weight.resize(w + 4);
+    row_tmp.resize(w + 8);
+    row_cells.resize(w + 4);
+    row_weights.resize(4 * w + 16);
+  }
 }
 
 double mi_from_joint(const double* h, int n, double count) {
@@ -359,11 +375,22 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const Padd
       translation_kernel<9>(ref, bins, cur, tx, ty, row_step, scratch, count);
       expand_translation<9>(bins, scratch.table_d.data(), scratch.total.data());
       break;
+    case Order::kHessianHalfRows: {
+      scratch.ensure(bins, stride, 9);
+      double second = 0.0;
+      translation_kernel<9>(ref, bins, cur, tx, ty, row_step, scratch, count, 2, &second);
+      // The second-order histograms of half the rows, scaled to all samples.
+      expand_translation<9>(bins, scratch.table_d.data(), scratch.total.data(),
+                            second > 0.0 ? count / second : 0.0);
+      break;
+    }
   }
   out = Evaluation{};
   out.count = count;
-  mi_from_histograms(scratch.total.data(), n, stride, order == Order::kValue ? 0 : 2,
-                     static_cast<int>(order), count, out.mi, out.gradient, out.hessian);
+  const int k = order == Order::kValue ? 0 : 2;
+  const int o = order == Order::kValue ? 0 : (order == Order::kGradient ? 1 : 2);
+  mi_from_histograms(scratch.total.data(), n, stride, k, o, count, out.mi, out.gradient,
+                     out.hessian);
 }
 
 void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur,
@@ -387,49 +414,55 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
       bspline_weights(f, lut_w[g]);
     }
   }
-  if (scratch.row_bins.size() < static_cast<size_t>(w)) {
-    scratch.row_bins.resize(static_cast<size_t>(w));
-    scratch.row_weights.resize(static_cast<size_t>(w) * 4);
-  }
-  int* rb = scratch.row_bins.data();
-  float* rw = scratch.row_weights.data();
+  scratch.ensure_rows(w);
+  int* __restrict cells = scratch.row_cells.data();
+  float* __restrict rw = scratch.row_weights.data();
+  float* __restrict table = scratch.table.data();
   const float vmax = static_cast<float>(bins - 1);
   for (int y = 0; y < h; ++y) {
     const size_t row = static_cast<size_t>(y) * w;
-    if (cur8 != nullptr) {
-      const uint8_t* c8 = cur8 + row;
-      const float* rj = ref.rot_j.data() + row;
-      const float* rs = ref.rot_s.data() + row;
-      const uint8_t* code = ref.code.data() + row;
-      for (int x = 0; x < w; ++x) {
-        const float j = rj[x];
-        const float p[M] = {1.0f, j, j * j, rs[x]};
-        agg.add(code[x], lut_b[c8[x]], lut_w[c8[x]], p);
-      }
-      if ((y + 1) % kFlushRows == 0)
-        agg.flush();
-      continue;
-    }
-    // Current base bins and B-spline weights of the row (vectorizable).
-    for (int x = 0; x < w; ++x) {
-      const float v = std::min(std::max(cur[row + static_cast<size_t>(x)], 0.0f), vmax);
-      int b = static_cast<int>(v);
-      b = b > bins - 1 ? bins - 1 : b;
-      const float f = v - static_cast<float>(b);
-      rb[x] = b;
-      const float f2 = f * f, f3 = f2 * f, g = 1.0f - f;
-      rw[4 * x + 0] = g * g * g * (1.0f / 6.0f);
-      rw[4 * x + 1] = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
-      rw[4 * x + 2] = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
-      rw[4 * x + 3] = f3 * (1.0f / 6.0f);
-    }
     const float* rj = ref.rot_j.data() + row;
     const float* rs = ref.rot_s.data() + row;
     const uint8_t* code = ref.code.data() + row;
-    for (int x = 0; x < w; ++x) {
-      const float j = rj[x];
-      const float p[M] = {1.0f, j, j * j, rs[x]};
-      agg.add(code[x], rb[x], rw + 4 * x, p);
+    if (cur8 != nullptr) {
+      const uint8_t* c8 = cur8 + row;
+      for (int x = 0; x < w; ++x) {
+        float* c = table + (static_cast<int>(code[x]) * bins + lut_b[c8[x]]) * (4 * M);
+        const v4f wb = load4(lut_w[c8[x]]);
+        const v4f wj = splat4(rj[x]) * wb;
+        add4(c, wb);
+        add4(c + 4, wj);
+        add4(c + 8, rj[x], wj);
+        add4(c + 12, rs[x], wb);
+      }
+    } else {
+      // Base bins, B-spline weights and table cells of four pixels at a time.
+      const float* v0 = cur + row;
+      for (int x = 0; x < w; x += 4) {
+        v4f v = splat4(0.0f);
+        v4i c = {0, 0, 0, 0};
+        for (int k = 0; k < 4 && x + k < w; ++k) {
+          v[k] = v0[x + k];
+          c[k] = code[x + k];
+        }
+        v = clamp4(v, 0.0f, vmax);
+        v4i b = __builtin_convertvector(v, v4i);
+        b = b > bins - 1 ? bins - 1 : b;
+        v4f w0, w1, w2, w3;
+        bspline_weights4(v - __builtin_convertvector(b, v4f), w0, w1, w2, w3);
+        store_transposed(rw + 4 * x, w0, w1, w2, w3);
+        const v4i cell = (c * bins + b) * (4 * M);
+        std::memcpy(cells + x, &cell, sizeof cell);
+      }
+      for (int x = 0; x < w; ++x) {
+        float* c = table + cells[x];
+        const v4f wb = load4(rw + 4 * x);
+        const v4f wj = splat4(rj[x]) * wb;
+        add4(c, wb);
+        add4(c + 4, wj);
+        add4(c + 8, rj[x], wj);
+        add4(c + 12, rs[x], wb);
+      }
     }
     if ((y + 1) % kFlushRows == 0)
       agg.flush();

@@ -17,13 +17,26 @@ struct HistogramScratch {
   std::vector<double> table_d;       ///< The same table, double totals.
   std::vector<double> total;         ///< Padded joint histogram and derivatives (cells x stride).
   std::vector<float> column_weight;  ///< Border weight per column.
-  std::vector<float> row_values;     ///< Interpolated current row.
-  std::vector<int> row_bins;         ///< Its base bins.
+  std::vector<float> row_tmp;        ///< Vertically interpolated row (width + 3).
+  std::vector<int> row_cells;        ///< Table offsets of its pixels.
   std::vector<float> row_weights;    ///< Its 4 B-spline weights per pixel.
   /// Sizes (first use only) and zeroes the buffers for `stride` values per histogram cell and
   /// `values` per table entry.
   void ensure(int bins, int stride, int values);
+  /// Sizes the row buffers for rows of `width` pixels (first use only).
+  void ensure_rows(int width);
 };
+
+/// Parzen weights of the reference per gray code c (v = c (bins - 1) / 255, eq. 7): base bin a0
+/// and the 4 cubic B-spline weights with their first and second derivatives (eq. 13-15).
+struct CodeTable {
+  int a0[256];
+  double w[256][4], d[256][4], d2[256][4];
+  explicit CodeTable(int bins);
+};
+
+/// The table for `bins` (built once per thread).
+const CodeTable& code_table(int bins);
 
 /// Result of one evaluation with K = 2 parameters (translation) or K = 1 (rotation).
 struct Evaluation {
@@ -34,7 +47,16 @@ struct Evaluation {
 };
 
 /// What an evaluation computes.
-enum class Order { kValue = 0, kGradient = 1, kHessian = 2 };
+enum class Order {
+  kValue = 0,
+  kGradient = 1,
+  kHessian = 2,
+  /// The Hessian with its second-order histograms (eq. 12's H_p terms and L_p^T L_p's phi''
+  /// part) from every other row, scaled to all samples; MI, gradient and the marginals from all
+  /// rows. About the cost of a gradient plus half a Hessian: for the Newton metric at full
+  /// resolution, where the fixed point (zero gradient) stays that of all pixels.
+  kHessianHalfRows = 3,
+};
 
 /// Width of the soft border, in pixels of a level: a sample whose position s in the current image
 /// lies outside [0, size - 1] by d < kTaperPx still counts, with weight smoothstep(1 - d /
@@ -72,6 +94,14 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const Padd
 /// when not null) or `cur` (scaled float intensities).
 void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* cur,
                        const uint8_t* cur8, HistogramScratch& scratch, Evaluation& out);
+
+/// Hessians at alignment of a prepared level against itself, both sides taken from the gray
+/// codes (exact at level 0 of an 8-bit image): d2 MI(ref, ref(x + delta)) / d delta2 at 0
+/// (row-major 2 x 2 into `translation`), and when `rotation` is not null and ref.rot_j / rot_s
+/// are filled, d2 MI(ref, ref warped by -theta) / d theta2 at 0. Per gray code sums, then the
+/// Parzen spreading (no per-pixel histogram work).
+void alignment_hessians(const ReferenceImage::Level& ref, int bins, double* translation,
+                        double* rotation);
 
 /// MI of two scaled-intensity arrays of n samples, sample i weighted by weight[i] (all 1 when
 /// weight is null). Used by the finite-difference tests as "the MI itself", with no image model.

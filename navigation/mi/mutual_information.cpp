@@ -54,25 +54,41 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
   std::vector<double> hist(static_cast<size_t>(n) * n, 0.0);
   // Pairs of gray levels first (65536 counters), then the Parzen spreading per pair: exact and
   // much cheaper than spreading every pixel.
-  std::vector<uint32_t> pairs(256 * 256, 0);
-  for (int y = 0; y < current.rows; ++y) {
-    const uint8_t* c = current.ptr<uint8_t>(y);
-    const uint8_t* r = reference.ptr<uint8_t>(y);
-    for (int x = 0; x < current.cols; ++x)
-      ++pairs[static_cast<size_t>(r[x]) * 256 + c[x]];
-  }
-  for (size_t gr = 0; gr < 256; ++gr) {
-    for (size_t gc = 0; gc < 256; ++gc) {
-      const uint32_t count = pairs[gr * 256 + gc];
-      if (count == 0)
-        continue;
-      const size_t a0 = static_cast<size_t>(table.base[gr]);
-      const size_t b0 = static_cast<size_t>(table.base[gc]);
-      for (size_t a = 0; a < 4; ++a) {
-        const double wa = table.w[gr][a] * count;
-        for (size_t b = 0; b < 4; ++b) {
-          hist[(a0 + a) * static_cast<size_t>(n) + b0 + b] += wa * table.w[gc][b];
-        }
+  const auto spread = [&](size_t gr, size_t gc, uint32_t count) {
+    const size_t a0 = static_cast<size_t>(table.base[gr]);
+    const size_t b0 = static_cast<size_t>(table.base[gc]);
+    for (size_t a = 0; a < 4; ++a) {
+      const double wa = table.w[gr][a] * count;
+      for (size_t b = 0; b < 4; ++b) {
+        hist[(a0 + a) * static_cast<size_t>(n) + b0 + b] += wa * table.w[gc][b];
+      }
+    }
+  };
+  if (current.data == reference.data && current.step == reference.step) {
+    // MI(I, I): only the diagonal pairs, spread in the same order as below (same operations).
+    std::array<uint32_t, 256> counts{};
+    for (int y = 0; y < current.rows; ++y) {
+      const uint8_t* c = current.ptr<uint8_t>(y);
+      for (int x = 0; x < current.cols; ++x)
+        ++counts[c[x]];
+    }
+    for (size_t g = 0; g < 256; ++g) {
+      if (counts[g] != 0)
+        spread(g, g, counts[g]);
+    }
+  } else {
+    std::vector<uint32_t> pairs(256 * 256, 0);
+    for (int y = 0; y < current.rows; ++y) {
+      const uint8_t* c = current.ptr<uint8_t>(y);
+      const uint8_t* r = reference.ptr<uint8_t>(y);
+      for (int x = 0; x < current.cols; ++x)
+        ++pairs[static_cast<size_t>(r[x]) * 256 + c[x]];
+    }
+    for (size_t gr = 0; gr < 256; ++gr) {
+      for (size_t gc = 0; gc < 256; ++gc) {
+        const uint32_t count = pairs[gr * 256 + gc];
+        if (count != 0)
+          spread(gr, gc, count);
       }
     }
   }
@@ -82,8 +98,14 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
 void make_codes(ReferenceImage::Level& level, int bins) {
   const float to_code = 255.0f / static_cast<float>(bins - 1);
   level.code.resize(level.v.size());
+  // Rounded to the nearest code (v >= 0, no libm call: the loop vectorizes).
+  const float* v = level.v.data();
+  uint8_t* code = level.code.data();
   for (size_t i = 0; i < level.v.size(); ++i) {
-    level.code[i] = static_cast<uint8_t>(std::clamp(std::lround(level.v[i] * to_code), 0L, 255L));
+    float c = v[i] * to_code + 0.5f;
+    c = c < 0.0f ? 0.0f : c;
+    c = c > 255.0f ? 255.0f : c;
+    code[i] = static_cast<uint8_t>(static_cast<int>(c));
   }
 }
 
@@ -255,15 +277,6 @@ void ReferenceImage::build(const cv::Mat& reference) {
     level.v.assign(scaled.ptr<float>(0), scaled.ptr<float>(0) + scaled.total());
     make_codes(level, options_.bins);
     derivatives(level);
-    // The Hessian at alignment, d2 MI(ref, ref(x + delta)) / d delta2 at 0: negative definite,
-    // the fallback of the Newton steps where the exact Hessian is not (far from the maximum).
-    internal::HistogramScratch scratch;
-    internal::Evaluation e;
-    internal::PaddedImage self;
-    internal::pad_image(scaled, self);
-    internal::evaluate_translation(level, options_.bins, self, 0.0, 0.0, internal::Order::kHessian,
-                                   1, scratch, e);
-    level.self_translation_hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
     if (has_intrinsics_) {
       const CameraIntrinsics k = level_intrinsics(intrinsics_, l);
       level.xn.resize(static_cast<size_t>(level.width));
@@ -294,9 +307,14 @@ void ReferenceImage::build(const cv::Mat& reference) {
                                  dy * dy * level.gyy[i] + gx * hx + gy * hy);  // (17)
         }
       }
-      internal::evaluate_rotation(level, options_.bins, level.v.data(), nullptr, scratch, e);
-      level.self_rotation_hessian = e.hessian[0];
     }
+    // The Hessians at alignment, d2 MI(ref, ref(x + delta)) / d delta2 at 0 (negative definite,
+    // the fallback of the Newton steps where the exact Hessian is not, far from the maximum) and
+    // the same w.r.t. theta.
+    double th[4];
+    internal::alignment_hessians(level, options_.bins, th,
+                                 has_intrinsics_ ? &level.self_rotation_hessian : nullptr);
+    level.self_translation_hessian << th[0], th[1], th[2], th[3];
   }
   self_mi_ = joint_mi_8bit(reference, reference, options_.bins);
 }
