@@ -28,8 +28,12 @@ struct SwitchingParameters {
   /// robot is still far from it and its heading swings after the switch) reads as a passed
   /// maximum and ends the memory early (seen in the room scenarios half a metre before the end).
   double end_min_rise_fraction = 0.1;
-  /// The same for the passed-maximum switching rule (0: any maximum counts).
-  double passed_min_rise_fraction = 0.0;
+  /// The same for the passed-maximum switching rule (0: any maximum counts). In the shipped
+  /// scenarios it keeps the jitter of a far I_N from skipping key images (corridor_people: 5.0 cm
+  /// with it, lost at 42 cm without). Where consecutive key images are only a degree or two
+  /// apart and the robot lags in a turn, M̂I(I_a, I_N) may fall without such a rise; the
+  /// panorama test of the navigator turns it off for that reason.
+  double passed_min_rise_fraction = 0.1;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;

@@ -28,8 +28,18 @@ struct Outcome {
   int switches = 0;
 };
 
+// The navigator's parameters for these views: consecutive key images of the turn are 1-2 degrees
+// apart and M̂I(I_a, I_N) falls as the lagging robot passes it without first rising 10 %, so
+// the rise guard of the passed-maximum rule is off (with it the robot drives past the turn).
+NavigatorParameters panorama_parameters() {
+  NavigatorParameters p;
+  p.switching.passed_min_rise_fraction = 0.0;
+  return p;
+}
+
 Outcome drive(const PanoramaViews& views, const KeyImageMap& map, double start_p,
-              double start_offset_rad, const NavigatorParameters& parameters = {}) {
+              double start_offset_rad,
+              const NavigatorParameters& parameters = panorama_parameters()) {
   const PanoramaPath path;
   Navigator navigator(map, parameters);
   Outcome o;
@@ -78,7 +88,7 @@ TEST(PanoramaNavigator, WithoutThePassedCriterionTheRobotDrivesPastTheTurn) {
   // heading better than I_NN's, the MI order never flips, and it leaves the path.
   const PanoramaViews views;
   const KeyImageMap map = testing::map_panorama_path(views);
-  NavigatorParameters paper;
+  NavigatorParameters paper = panorama_parameters();
   paper.switching.passed_mi_drop_fraction = 0.0;
   const Outcome o = drive(views, map, 1.0, 3.0 * kDeg, paper);
   std::printf("paper's criteria only: state %s at frame %.1f, heading error %.2f deg\n",

@@ -117,12 +117,8 @@ TEST(KeyImageSwitching, JitterFarFromTheLastKeyImageIsNotArrival) {
 }
 
 TEST(KeyImageSwitching, JitterIsNotAPassedKeyImage) {
-  // With passed_min_rise_fraction set, the passed-maximum rule needs the same rise: the MI order
-  // keeps deciding meanwhile. (Off by default: lagging in a turn, M̂I(I_a, I_N) may never rise
-  // that much before it falls, and the rule is what gets the robot round; see the panorama test.)
-  SwitchingParameters p;
-  p.passed_min_rise_fraction = 0.1;
-  KeyImageSwitcher s(p, 5, 0);
+  // The passed-maximum rule needs the same rise: the MI order keeps deciding meanwhile.
+  KeyImageSwitcher s(SwitchingParameters{}, 5, 0);
   for (double mi : {0.4636, 0.469, 0.4725, 0.4486, 0.4480, 0.4470}) {
     EXPECT_EQ(s.update(with(mi, 2.0 * mi), with(0.33, 0.6)), SwitchDecision::kKeep) << mi;
   }

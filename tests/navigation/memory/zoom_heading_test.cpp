@@ -75,7 +75,9 @@ TEST(ZoomHeading, NoZoomLeavesTheHeadingAsItWas) {
   // the translation-only one.
   const cv::Mat key = test::window(test::load_photo("photo_coffee.png"), 40.0, 30.0);
   const ZoomPair same{key, key};
-  EXPECT_NEAR(heading_step(same, true, 5), heading_step(same, false, 5), 1e-12);
+  // The zoom path registers again (from another start), so the translation may differ in its
+  // last digits: 1e-5 rad is 0.0006 degrees.
+  EXPECT_NEAR(heading_step(same, true, 5), heading_step(same, false, 5), 1e-5);
 }
 
 }  // namespace
