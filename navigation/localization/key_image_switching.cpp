@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -9,6 +10,12 @@
 #include "core/error.hpp"
 
 namespace minav::navigation {
+namespace {
+
+// A normalized MI no maximum reaches (the passed rule counts only the rise).
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+}  // namespace
 
 void SwitchingParameters::validate() const {
   if (!(epsilon > 0.0 && epsilon < 1.0)) {
@@ -22,6 +29,10 @@ void SwitchingParameters::validate() const {
   if (!(passed_mi_drop_fraction >= 0.0 && passed_mi_drop_fraction < 1.0)) {
     throw InputError("switching.passed_mi_drop_fraction: expected a value in [0, 1), got " +
                      std::to_string(passed_mi_drop_fraction));
+  }
+  if (!(end_reached_nmi > 0.0)) {
+    throw InputError("switching.end_reached_nmi: expected a positive value, got " +
+                     std::to_string(end_reached_nmi));
   }
   for (const auto& [value, key] :
        {std::pair{end_min_rise_fraction, "end_min_rise_fraction"},
@@ -58,17 +69,23 @@ void KeyImageSwitcher::reset_evidence() {
   switch_count_ = 0;
   end_count_ = 0;
   next_peak_mi_ = 0.0;
+  next_peak_nmi_ = 0.0;
   next_start_mi_ = 0.0;
 }
 
-bool KeyImageSwitcher::track_peak(double mi, double drop_fraction, double min_rise_fraction) {
-  if (!std::isfinite(mi))
+bool KeyImageSwitcher::track_peak(const Comparison& c, double drop_fraction,
+                                  double min_rise_fraction, double reached_nmi) {
+  if (!std::isfinite(c.mi))
     return false;
   if (next_start_mi_ <= 0.0)
-    next_start_mi_ = mi;
-  next_peak_mi_ = std::max(next_peak_mi_, mi);
-  const bool risen = next_peak_mi_ >= (1.0 + min_rise_fraction) * next_start_mi_;
-  return risen && mi < (1.0 - drop_fraction) * next_peak_mi_;
+    next_start_mi_ = c.mi;
+  if (c.mi > next_peak_mi_) {
+    next_peak_mi_ = c.mi;
+    next_peak_nmi_ = c.nmi;
+  }
+  const bool risen =
+      next_peak_mi_ >= (1.0 + min_rise_fraction) * next_start_mi_ || next_peak_nmi_ >= reached_nmi;
+  return risen && c.mi < (1.0 - drop_fraction) * next_peak_mi_;
 }
 
 SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
@@ -76,8 +93,8 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   const double eps = parameters_.epsilon;
   if (!next_next()) {
     // End of the memory: I_N is the last image of the learning sequence. Stop once past it.
-    const bool dropped =
-        track_peak(to_next.mi, parameters_.end_mi_drop_fraction, parameters_.end_min_rise_fraction);
+    const bool dropped = track_peak(to_next, parameters_.end_mi_drop_fraction,
+                                    parameters_.end_min_rise_fraction, parameters_.end_reached_nmi);
     const bool lost_sight = !(to_next.nmi >= eps);
     end_count_ = (dropped || lost_sight) ? end_count_ + 1 : 0;
     return end_count_ >= parameters_.hold_frames ? SwitchDecision::kEnd : SwitchDecision::kKeep;
@@ -91,8 +108,8 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   if (!both_low)
     blind_switch_armed_ = true;
   const bool blind_allowed = both_low && blind_switch_armed_;
-  const bool dropped = track_peak(to_next.mi, parameters_.passed_mi_drop_fraction,
-                                  parameters_.passed_min_rise_fraction);
+  const bool dropped = track_peak(to_next, parameters_.passed_mi_drop_fraction,
+                                  parameters_.passed_min_rise_fraction, kNever);
   const bool passed = parameters_.passed_mi_drop_fraction > 0.0 && dropped;
   if (mi_order || blind_allowed || passed) {
     ++switch_count_;

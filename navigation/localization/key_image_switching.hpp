@@ -34,6 +34,10 @@ struct SwitchingParameters {
   /// apart and the robot lags in a turn, M̂I(I_a, I_N) may fall without such a rise; the
   /// panorama test of the navigator turns it off for that reason.
   double passed_min_rise_fraction = 0.1;
+  /// For the arrival rule, a maximum whose normalized M̂I reached this counts whatever its rise:
+  /// the views matched, the robot was at the place (the last key image of a path is often a few
+  /// centimetres after the one before, and its M̂I starts near its maximum).
+  double end_reached_nmi = 0.9;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;
@@ -76,7 +80,8 @@ class KeyImageSwitcher {
  private:
   // Follows M̂I(I_a, I_N): true when it has fallen drop_fraction below a maximum that rose at
   // least min_rise_fraction above its first value.
-  bool track_peak(double mi, double drop_fraction, double min_rise_fraction);
+  bool track_peak(const Comparison& c, double drop_fraction, double min_rise_fraction,
+                  double reached_nmi);
 
   SwitchingParameters parameters_;
   std::size_t key_count_ = 0;
@@ -84,6 +89,7 @@ class KeyImageSwitcher {
   int switch_count_ = 0;        // consecutive frames meeting a switching criterion
   int end_count_ = 0;           // consecutive frames meeting the arrival criterion
   double next_peak_mi_ = 0.0;   // maximum of M̂I(I_a, I_N) since I_N became the target
+  double next_peak_nmi_ = 0.0;  // its normalized value
   double next_start_mi_ = 0.0;  // the first finite M̂I(I_a, I_N) since then (0 = none yet)
   bool blind_switch_armed_ = true;
 };

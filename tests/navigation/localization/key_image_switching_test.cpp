@@ -120,15 +120,25 @@ TEST(KeyImageSwitching, JitterIsNotAPassedKeyImage) {
   // The passed-maximum rule needs the same rise: the MI order keeps deciding meanwhile.
   KeyImageSwitcher s(SwitchingParameters{}, 5, 0);
   for (double mi : {0.4636, 0.469, 0.4725, 0.4486, 0.4480, 0.4470}) {
-    EXPECT_EQ(s.update(with(mi, 2.0 * mi), with(0.33, 0.6)), SwitchDecision::kKeep) << mi;
+    EXPECT_EQ(s.update(with(mi, 1.6 * mi), with(0.33, 0.6)), SwitchDecision::kKeep) << mi;
   }
   EXPECT_EQ(s.previous(), 0u);
   for (double mi : {0.5, 0.55, 0.56}) {
-    EXPECT_EQ(s.update(with(mi, 2.0 * mi), with(0.33, 0.6)), SwitchDecision::kKeep) << mi;
+    EXPECT_EQ(s.update(with(mi, 1.6 * mi), with(0.33, 0.6)), SwitchDecision::kKeep) << mi;
   }
-  EXPECT_EQ(s.update(with(0.52, 1.04), with(0.33, 0.6)), SwitchDecision::kKeep);
-  EXPECT_EQ(s.update(with(0.51, 1.02), with(0.33, 0.6)), SwitchDecision::kSwitchPassed);
+  EXPECT_EQ(s.update(with(0.52, 0.83), with(0.33, 0.6)), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.51, 0.82), with(0.33, 0.6)), SwitchDecision::kSwitchPassed);
   EXPECT_EQ(s.previous(), 1u);
+}
+
+TEST(KeyImageSwitching, AMatchedViewCountsAsArrivalWithoutARise) {
+  // The last key image 11 cm after the one before: its M̂I starts near the maximum (+8 %), but
+  // the normalized value reached 1: the robot was there, and the drop after it is the arrival.
+  KeyImageSwitcher s(SwitchingParameters{}, 3, 1);
+  EXPECT_EQ(s.update(with(0.4848, 0.93), std::nullopt), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.5235, 1.0), std::nullopt), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.4757, 0.925), std::nullopt), SwitchDecision::kKeep);
+  EXPECT_EQ(s.update(with(0.4527, 0.875), std::nullopt), SwitchDecision::kEnd);
 }
 
 TEST(KeyImageSwitching, StopsWhenTheLastKeyImageIsOutOfSight) {
