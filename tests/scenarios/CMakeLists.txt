@@ -2,20 +2,10 @@
 # own thresholds: `ctest -L scenario`, at a reduced resolution (320 x 240; the camera keeps its
 # 60 degree field of view), the paper's rates and the full paths.
 #
-# The suite always runs the scenarios that pass today (README, "Results"); corridor_people and
-# corridor_windows do not pass yet and run only with -DMINAV_SCENARIO_TESTS=ON, which makes
-# `ctest -L scenario` require every shipped scenario. The determinism test below drives the whole
-# loop on the room scenario twice.
-option(MINAV_SCENARIO_TESTS "Require every shipped scenario to pass its thresholds (ctest)" OFF)
+# Every shipped scenario runs in the suite. The determinism test below drives the whole loop on
+# the room scenario twice.
 set(MINAV_SCENARIO_CI_ARGS --set camera.width=320 --set camera.height=240 --no-plots --quiet)
-set(MINAV_PASSING_SCENARIOS room room_dimmed room_corridor)
 file(GLOB _scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
-if(NOT MINAV_SCENARIO_TESTS)
-  set(_scenarios)
-  foreach(_name ${MINAV_PASSING_SCENARIOS})
-    list(APPEND _scenarios ${PROJECT_SOURCE_DIR}/scenarios/${_name}.yaml)
-  endforeach()
-endif()
 foreach(_file ${_scenarios})
   get_filename_component(_name ${_file} NAME_WE)
   add_test(NAME scenario.${_name}
