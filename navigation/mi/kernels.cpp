@@ -64,7 +64,8 @@ constexpr int kFlushRows = 64;
 // Translation, K = 2. M = 1 (value), 3 (gradient), 9 (Hessian): per pixel
 // [q, q gx, q gy, q gx^2, q gx gy, q gy^2, q gxx, q gxy, q gyy], q the sample weight.
 // Each row goes through vectorizable passes (vertical then horizontal cubic convolution, base bins,
-// B-spline weights times q, table cells), then one scatter pass of M four-float additions per pixel.
+// B-spline weights times q, table cells), then one scatter pass of M four-float additions per
+// pixel.
 template <int M>
 void translation_kernel(const ReferenceImage::Level& ref, int bins, const PaddedImage& cur,
                         double tx, double ty, int row_step, HistogramScratch& scratch,

@@ -173,16 +173,17 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     // of a pixel of that level; the final tolerance applies at full resolution.
     const double level_tolerance =
         l == 0 ? options.tolerance_px : std::max(options.tolerance_px / s, kCoarseTolerancePx);
-    double gain = 1.0;            // length factor of the fallback step
-    double radius = kMaxStepPx;   // trust radius of the exact Newton step (pixels of the level)
+    double gain = 1.0;           // length factor of the fallback step
+    double radius = kMaxStepPx;  // trust radius of the exact Newton step (pixels of the level)
     bool converged = false;
     int it = 0;
     // Coarse levels are cheap: every trial point there brings a fresh exact Hessian (true Newton
     // steps). On the two finest levels a Hessian costs about twice a gradient, so the one
     // computed at the level's start is kept and corrected by BFGS updates (the start is within a
-    // fraction of a pixel of the maximum, where it changes little). Where the exact Hessian is not concave (the start is on a flank of the
-    // peak) the Hessian at alignment serves, with an adaptive gain, until a short step shows the
-    // peak is near: that trial point brings a fresh exact Hessian.
+    // fraction of a pixel of the maximum, where it changes little). Where the exact Hessian is not
+    // concave (the start is on a flank of the peak) the Hessian at alignment serves, with an
+    // adaptive gain, until a short step shows the peak is near: that trial point brings a fresh
+    // exact Hessian.
     Eigen::Matrix2d hessian;
     hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
     bool exact = exact_is_concave(e);
@@ -226,8 +227,8 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
         // MI and its slope at the start and MI at the rejected point (at most half of it).
         const double slope = g.dot(d);
         const double curvature = trial.mi - e.mi - slope;  // < -slope < 0
-        const double alpha = curvature < 0.0 ? std::clamp(-slope / (2.0 * curvature), 0.1, 0.5)
-                                             : 0.25;
+        const double alpha =
+            curvature < 0.0 ? std::clamp(-slope / (2.0 * curvature), 0.1, 0.5) : 0.25;
         radius = alpha * d.norm();
       } else {
         gain *= 0.25;

@@ -18,8 +18,8 @@ inline constexpr int kSearchLevels = 32;
 
 /// Buffers of the search, sized on first use.
 struct SearchScratch {
-  std::vector<uint16_t> ref_q;  ///< kSearchLevels x quantized reference code per pixel.
-  std::vector<uint8_t> cur_q;   ///< Quantized current intensity per pixel.
+  std::vector<uint16_t> ref_q;   ///< kSearchLevels x quantized reference code per pixel.
+  std::vector<uint8_t> cur_q;    ///< Quantized current intensity per pixel.
   std::vector<uint32_t> counts;  ///< kSearchLevels^2 pair counts.
   std::vector<double> spread;    ///< Counts spread over the current bins (kSearchLevels x padded).
   std::vector<double> mi;        ///< MI per shift of the grid, row-major.
