@@ -264,22 +264,48 @@ Translation MiComparator::track_zoom(Key& key) {
     key.zoom = 1.0;
     key.zoomed = Translation{key.last->tx / scale, key.last->ty / scale};
   }
-  double best_mi = -1.0;
-  double best_zoom = key.zoom;
-  Translation best = *key.zoomed;
-  for (const double factor : {1.0, 1.0 / options_.zoom_step, options_.zoom_step}) {
-    const double zoom = std::clamp(key.zoom * factor, kMinZoom, kMaxZoom);
+  // Register at the current zoom estimate; at a zoom_step smaller and larger only MI at the
+  // translation carried over (a registration there only when that neighbour wins), unless the
+  // switching rule uses the zoomed MI.
+  const auto register_at = [&](double zoom, const Translation& guess) {
     cv::warpAffine(current, zoomed_, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
                    cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    // The translation after the zoom, from the previous frame's (moved with the zoom change).
-    const Translation guess{key.zoomed->tx * factor, key.zoomed->ty * factor};
-    const RegistrationResult r =
-        register_translation(zoomed_, reference, options_.coarse, guess, &workspace_);
-    if (r.mi > best_mi) {
-      best_mi = r.mi;
-      best_zoom = zoom;
-      best = Translation{r.tx, r.ty};
+    return register_translation(zoomed_, reference, options_.coarse, guess, &workspace_);
+  };
+  const RegistrationResult here = register_at(key.zoom, *key.zoomed);
+  double best_mi = here.mi;
+  double best_zoom = key.zoom;
+  Translation best{here.tx, here.ty};
+  double best_factor = 1.0;
+  for (const double factor : {1.0 / options_.zoom_step, options_.zoom_step}) {
+    const double zoom = std::clamp(key.zoom * factor, kMinZoom, kMaxZoom);
+    if (zoom == key.zoom)
+      continue;
+    // The translation after the zoom moves with it.
+    const Translation moved{key.zoomed->tx * factor, key.zoomed->ty * factor};
+    double mi = 0.0;
+    if (options_.zoom_in_switching) {
+      // The switching rule compares these MI values across key images: each zoom registered.
+      const RegistrationResult r = register_at(zoom, moved);
+      mi = r.mi;
+      if (mi > best_mi)
+        best = Translation{r.tx, r.ty};
+    } else {
+      cv::warpAffine(current, zoomed_, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
+                     cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+      mi = reference.mi(zoomed_, here.tx * factor, here.ty * factor);
     }
+    if (mi > best_mi) {
+      best_mi = mi;
+      best_zoom = zoom;
+      best_factor = factor;
+    }
+  }
+  if (best_factor != 1.0 && !options_.zoom_in_switching) {
+    const RegistrationResult r =
+        register_at(best_zoom, Translation{here.tx * best_factor, here.ty * best_factor});
+    best_mi = r.mi;
+    best = Translation{r.tx, r.ty};
   }
   key.zoom = best_zoom;
   key.zoomed = best;
