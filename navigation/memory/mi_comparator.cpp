@@ -182,28 +182,22 @@ Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
                                     : recent ? options_.track
                                              : options_.fine;
   const Translation guess = initial_guess(reference, mode);
+  RegistrationResult r;
+  double self_mi = current_self_mi_;
   if (mode == RegistrationMode::kCoarse && coarse_level_ > 0) {
     // On the reduced images; translations in full-resolution pixels outside.
     const double scale = std::ldexp(1.0, coarse_level_);
-    RegistrationResult r =
-        register_translation(current_coarse_, *key.reduced, opts,
+    r = register_translation(current_coarse_, *key.reduced, opts,
                              Translation{guess.tx / scale, guess.ty / scale}, &workspace_);
     r.tx *= scale;
     r.ty *= scale;
-    key.last = Translation{r.tx, r.ty};
-    key.registered_frame = frame_;
-    Comparison c = to_comparison(r, current_coarse_self_mi_, mode);
-    if (options_.zoom_compensation && options_.zoom_in_switching) {
-      (void)track_zoom(key);
-      c.mi_zoomed = std::max(c.mi, key.zoom_mi);
-    }
-    return c;
+    self_mi = current_coarse_self_mi_;
+  } else {
+    r = register_translation(current_, key.reference, opts, guess, &workspace_);
   }
-  const RegistrationResult r =
-      register_translation(current_, key.reference, opts, guess, &workspace_);
   key.last = Translation{r.tx, r.ty};
   key.registered_frame = frame_;
-  Comparison c = to_comparison(r, current_self_mi_, mode);
+  Comparison c = to_comparison(r, self_mi, mode);
   if (mode == RegistrationMode::kCoarse && options_.zoom_compensation &&
       options_.zoom_in_switching) {
     (void)track_zoom(key);
@@ -254,6 +248,8 @@ constexpr double kMaxZoom = 2.0;
 
 Translation MiComparator::track_zoom(Key& key) {
   const double scale = std::ldexp(1.0, coarse_level_);
+  if (key.zoom_frame == frame_)  // already tracked on this frame
+    return Translation{key.zoomed->tx * scale, key.zoomed->ty * scale};
   const cv::Mat& current = coarse_level_ > 0 ? current_coarse_ : current_;
   const ReferenceImage& reference = coarse_level_ > 0 ? *key.reduced : key.reference;
   const double cx = coarse_level_ > 0 ? coarse_camera_.cx : camera_.cx;
@@ -282,11 +278,11 @@ Translation MiComparator::track_zoom(Key& key) {
     if (zoom == key.zoom)
       continue;
     // The translation after the zoom moves with it.
-    const Translation moved{key.zoomed->tx * factor, key.zoomed->ty * factor};
     double mi = 0.0;
     if (options_.zoom_in_switching) {
       // The switching rule compares these MI values across key images: each zoom registered.
-      const RegistrationResult r = register_at(zoom, moved);
+      const RegistrationResult r =
+          register_at(zoom, Translation{key.zoomed->tx * factor, key.zoomed->ty * factor});
       mi = r.mi;
       if (mi > best_mi)
         best = Translation{r.tx, r.ty};
@@ -328,10 +324,7 @@ OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
     double zoom = 1.0;
     Translation t = *key.last;
     if (options_.zoom_compensation) {
-      // Tracked once per frame (compare may have done it for the switching rule).
-      t = key.zoom_frame == frame_ ? Translation{key.zoomed->tx * std::ldexp(1.0, coarse_level_),
-                                                 key.zoomed->ty * std::ldexp(1.0, coarse_level_)}
-                                   : track_zoom(key);
+      t = track_zoom(key);  // once per frame: compare may have done it for the switching rule
       zoom = key.zoom;
     }
     const double scale = std::ldexp(1.0, -omega_level_);

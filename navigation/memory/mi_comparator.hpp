@@ -120,8 +120,8 @@ class MiComparator final : public ImageComparator {
   Comparison to_comparison(const RegistrationResult& r, double self_mi,
                            RegistrationMode mode) const;
   Translation initial_guess(std::size_t k, RegistrationMode mode);
-  // Tracks key k's zoom on this frame (zoom_compensation); returns the translation in
-  // full-resolution pixels after the zoom.
+  // Tracks the key image's zoom on this frame (zoom_compensation), once per frame; returns the
+  // translation in full-resolution pixels after the zoom.
   Translation track_zoom(Key& key);
 
   CameraIntrinsics camera_;
