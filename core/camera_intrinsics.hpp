@@ -22,6 +22,8 @@ struct CameraIntrinsics {
   /// Throws minav::InputError when the intrinsics are not usable (size outside [1, 8192],
   /// non-positive focal).
   void validate() const;
+
+  friend bool operator==(const CameraIntrinsics&, const CameraIntrinsics&) = default;
 };
 
 }  // namespace minav

@@ -1,6 +1,7 @@
 #include "navigation/navigator.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -53,8 +54,20 @@ Navigator::Navigator(std::unique_ptr<ImageComparator> comparator, const CameraIn
 
 namespace {
 
-std::unique_ptr<ImageComparator> mi_comparator_for(const KeyImageMap& map,
-                                                   const NavigatorParameters& parameters) {
+bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type())
+    return false;
+  for (int y = 0; y < a.rows; ++y) {
+    if (!std::equal(a.ptr<std::uint8_t>(y), a.ptr<std::uint8_t>(y) + a.cols * a.elemSize(),
+                    b.ptr<std::uint8_t>(y)))
+      return false;
+  }
+  return true;
+}
+
+std::unique_ptr<ImageComparator> mi_comparator_for(
+    const KeyImageMap& map, const NavigatorParameters& parameters,
+    const std::vector<std::shared_ptr<const PreparedKeyImage>>& prepared) {
   map.validate();
   MiComparatorOptions options;
   options.bins = map.parameters.bins;
@@ -64,15 +77,29 @@ std::unique_ptr<ImageComparator> mi_comparator_for(const KeyImageMap& map,
   options.coarse_first.max_iterations = parameters.switch_iterations;
   options.zoom_in_switching = parameters.zoom_in_switching;
   auto comparator = std::make_unique<MiComparator>(map.camera, options);
-  for (const KeyImage& key : map.key_images)
-    comparator->add_reference(key.image);
+  if (!prepared.empty() && prepared.size() != map.key_images.size()) {
+    throw std::invalid_argument("Navigator: " + std::to_string(prepared.size()) +
+                                " prepared key images for a map of " +
+                                std::to_string(map.key_images.size()));
+  }
+  for (std::size_t k = 0; k < map.key_images.size(); ++k) {
+    const std::shared_ptr<const PreparedKeyImage>& p = k < prepared.size() ? prepared[k] : nullptr;
+    if (p && comparator->accepts(*p) && same_pixels(p->image, map.key_images[k].image))
+      comparator->add_reference(p);
+    else
+      comparator->add_reference(map.key_images[k].image);
+  }
   return comparator;
 }
 
 }  // namespace
 
 Navigator::Navigator(const KeyImageMap& map, const NavigatorParameters& parameters)
-    : Navigator(mi_comparator_for(map, parameters), map.camera, parameters) {}
+    : Navigator(mi_comparator_for(map, parameters, {}), map.camera, parameters) {}
+
+Navigator::Navigator(const KeyImageMap& map, const NavigatorParameters& parameters,
+                     const std::vector<std::shared_ptr<const PreparedKeyImage>>& prepared)
+    : Navigator(mi_comparator_for(map, parameters, prepared), map.camera, parameters) {}
 
 Navigator::~Navigator() = default;
 Navigator::Navigator(Navigator&&) noexcept = default;

@@ -81,6 +81,11 @@ class Navigator {
  public:
   /// Navigates the given map with the MI comparator (navigation/mi and navigation/registration).
   Navigator(const KeyImageMap& map, const NavigatorParameters& parameters);
+  /// The same with the key images already prepared (MiComparator::prepared of the comparator the
+  /// mapping used, one per key image of the map, in order), which saves preparing them again.
+  /// Key images prepared for other options than the navigator's are prepared again.
+  Navigator(const KeyImageMap& map, const NavigatorParameters& parameters,
+            const std::vector<std::shared_ptr<const PreparedKeyImage>>& prepared);
 
   /// Navigates with any comparator that already holds the key images as references 0..n-1
   /// (at least two); `camera` is the size every frame must have.

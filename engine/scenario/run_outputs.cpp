@@ -1,5 +1,6 @@
 #include "engine/scenario/run_outputs.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -88,7 +89,8 @@ std::string text_cell(const std::string& s) {
 std::string metrics_json_text(const RunMetrics& m) {
   PhaseTiming total;
   total.sim_time_s = m.teach.sim_time_s + m.mapping.sim_time_s + m.repeat.sim_time_s;
-  total.wall_time_s = m.teach.wall_time_s + m.mapping.wall_time_s + m.repeat.wall_time_s;
+  const double phases_s = m.teach.wall_time_s + m.mapping.wall_time_s + m.repeat.wall_time_s;
+  total.wall_time_s = m.run_wall_time_s > 0.0 ? m.run_wall_time_s : phases_s;
   Json j;
   j["scenario"] = m.scenario;
   j["passed"] = m.passed;
@@ -119,7 +121,9 @@ std::string metrics_json_text(const RunMetrics& m) {
                         {"repeat", Json{{"setup", m.repeat_profile.setup_s},
                                         {"physics", m.repeat_profile.physics_s},
                                         {"render", m.repeat_profile.render_s},
-                                        {"navigation", m.repeat_profile.client_s}}}};
+                                        {"navigation", m.repeat_profile.client_s}}},
+                        // Outside the phases: reading the scenario, scoring, writing the outputs.
+                        {"outside_phases", std::max(0.0, total.wall_time_s - phases_s)}};
   j["collisions"] = m.collisions;
   j["lost_frames"] = m.lost_frames;
   j["thresholds"] = Json{{"max_lateral_drift_m", m.thresholds.max_lateral_drift_m},

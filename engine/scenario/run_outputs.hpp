@@ -57,6 +57,9 @@ struct RunMetrics {
   /// Wall time of the mapping thread, which runs alongside the teach loop.
   double mapping_thread_s = 0.0;
   PhaseProfile repeat_profile;  ///< Where the repeat phase's wall time went (client: navigation).
+  /// Wall time of the whole run, from reading the scenario to writing the outputs (the plots
+  /// excepted); 0: the sum of the phases.
+  double run_wall_time_s = 0.0;
   int collisions = 0;
   int lost_frames = 0;
   PassConfig thresholds;  ///< The pass block used.

@@ -70,9 +70,18 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
     o->bins = options_.bins;
     o->levels = options_.levels;
   }
-  omega_level_ = std::max(options_.omega_level, 0);
   while ((camera_.width >> (coarse_level_ + 1)) >= options_.coarse_min_width_px)
     ++coarse_level_;
+  const int coarsest = ReferenceImage::stored_levels_for(camera_.width, options_.levels) - 1;
+  if (options_.omega_level == MiComparatorOptions::kCoarsestLevel) {
+    omega_level_ = 0;
+    while (omega_level_ < coarsest &&
+           (camera_.width >> (omega_level_ + 1)) >= MiComparatorOptions::kOmegaMinWidthPx) {
+      ++omega_level_;
+    }
+  } else {
+    omega_level_ = std::min(options_.omega_level, coarsest);
+  }
   coarse_camera_ = camera_.scaled(std::ldexp(1.0, -coarse_level_));
 }
 
@@ -98,30 +107,42 @@ void MiComparator::check_image(const cv::Mat& image, const char* what) const {
   }
 }
 
-void MiComparator::add_reference(const cv::Mat& image) {
+std::shared_ptr<const PreparedKeyImage> MiComparator::prepare(const cv::Mat& image) const {
   check_image(image, "key image");
-  const ReferenceOptions reference_options{options_.bins, options_.levels};
+  // Only the ω level keeps the per-pixel ω derivatives: a third of the memory of a key image.
+  const ReferenceOptions reference_options{options_.bins, options_.levels, omega_level_};
   std::optional<ReferenceImage> reduced;
   if (coarse_level_ > 0) {
     const cv::Mat small = reduce(image, coarse_level_);
     CameraIntrinsics k = coarse_camera_;
     k.width = small.cols;  // pyrDown rounds up
     k.height = small.rows;
-    reduced.emplace(small, k, reference_options);
+    reduced.emplace(small, k,
+                    ReferenceOptions{options_.bins, options_.levels, ReferenceOptions::kNoLevel});
   }
-  keys_.push_back(Key{image.clone(), ReferenceImage(image, camera_, reference_options),
-                      std::move(reduced), std::nullopt, std::nullopt, -1, 1.0, std::nullopt, -1,
-                      0.0});
-  const int coarsest = keys_.front().reference.stored_levels() - 1;
-  if (options_.omega_level == MiComparatorOptions::kCoarsestLevel) {
-    omega_level_ = 0;
-    while (omega_level_ < coarsest &&
-           (camera_.width >> (omega_level_ + 1)) >= MiComparatorOptions::kOmegaMinWidthPx) {
-      ++omega_level_;
-    }
-  } else {
-    omega_level_ = std::min(options_.omega_level, coarsest);
+  return std::make_shared<const PreparedKeyImage>(PreparedKeyImage{
+      image.clone(), ReferenceImage(image, camera_, reference_options), std::move(reduced), camera_,
+      options_.bins, options_.levels, coarse_level_, omega_level_});
+}
+
+void MiComparator::add_reference(const cv::Mat& image) {
+  add_reference(prepare(image));
+}
+
+void MiComparator::add_reference(std::shared_ptr<const PreparedKeyImage> key) {
+  if (!key)
+    throw std::invalid_argument("MiComparator: no prepared key image");
+  if (!accepts(*key)) {
+    throw std::invalid_argument(
+        "MiComparator: the key image was prepared for another camera, bins, levels, coarse "
+        "level or ω level");
   }
+  keys_.push_back(Key{std::move(key), std::nullopt, std::nullopt, -1, 1.0, std::nullopt, -1, 0.0});
+}
+
+bool MiComparator::accepts(const PreparedKeyImage& key) const {
+  return key.camera == camera_ && key.bins == options_.bins && key.levels == options_.levels &&
+         key.coarse_level == coarse_level_ && key.rotation_level == omega_level_;
 }
 
 void MiComparator::set_current(const cv::Mat& image) {
@@ -158,13 +179,14 @@ Translation MiComparator::initial_guess(std::size_t k, RegistrationMode mode) {
     // Only a starting point: the reduced images are precise enough and 16 times cheaper.
     if (coarse_level_ > 0) {
       const double scale = std::ldexp(1.0, coarse_level_);
-      const RegistrationResult r =
-          register_translation(reduce(key.image, coarse_level_), *keys_[k - 1].reduced,
-                               options_.fine, Translation{}, &workspace_);
+      const RegistrationResult r = register_translation(reduce(key.prepared->image, coarse_level_),
+                                                        *keys_[k - 1].prepared->reduced,
+                                                        options_.fine, Translation{}, &workspace_);
       key.relative = Translation{r.tx * scale, r.ty * scale};
     } else {
-      const RegistrationResult r = register_translation(key.image, keys_[k - 1].reference,
-                                                        options_.fine, Translation{}, &workspace_);
+      const RegistrationResult r =
+          register_translation(key.prepared->image, keys_[k - 1].prepared->reference, options_.fine,
+                               Translation{}, &workspace_);
       key.relative = Translation{r.tx, r.ty};
     }
   }
@@ -187,13 +209,13 @@ Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
   if (mode == RegistrationMode::kCoarse && coarse_level_ > 0) {
     // On the reduced images; translations in full-resolution pixels outside.
     const double scale = std::ldexp(1.0, coarse_level_);
-    r = register_translation(current_coarse_, *key.reduced, opts,
+    r = register_translation(current_coarse_, *key.prepared->reduced, opts,
                              Translation{guess.tx / scale, guess.ty / scale}, &workspace_);
     r.tx *= scale;
     r.ty *= scale;
     self_mi = current_coarse_self_mi_;
   } else {
-    r = register_translation(current_, key.reference, opts, guess, &workspace_);
+    r = register_translation(current_, key.prepared->reference, opts, guess, &workspace_);
   }
   key.last = Translation{r.tx, r.ty};
   key.registered_frame = frame_;
@@ -223,9 +245,10 @@ Comparison MiComparator::to_comparison(const RegistrationResult& r, double self_
 
 Comparison MiComparator::compare_references(std::size_t a, std::size_t b) {
   const Key& from = keys_.at(a);
-  const RegistrationResult r = register_translation(from.image, keys_.at(b).reference,
-                                                    options_.fine, Translation{}, &workspace_);
-  return to_comparison(r, self_mutual_information(from.image, options_.bins),
+  const RegistrationResult r =
+      register_translation(from.prepared->image, keys_.at(b).prepared->reference, options_.fine,
+                           Translation{}, &workspace_);
+  return to_comparison(r, self_mutual_information(from.prepared->image, options_.bins),
                        RegistrationMode::kFine);
 }
 
@@ -251,7 +274,8 @@ Translation MiComparator::track_zoom(Key& key) {
   if (key.zoom_frame == frame_)  // already tracked on this frame
     return Translation{key.zoomed->tx * scale, key.zoomed->ty * scale};
   const cv::Mat& current = coarse_level_ > 0 ? current_coarse_ : current_;
-  const ReferenceImage& reference = coarse_level_ > 0 ? *key.reduced : key.reference;
+  const ReferenceImage& reference =
+      coarse_level_ > 0 ? *key.prepared->reduced : key.prepared->reference;
   const double cx = coarse_level_ > 0 ? coarse_camera_.cx : camera_.cx;
   const double cy = coarse_level_ > 0 ? coarse_camera_.cy : camera_.cy;
   // A stale estimate (the key image was out of use) restarts from no zoom and the translation
@@ -335,7 +359,8 @@ OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
     current = &shifted_;
     offset_rad = std::atan(t.tx / camera_.fx);
   }
-  const RotationDerivatives d = key.reference.rotation_derivatives(*current, omega_level_);
+  const RotationDerivatives d =
+      key.prepared->reference.rotation_derivatives(*current, omega_level_);
   // The exact Hessian is negative only within about a pixel of the MI maximum and turns positive
   // on its flanks, and between key images (forward motion) the images never align that well. As
   // classical IBVS uses the interaction matrix at the desired pose, the control law divides by

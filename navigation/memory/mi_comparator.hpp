@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <deque>
+#include <memory>
 #include <opencv2/core/mat.hpp>
 #include <optional>
 
@@ -74,6 +75,21 @@ struct MiComparatorOptions {
   void validate() const;
 };
 
+/// A key image prepared for MiComparator: the image, its ReferenceImage (pyramid, derivatives)
+/// and, when the coarse registrations run on reduced images, the reduced one. Immutable once
+/// built, so comparators of the same camera, bins, levels and coarse level share it: the key
+/// images the mapping prepared serve the navigator without being prepared a second time.
+struct PreparedKeyImage {
+  cv::Mat image;
+  ReferenceImage reference;
+  std::optional<ReferenceImage> reduced;  ///< At coarse_level, when it is not 0.
+  CameraIntrinsics camera;
+  int bins = 0;
+  int levels = 0;
+  int coarse_level = 0;
+  int rotation_level = 0;  ///< The level of `reference` with the ω derivatives.
+};
+
 /// The image comparator built on navigation/mi and navigation/registration: each key image is
 /// prepared once (ReferenceImage: pyramid, derivatives); each frame registers against it, starting
 /// from the translation found for that key image on the previous frame (warm start, what makes a
@@ -94,6 +110,18 @@ class MiComparator final : public ImageComparator {
 
   [[nodiscard]] std::size_t reference_count() const override { return keys_.size(); }
   void add_reference(const cv::Mat& image) override;
+  /// Adds a key image prepared by this or another MiComparator. Throws std::invalid_argument when
+  /// it does not fit this comparator (accepts()).
+  void add_reference(std::shared_ptr<const PreparedKeyImage> key);
+  /// Whether a key image prepared elsewhere fits this comparator: the same camera, bins, levels,
+  /// coarse level and ω level.
+  [[nodiscard]] bool accepts(const PreparedKeyImage& key) const;
+  /// Prepares a key image for this comparator (or another of the same camera and options).
+  [[nodiscard]] std::shared_ptr<const PreparedKeyImage> prepare(const cv::Mat& image) const;
+  /// The prepared key image number k.
+  [[nodiscard]] std::shared_ptr<const PreparedKeyImage> prepared(std::size_t k) const {
+    return keys_.at(k).prepared;
+  }
   void set_current(const cv::Mat& image) override;
   [[nodiscard]] Comparison compare(std::size_t reference, RegistrationMode mode) override;
   [[nodiscard]] Comparison compare_references(std::size_t a, std::size_t b) override;
@@ -104,11 +132,9 @@ class MiComparator final : public ImageComparator {
 
  private:
   struct Key {
-    cv::Mat image;
-    ReferenceImage reference;
-    std::optional<ReferenceImage> reduced;  // at the coarse level, when it is not 0
-    std::optional<Translation> last;        // registration of the latest frame compared with it
-    std::optional<Translation> relative;    // this key registered to the previous key
+    std::shared_ptr<const PreparedKeyImage> prepared;
+    std::optional<Translation> last;      // registration of the latest frame compared with it
+    std::optional<Translation> relative;  // this key registered to the previous key
     long registered_frame = -1;
     double zoom = 1.0;                  // zoom of the current frame onto this key image
     std::optional<Translation> zoomed;  // translation after that zoom (reduced-level pixels)

@@ -95,13 +95,14 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
   return internal::mi_from_joint(hist.data(), n, static_cast<double>(current.rows) * current.cols);
 }
 
-void make_codes(ReferenceImage::Level& level, int bins) {
+// `v`: the level's scaled intensities (width x height).
+void make_codes(ReferenceImage::Level& level, const float* v, int bins) {
   const float to_code = 255.0f / static_cast<float>(bins - 1);
-  level.code.resize(level.v.size());
+  const size_t size = static_cast<size_t>(level.width) * static_cast<size_t>(level.height);
+  level.code.resize(size);
   // Rounded to the nearest code (v >= 0, no libm call: the loop vectorizes).
-  const float* v = level.v.data();
   uint8_t* code = level.code.data();
-  for (size_t i = 0; i < level.v.size(); ++i) {
+  for (size_t i = 0; i < size; ++i) {
     float c = v[i] * to_code + 0.5f;
     c = c < 0.0f ? 0.0f : c;
     c = c > 255.0f ? 255.0f : c;
@@ -110,7 +111,7 @@ void make_codes(ReferenceImage::Level& level, int bins) {
 }
 
 // Central differences with the border replicated (clamped indices).
-void derivatives(ReferenceImage::Level& level) {
+void derivatives(ReferenceImage::Level& level, const float* v) {
   const int w = level.width;
   const int h = level.height;
   const size_t size = static_cast<size_t>(w) * h;
@@ -122,7 +123,7 @@ void derivatives(ReferenceImage::Level& level) {
   const auto at = [&](int x, int y) {
     x = std::clamp(x, 0, w - 1);
     y = std::clamp(y, 0, h - 1);
-    return level.v[static_cast<size_t>(y) * w + x];
+    return v[static_cast<size_t>(y) * w + x];
   };
   const auto clamped = [&](int x, int y) {
     const size_t i = static_cast<size_t>(y) * w + x;
@@ -143,7 +144,7 @@ void derivatives(ReferenceImage::Level& level) {
     clamped(0, y);
     clamped(w - 1, y);
     // Interior: the same differences without clamping (vectorizable).
-    const float* up = level.v.data() + static_cast<size_t>(y - 1) * w;
+    const float* up = v + static_cast<size_t>(y - 1) * w;
     const float* row = up + w;
     const float* dn = row + w;
     const size_t o = static_cast<size_t>(y) * w;
@@ -180,8 +181,7 @@ double mutual_information_shifted(const cv::Mat& current, const cv::Mat& referen
   internal::scale_image(current, bins, cur_scaled);
   level.width = reference.cols;
   level.height = reference.rows;
-  level.v.assign(ref_scaled.ptr<float>(0), ref_scaled.ptr<float>(0) + ref_scaled.total());
-  make_codes(level, bins);
+  make_codes(level, ref_scaled.ptr<float>(0), bins);
   internal::HistogramScratch scratch;
   internal::Evaluation e;
   internal::PaddedImage padded_cur;
@@ -253,17 +253,17 @@ void ReferenceImage::build(const cv::Mat& reference) {
     throw std::invalid_argument("levels: expected a value in [1, 8], got " +
                                 std::to_string(options_.levels));
   }
+  if (options_.rotation_level < ReferenceOptions::kNoLevel || options_.rotation_level > 7) {
+    throw std::invalid_argument(
+        "rotation_level: expected -2 (none), -1 (all) or a level in [0, 7], got " +
+        std::to_string(options_.rotation_level));
+  }
   cv::Mat scaled;
   internal::scale_image(reference, options_.bins, scaled);
   // Extra coarse levels (down to about 96 px wide) serve the exhaustive translation search of the
   // registration; the Newton levels are the first options_.levels.
-  int stored = options_.levels;
-  search_level_ = options_.levels - 1;
-  for (int w = (reference.cols + (1 << search_level_) - 1) >> search_level_; w > 96 && stored < 8;
-       w = (w + 1) / 2) {
-    ++stored;
-    ++search_level_;
-  }
+  const int stored = stored_levels_for(reference.cols, options_.levels);
+  search_level_ = stored - 1;
   levels_.resize(static_cast<size_t>(stored));
   for (int l = 0; l < stored; ++l) {
     if (l > 0) {
@@ -274,10 +274,12 @@ void ReferenceImage::build(const cv::Mat& reference) {
     Level& level = levels_[static_cast<size_t>(l)];
     level.width = scaled.cols;
     level.height = scaled.rows;
-    level.v.assign(scaled.ptr<float>(0), scaled.ptr<float>(0) + scaled.total());
-    make_codes(level, options_.bins);
-    derivatives(level);
-    if (has_intrinsics_) {
+    const float* v = scaled.ptr<float>(0);
+    make_codes(level, v, options_.bins);
+    derivatives(level, v);
+    const bool rotation =
+        options_.rotation_level == ReferenceOptions::kAllLevels || options_.rotation_level == l;
+    if (has_intrinsics_ && rotation) {
       const CameraIntrinsics k = level_intrinsics(intrinsics_, l);
       level.xn.resize(static_cast<size_t>(level.width));
       level.yn.resize(static_cast<size_t>(level.height));
@@ -289,8 +291,8 @@ void ReferenceImage::build(const cv::Mat& reference) {
       }
       // The key is sampled at w_{-theta}(x) = x - theta L + theta^2 / 2 H (eq. 22-23 with
       // L = [-(1 + x^2), -xy], H = [2x(1 + x^2), y(1 + 2x^2)]), here in pixels of this level.
-      level.rot_j.resize(level.v.size());
-      level.rot_s.resize(level.v.size());
+      level.rot_j.resize(level.code.size());
+      level.rot_s.resize(level.code.size());
       for (int y = 0; y < level.height; ++y) {
         const double yn = level.yn[static_cast<size_t>(y)];
         for (int x = 0; x < level.width; ++x) {
@@ -317,6 +319,15 @@ void ReferenceImage::build(const cv::Mat& reference) {
     level.self_translation_hessian << th[0], th[1], th[2], th[3];
   }
   self_mi_ = joint_mi_8bit(reference, reference, options_.bins);
+}
+
+int ReferenceImage::stored_levels_for(int width, int levels) {
+  int stored = levels;
+  for (int w = (width + (1 << (levels - 1)) - 1) >> (levels - 1); w > 96 && stored < 8;
+       w = (w + 1) / 2) {
+    ++stored;
+  }
+  return stored;
 }
 
 int ReferenceImage::width() const {
@@ -381,6 +392,11 @@ RotationDerivatives ReferenceImage::rotation_derivatives(const cv::Mat& current,
   }
   check_level(*this, level);
   const Level& lv = levels_[static_cast<size_t>(level)];
+  if (lv.rot_j.size() != lv.code.size()) {
+    throw std::invalid_argument("rotation_derivatives: level " + std::to_string(level) +
+                                " was prepared without the ω derivatives (rotation_level " +
+                                std::to_string(options_.rotation_level) + ")");
+  }
   // Buffers reused by the calls of one thread (no allocation per call after the first).
   static thread_local internal::HistogramScratch scratch;
   internal::Evaluation e;

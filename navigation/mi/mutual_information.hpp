@@ -82,6 +82,12 @@ struct TranslationDerivatives {
 struct ReferenceOptions {
   int bins = kDefaultBins;  ///< Histogram bins N_c, in [2, 64].
   int levels = 3;           ///< Pyramid levels (level 0 = full resolution), in [1, 8].
+  /// The only pyramid level that stores the per-pixel ω derivatives of eq. (16-17) (8 bytes per
+  /// pixel), where rotation_derivatives() can then be evaluated; kAllLevels: every level,
+  /// kNoLevel: none.
+  int rotation_level = kAllLevels;
+  static constexpr int kAllLevels = -1;
+  static constexpr int kNoLevel = -2;
 };
 
 /// A reference (key) image with everything that does not depend on the current image
@@ -133,15 +139,16 @@ class ReferenceImage {
   struct Level {
     int width = 0;
     int height = 0;
-    std::vector<float> v;  ///< Scaled intensity in [0, bins - 1] (derivatives).
-    /// Gray code of each pixel: v rounded to the nearest of 256 levels, c = v 255 / (bins - 1)
-    /// (exact at level 0 for an 8-bit image); the histograms use it.
+    /// Gray code of each pixel: the intensity scaled to [0, bins - 1] (v) rounded to the nearest
+    /// of 256 levels, c = v 255 / (bins - 1) (exact at level 0 for an 8-bit image); the
+    /// histograms use it.
     std::vector<uint8_t> code;
     std::vector<float> gx, gy;         ///< dv/du, dv/dv (central differences, pixels).
     std::vector<float> gxx, gxy, gyy;  ///< Second derivatives of v.
     std::vector<float> xn, yn;         ///< Normalized coordinates per column / row (intrinsics).
     /// Per pixel dv/dtheta = grad v . L and d2v/dtheta2 = L^T (Hessian of v) L + grad v . H
-    /// (eq. 16-17 with L, H of eq. 22-23 in pixels of this level; intrinsics only).
+    /// (eq. 16-17 with L, H of eq. 22-23 in pixels of this level; intrinsics only, and only at
+    /// ReferenceOptions::rotation_level when that is set).
     std::vector<float> rot_j, rot_s;
     /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of this level), both
     /// sides binned from the gray codes (exact at level 0 of an 8-bit image).
@@ -156,6 +163,8 @@ class ReferenceImage {
   [[nodiscard]] int stored_levels() const { return static_cast<int>(levels_.size()); }
   /// The coarsest stored level (where the registration search runs).
   [[nodiscard]] int search_level() const { return search_level_; }
+  /// How many levels a reference `width` pixels wide stores with `levels` pyramid levels.
+  [[nodiscard]] static int stored_levels_for(int width, int levels);
 
  private:
   void build(const cv::Mat& reference);

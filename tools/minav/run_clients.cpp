@@ -186,6 +186,8 @@ navigation::KeyImageMap MappingSink::finish() {
   const std::size_t keys_before = comparator_->reference_count();
   navigation::KeyImageMap map = selector_->finish();
   selector_.reset();
+  for (std::size_t k = 0; k < comparator_->reference_count(); ++k)
+    prepared_.push_back(comparator_->prepared(k));
   comparator_.reset();
   if (map.key_images.size() > keys_before && !frame_times_s_.empty()) {
     engine::RunEvent event;
@@ -202,9 +204,10 @@ navigation::KeyImageMap MappingSink::finish() {
   return map;
 }
 
-NavigatorController::NavigatorController(const navigation::KeyImageMap& map,
-                                         const engine::Scenario& scenario)
-    : navigator_(map, navigator_parameters(scenario)) {}
+NavigatorController::NavigatorController(
+    const navigation::KeyImageMap& map, const engine::Scenario& scenario,
+    const std::vector<std::shared_ptr<const navigation::PreparedKeyImage>>& prepared)
+    : navigator_(map, navigator_parameters(scenario), prepared) {}
 
 engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s, const cv::Mat& gray) {
   const navigation::NavigationCommand command = navigator_.step(gray, t_s);

@@ -47,8 +47,14 @@ class MappingSink final : public engine::TeachFrameSink {
 
   /// Waits for the queued frames, ends the sequence and returns the memory (the last frame
   /// becomes a key image). Rethrows what the selection threw on a frame (e.g. InputError). The
-  /// prepared key images are released: the navigator prepares its own.
+  /// prepared key images are kept for the navigator (take_prepared); the rest of the mapping's
+  /// state is released.
   [[nodiscard]] navigation::KeyImageMap finish();
+  /// The key images as the mapping prepared them (pyramids, derivatives), one per key image of
+  /// the map finish() returned; moved out, so the second call returns none.
+  [[nodiscard]] std::vector<std::shared_ptr<const navigation::PreparedKeyImage>> take_prepared() {
+    return std::move(prepared_);
+  }
 
   /// One key_image event per selected frame (the last one is added by finish()); complete after
   /// finish().
@@ -72,6 +78,7 @@ class MappingSink final : public engine::TeachFrameSink {
   navigation::CameraIntrinsics camera_;
   std::unique_ptr<navigation::MiComparator> comparator_;
   std::optional<navigation::KeyImageSelector> selector_;
+  std::vector<std::shared_ptr<const navigation::PreparedKeyImage>> prepared_;
   std::vector<engine::RunEvent> events_;
   std::vector<double> frame_times_s_;
   double wait_time_s_ = 0.0;
@@ -89,7 +96,11 @@ class MappingSink final : public engine::TeachFrameSink {
 /// Drives the repeat with the Navigator and records what it decides (events.csv).
 class NavigatorController final : public engine::RepeatController {
  public:
-  NavigatorController(const navigation::KeyImageMap& map, const engine::Scenario& scenario);
+  /// `prepared`: the key images as the mapping prepared them (MappingSink::take_prepared), or
+  /// none to prepare them here.
+  NavigatorController(
+      const navigation::KeyImageMap& map, const engine::Scenario& scenario,
+      const std::vector<std::shared_ptr<const navigation::PreparedKeyImage>>& prepared = {});
 
   engine::ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray) override;
 

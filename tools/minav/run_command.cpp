@@ -92,6 +92,7 @@ void append(std::vector<engine::RunEvent>& to, const std::vector<engine::RunEven
 }
 
 int run_scenario(const RunOptions& options) {
+  const auto run_start = std::chrono::steady_clock::now();
   // Everything that can be wrong with the input is checked before anything is written.
   std::vector<engine::ScenarioOverride> overrides;
   for (const std::string& text : options.sets)
@@ -130,13 +131,14 @@ int run_scenario(const RunOptions& options) {
     navigation::save_map(map, out.keyimages_dir());
     engine::write_keyimages_csv(out.keyimages_csv(), key_image_records(map));
     metrics.key_images = static_cast<int>(map.key_images.size());
-    // The mapping runs alongside the teach loop: its phase is the time the run waited for it.
+    append(events, mapping.events());
+    // The navigator takes the key images as the mapping prepared them.
+    NavigatorController controller(map, scenario, mapping.take_prepared());
+    // The mapping runs alongside the teach loop: its phase is the time the run waited for it,
+    // saved the memory and handed it to the navigator.
     metrics.mapping.wall_time_s =
         teach_waits_s +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - mapping_start).count();
-    append(events, mapping.events());
-
-    NavigatorController controller(map, scenario);
     repeat = engine::run_repeat(scenario, controller, rng, progress.callback());
     progress.done();
     append(events, controller.events());
@@ -181,6 +183,8 @@ int run_scenario(const RunOptions& options) {
   metrics.repeat = repeat.timing;
   metrics.teach_profile = teach.profile;
   metrics.repeat_profile = repeat.profile;
+  metrics.run_wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
   engine::write_metrics_json(out.metrics(), metrics);
 
   if (!options.no_plots)
