@@ -39,9 +39,10 @@ NavigatorParameters panorama_parameters() {
 
 Outcome drive(const PanoramaViews& views, const KeyImageMap& map, double start_p,
               double start_offset_rad,
-              const NavigatorParameters& parameters = panorama_parameters()) {
+              const NavigatorParameters& parameters = panorama_parameters(),
+              const std::vector<std::shared_ptr<const PreparedKeyImage>>& prepared = {}) {
   const PanoramaPath path;
-  Navigator navigator(map, parameters);
+  Navigator navigator(map, parameters, prepared);
   Outcome o;
   o.p = start_p;
   double heading = PanoramaPath::heading_rad(start_p) + start_offset_rad;
@@ -81,6 +82,37 @@ TEST(PanoramaNavigator, FollowsTheTurnAndStopsAtTheEnd) {
     EXPECT_LT(o.max_error_rad, 12.0 * kDeg);  // the lag of λ = 1 at 5 Hz in a 5 deg/s turn
     EXPECT_EQ(o.lost_frames, 0);
   }
+}
+
+TEST(PanoramaNavigator, KeyImagesPreparedByTheMappingGiveTheSameRun) {
+  const PanoramaViews views;
+  std::vector<std::shared_ptr<const PreparedKeyImage>> prepared;
+  const KeyImageMap map = testing::map_panorama_path(views, {}, nullptr, &prepared);
+  ASSERT_EQ(prepared.size(), map.key_images.size());
+  const Outcome own = drive(views, map, 1.0, 3.0 * kDeg);
+  const Outcome shared = drive(views, map, 1.0, 3.0 * kDeg, panorama_parameters(), prepared);
+  EXPECT_EQ(shared.p, own.p);
+  EXPECT_EQ(shared.heading_error_rad, own.heading_error_rad);
+  EXPECT_EQ(shared.switches, own.switches);
+  EXPECT_EQ(shared.last.state, NavigatorState::kFinished);
+
+  // Key images prepared for other options are prepared again, not used.
+  MiComparatorOptions other;
+  other.bins = 16;
+  MiComparator sixteen(views.camera(), other);
+  std::vector<std::shared_ptr<const PreparedKeyImage>> mismatched;
+  for (const KeyImage& key : map.key_images)
+    mismatched.push_back(sixteen.prepare(key.image));
+  const Outcome again = drive(views, map, 1.0, 3.0 * kDeg, panorama_parameters(), mismatched);
+  EXPECT_EQ(again.p, own.p);
+  EXPECT_EQ(again.heading_error_rad, own.heading_error_rad);
+  MiComparator eight(views.camera());
+  EXPECT_FALSE(eight.accepts(*mismatched.front()));
+  EXPECT_TRUE(eight.accepts(*prepared.front()));
+  EXPECT_THROW(eight.add_reference(mismatched.front()), std::invalid_argument);
+  // One per key image, or none.
+  prepared.pop_back();
+  EXPECT_THROW(Navigator(map, panorama_parameters(), prepared), std::invalid_argument);
 }
 
 TEST(PanoramaNavigator, WithoutThePassedCriterionTheRobotDrivesPastTheTurn) {

@@ -2,6 +2,7 @@
 
 // Maps the panorama path with the real MI comparator (shared by the panorama tests).
 
+#include <memory>
 #include <vector>
 
 #include "navigation/memory/key_image_selection.hpp"
@@ -16,8 +17,11 @@ inline cv::Mat path_view(const PanoramaViews& views, const PanoramaPath& path, d
                     PanoramaPath::zoom(p));
 }
 
-inline KeyImageMap map_panorama_path(const PanoramaViews& views, const MappingParameters& p = {},
-                                     std::vector<SelectionRecord>* records = nullptr) {
+// `prepared`: when given, receives the key images as the mapping's comparator prepared them.
+inline KeyImageMap map_panorama_path(
+    const PanoramaViews& views, const MappingParameters& p = {},
+    std::vector<SelectionRecord>* records = nullptr,
+    std::vector<std::shared_ptr<const PreparedKeyImage>>* prepared = nullptr) {
   const PanoramaPath path;
   MiComparatorOptions options;
   options.bins = p.bins;
@@ -29,6 +33,10 @@ inline KeyImageMap map_panorama_path(const PanoramaViews& views, const MappingPa
   KeyImageMap map = selector.finish();
   if (records)
     *records = selector.records();
+  if (prepared) {
+    for (std::size_t k = 0; k < comparator.reference_count(); ++k)
+      prepared->push_back(comparator.prepared(k));
+  }
   return map;
 }
 

@@ -241,4 +241,24 @@ TEST(MutualInformationDerivatives, TurningLeftMovesContentRight) {
 }
 
 }  // namespace
+TEST(ReferenceImage, OmegaDerivativesStoredAtOneLevelGiveTheSameValues) {
+  const CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, 60.0);
+  const test::PhotoPair p = make_pair(1, -3.2, 0.4);
+  const ReferenceImage all(p.b, k, ReferenceOptions{8, 3});
+  const ReferenceImage one(p.b, k, ReferenceOptions{8, 3, 2});
+  const RotationDerivatives a = all.rotation_derivatives(p.a, 2);
+  const RotationDerivatives b = one.rotation_derivatives(p.a, 2);
+  EXPECT_EQ(a.mi, b.mi);
+  EXPECT_EQ(a.gradient, b.gradient);
+  EXPECT_EQ(a.hessian, b.hessian);
+  EXPECT_EQ(a.reference_hessian, b.reference_hessian);
+  EXPECT_TRUE(one.level(0).rot_j.empty());
+  EXPECT_THROW((void)one.rotation_derivatives(p.a, 0), std::invalid_argument);
+  // The translation side is untouched.
+  EXPECT_EQ(all.mi(p.a, 1.5, -0.5, 1), one.mi(p.a, 1.5, -0.5, 1));
+  const ReferenceImage none(p.b, k, ReferenceOptions{8, 3, ReferenceOptions::kNoLevel});
+  EXPECT_THROW((void)none.rotation_derivatives(p.a, 2), std::invalid_argument);
+  EXPECT_THROW(ReferenceImage(p.b, k, ReferenceOptions{8, 3, 9}), std::invalid_argument);
+}
+
 }  // namespace minav::navigation
