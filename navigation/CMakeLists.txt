@@ -6,8 +6,9 @@ set_target_properties(minav_navigation PROPERTIES EXPORT_NAME navigation)
 target_include_directories(minav_navigation PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/minav>)
+find_package(Threads REQUIRED)
 target_link_libraries(minav_navigation PUBLIC minav_core Eigen3::Eigen opencv_core opencv_imgproc
-  PRIVATE opencv_imgcodecs)
+  Threads::Threads PRIVATE opencv_imgcodecs)
 minav_target(minav_navigation)
 
 # Each topic folder adds its sources with target_sources(minav_navigation PRIVATE ...).

@@ -151,10 +151,8 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s) {
   // Successive localization (section II.E): coarse registration to I_N and I_NN.
   const std::size_t next = switcher_->next();
   const std::optional<std::size_t> next_next = switcher_->next_next();
-  const Comparison to_next = comparator_->compare(next, RegistrationMode::kCoarse);
-  std::optional<Comparison> to_next_next;
-  if (next_next)
-    to_next_next = comparator_->compare(*next_next, RegistrationMode::kCoarse);
+  const auto [to_next, to_next_next] =
+      comparator_->compare_pair(next, next_next, RegistrationMode::kCoarse);
   command.mi_next = to_next.mi;
   command.nmi_next = to_next.nmi;
   if (to_next_next) {
@@ -189,10 +187,8 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s) {
     command.next_next = static_cast<int>(*target_nn);
 
   // Control (section II.F), eq. (26).
-  const OmegaDerivatives d_next = comparator_->omega_derivatives(switcher_->next());
-  std::optional<OmegaDerivatives> d_next_next;
-  if (target_nn)
-    d_next_next = comparator_->omega_derivatives(*target_nn);
+  const auto [d_next, d_next_next] =
+      comparator_->omega_derivatives_pair(switcher_->next(), target_nn);
   const VelocityCommand velocity = compute_velocity(parameters_.control, d_next, d_next_next);
   if (has_maximum(d_next))
     command.step_next_rad = newton_step(d_next);

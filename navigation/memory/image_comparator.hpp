@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <limits>
 #include <opencv2/core/mat.hpp>
+#include <optional>
+#include <utility>
 
 namespace minav::navigation {
 
@@ -62,6 +64,29 @@ class ImageComparator {
 
   /// MI and its derivatives with respect to ω between the current image and `reference`.
   [[nodiscard]] virtual OmegaDerivatives omega_derivatives(std::size_t reference) = 0;
+
+  /// compare(a, mode), then compare(*b, mode) when b is given (I_N and I_NN on one frame). An
+  /// implementation may run the two at once where neither result depends on the other: the
+  /// results are always those of the two calls in this order.
+  [[nodiscard]] virtual std::pair<Comparison, std::optional<Comparison>> compare_pair(
+      std::size_t a, std::optional<std::size_t> b, RegistrationMode mode) {
+    const Comparison first = compare(a, mode);
+    std::optional<Comparison> second;
+    if (b)
+      second = compare(*b, mode);
+    return {first, second};
+  }
+
+  /// omega_derivatives(a), then omega_derivatives(*b) when b is given, with the same freedom and
+  /// the same guarantee as compare_pair().
+  [[nodiscard]] virtual std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>>
+  omega_derivatives_pair(std::size_t a, std::optional<std::size_t> b) {
+    const OmegaDerivatives first = omega_derivatives(a);
+    std::optional<OmegaDerivatives> second;
+    if (b)
+      second = omega_derivatives(*b);
+    return {first, second};
+  }
 };
 
 }  // namespace minav::navigation

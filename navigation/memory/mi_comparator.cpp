@@ -159,13 +159,18 @@ void MiComparator::set_current(const cv::Mat& image) {
   }
 }
 
-Translation MiComparator::initial_guess(std::size_t k, RegistrationMode mode) {
+bool MiComparator::recent(const Key& key) const {
+  return key.last && key.registered_frame >= frame_ - kRecentFrames;
+}
+
+bool MiComparator::reads_predecessor(std::size_t k, RegistrationMode mode) const {
+  return mode == RegistrationMode::kCoarse && k > 0 && !recent(keys_[k]);
+}
+
+Translation MiComparator::initial_guess(std::size_t k, RegistrationMode mode, Lane& lane) {
   Key& key = keys_[k];
   // A registration of one of the last frames is the best start; an older one (e.g. from the
   // initial localization, far back on the path) is not trusted over the neighbour's.
-  const auto recent = [&](const Key& other) {
-    return other.last && other.registered_frame >= frame_ - kRecentFrames;
-  };
   if (recent(key))
     return *key.last;
   // The fine mode searches widely around its start: zero is the safe one.
@@ -179,14 +184,14 @@ Translation MiComparator::initial_guess(std::size_t k, RegistrationMode mode) {
     // Only a starting point: the reduced images are precise enough and 16 times cheaper.
     if (coarse_level_ > 0) {
       const double scale = std::ldexp(1.0, coarse_level_);
-      const RegistrationResult r = register_translation(reduce(key.prepared->image, coarse_level_),
-                                                        *keys_[k - 1].prepared->reduced,
-                                                        options_.fine, Translation{}, &workspace_);
+      const RegistrationResult r = register_translation(
+          reduce(key.prepared->image, coarse_level_), *keys_[k - 1].prepared->reduced,
+          options_.fine, Translation{}, &lane.workspace);
       key.relative = Translation{r.tx * scale, r.ty * scale};
     } else {
       const RegistrationResult r =
           register_translation(key.prepared->image, keys_[k - 1].prepared->reference, options_.fine,
-                               Translation{}, &workspace_);
+                               Translation{}, &lane.workspace);
       key.relative = Translation{r.tx, r.ty};
     }
   }
@@ -197,32 +202,37 @@ Translation MiComparator::initial_guess(std::size_t k, RegistrationMode mode) {
 Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
   if (current_.empty())
     throw std::logic_error("MiComparator: compare before set_current");
-  Key& key = keys_.at(reference);
-  const bool recent = key.last && key.registered_frame >= frame_ - kRecentFrames;
+  (void)keys_.at(reference);
+  return compare_on(reference, mode, lanes_[0]);
+}
+
+Comparison MiComparator::compare_on(std::size_t reference, RegistrationMode mode, Lane& lane) {
+  Key& key = keys_[reference];
+  const bool warm = recent(key);
   const RegistrationOptions& opts = mode == RegistrationMode::kCoarse
-                                        ? (recent ? options_.coarse : options_.coarse_first)
-                                    : recent ? options_.track
-                                             : options_.fine;
-  const Translation guess = initial_guess(reference, mode);
+                                        ? (warm ? options_.coarse : options_.coarse_first)
+                                    : warm ? options_.track
+                                           : options_.fine;
+  const Translation guess = initial_guess(reference, mode, lane);
   RegistrationResult r;
   double self_mi = current_self_mi_;
   if (mode == RegistrationMode::kCoarse && coarse_level_ > 0) {
     // On the reduced images; translations in full-resolution pixels outside.
     const double scale = std::ldexp(1.0, coarse_level_);
     r = register_translation(current_coarse_, *key.prepared->reduced, opts,
-                             Translation{guess.tx / scale, guess.ty / scale}, &workspace_);
+                             Translation{guess.tx / scale, guess.ty / scale}, &lane.workspace);
     r.tx *= scale;
     r.ty *= scale;
     self_mi = current_coarse_self_mi_;
   } else {
-    r = register_translation(current_, key.prepared->reference, opts, guess, &workspace_);
+    r = register_translation(current_, key.prepared->reference, opts, guess, &lane.workspace);
   }
   key.last = Translation{r.tx, r.ty};
   key.registered_frame = frame_;
   Comparison c = to_comparison(r, self_mi, mode);
   if (mode == RegistrationMode::kCoarse && options_.zoom_compensation &&
       options_.zoom_in_switching) {
-    (void)track_zoom(key);
+    (void)track_zoom(key, lane);
     c.mi_zoomed = std::max(c.mi, key.zoom_mi);
   }
   return c;
@@ -247,7 +257,7 @@ Comparison MiComparator::compare_references(std::size_t a, std::size_t b) {
   const Key& from = keys_.at(a);
   const RegistrationResult r =
       register_translation(from.prepared->image, keys_.at(b).prepared->reference, options_.fine,
-                           Translation{}, &workspace_);
+                           Translation{}, &lanes_[0].workspace);
   return to_comparison(r, self_mutual_information(from.prepared->image, options_.bins),
                        RegistrationMode::kFine);
 }
@@ -269,7 +279,7 @@ constexpr double kMaxZoom = 2.0;
 
 }  // namespace
 
-Translation MiComparator::track_zoom(Key& key) {
+Translation MiComparator::track_zoom(Key& key, Lane& lane) {
   const double scale = std::ldexp(1.0, coarse_level_);
   if (key.zoom_frame == frame_)  // already tracked on this frame
     return Translation{key.zoomed->tx * scale, key.zoomed->ty * scale};
@@ -288,9 +298,9 @@ Translation MiComparator::track_zoom(Key& key) {
   // translation carried over (a registration there only when that neighbour wins), unless the
   // switching rule uses the zoomed MI.
   const auto register_at = [&](double zoom, const Translation& guess) {
-    cv::warpAffine(current, zoomed_, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
+    cv::warpAffine(current, lane.zoomed, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
                    cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    return register_translation(zoomed_, reference, options_.coarse, guess, &workspace_);
+    return register_translation(lane.zoomed, reference, options_.coarse, guess, &lane.workspace);
   };
   const RegistrationResult here = register_at(key.zoom, *key.zoomed);
   double best_mi = here.mi;
@@ -311,9 +321,9 @@ Translation MiComparator::track_zoom(Key& key) {
       if (mi > best_mi)
         best = Translation{r.tx, r.ty};
     } else {
-      cv::warpAffine(current, zoomed_, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
+      cv::warpAffine(current, lane.zoomed, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
                      cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-      mi = reference.mi(zoomed_, here.tx * factor, here.ty * factor);
+      mi = reference.mi(lane.zoomed, here.tx * factor, here.ty * factor);
     }
     if (mi > best_mi) {
       best_mi = mi;
@@ -337,26 +347,31 @@ Translation MiComparator::track_zoom(Key& key) {
 OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
   if (current_.empty())
     throw std::logic_error("MiComparator: derivatives before set_current");
-  Key& key = keys_.at(reference);
+  (void)keys_.at(reference);
+  return omega_on(reference, lanes_[0]);
+}
+
+OmegaDerivatives MiComparator::omega_on(std::size_t reference, Lane& lane) {
+  Key& key = keys_[reference];
   const cv::Mat* current = &current_omega_level_;
   double offset_rad = 0.0;
   if (options_.omega_at_registration) {
     if (key.registered_frame != frame_)
-      (void)compare(reference, RegistrationMode::kCoarse);
+      (void)compare_on(reference, RegistrationMode::kCoarse, lane);
     // Turning left moves content right: a key image whose content sits at +tx from the current
     // content is reached by turning left by atan(tx / fx).
     double zoom = 1.0;
     Translation t = *key.last;
     if (options_.zoom_compensation) {
-      t = track_zoom(key);  // once per frame: compare may have done it for the switching rule
+      t = track_zoom(key, lane);  // once per frame: compare may have done it for switching
       zoom = key.zoom;
     }
     const double scale = std::ldexp(1.0, -omega_level_);
     const CameraIntrinsics level_camera = camera_.scaled(scale);
-    cv::warpAffine(current_omega_level_, shifted_,
+    cv::warpAffine(current_omega_level_, lane.shifted,
                    zoom_shift(zoom, level_camera.cx, level_camera.cy, t.tx * scale, t.ty * scale),
                    current_omega_level_.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    current = &shifted_;
+    current = &lane.shifted;
     offset_rad = std::atan(t.tx / camera_.fx);
   }
   const RotationDerivatives d =
@@ -367,6 +382,72 @@ OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
   // the Hessian at alignment, computed on the key image: always negative, it turns eq. (25) into
   // a Gauss-Newton step whose direction is the gradient's.
   return OmegaDerivatives{d.mi, d.gradient, d.reference_hessian, offset_rad};
+}
+
+template <class First, class Second>
+void MiComparator::run_pair(bool parallel, First&& first, Second&& second) {
+  if (!parallel) {
+    first();
+    second();
+    return;
+  }
+  if (!worker_)
+    worker_ = std::make_unique<internal::TaskThread>();
+  worker_->start(std::forward<First>(first));
+  // The worker's task uses lane 1 and its key: wait for it even when this side throws.
+  try {
+    second();
+  } catch (...) {
+    try {
+      worker_->wait();
+    } catch (...) {  // the first failure is the one reported
+    }
+    throw;
+  }
+  worker_->wait();
+}
+
+std::pair<Comparison, std::optional<Comparison>> MiComparator::compare_pair(
+    std::size_t a, std::optional<std::size_t> b, RegistrationMode mode) {
+  if (current_.empty())
+    throw std::logic_error("MiComparator: compare before set_current");
+  (void)keys_.at(a);
+  if (!b)
+    return {compare_on(a, mode, lanes_[0]), std::nullopt};
+  (void)keys_.at(*b);
+  // Independent unless one starts from the other's registration of this frame, or both are one.
+  const bool parallel = options_.parallel_pairs && a != *b &&
+                        !(*b == a + 1 && reads_predecessor(*b, mode)) &&
+                        !(a == *b + 1 && reads_predecessor(a, mode));
+  Comparison first;
+  Comparison second;
+  run_pair(
+      parallel, [&] { first = compare_on(a, mode, lanes_[1]); },
+      [&] { second = compare_on(*b, mode, lanes_[0]); });
+  return {first, second};
+}
+
+std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> MiComparator::omega_derivatives_pair(
+    std::size_t a, std::optional<std::size_t> b) {
+  if (current_.empty())
+    throw std::logic_error("MiComparator: derivatives before set_current");
+  (void)keys_.at(a);
+  if (!b)
+    return {omega_on(a, lanes_[0]), std::nullopt};
+  (void)keys_.at(*b);
+  // A key not registered on this frame is registered first (compare_on), maybe from its
+  // predecessor's registration.
+  const auto reads = [&](std::size_t k) {
+    return options_.omega_at_registration && keys_[k].registered_frame != frame_ &&
+           reads_predecessor(k, RegistrationMode::kCoarse);
+  };
+  const bool parallel = options_.parallel_pairs && a != *b && !(*b == a + 1 && reads(*b)) &&
+                        !(a == *b + 1 && reads(a));
+  OmegaDerivatives first;
+  OmegaDerivatives second;
+  run_pair(
+      parallel, [&] { first = omega_on(a, lanes_[1]); }, [&] { second = omega_on(*b, lanes_[0]); });
+  return {first, second};
 }
 
 }  // namespace minav::navigation

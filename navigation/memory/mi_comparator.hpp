@@ -8,6 +8,7 @@
 
 #include "navigation/camera_intrinsics.hpp"
 #include "navigation/memory/image_comparator.hpp"
+#include "navigation/memory/task_thread.hpp"
 #include "navigation/mi/mutual_information.hpp"
 #include "navigation/registration/registration.hpp"
 
@@ -65,6 +66,9 @@ struct MiComparatorOptions {
   /// then kicks the ω law on the switch frame. It searches around the guess first: +-12 x +-4 px
   /// of the reduced image (160 px wide: about 65 evaluations at its 80 px search level).
   RegistrationOptions coarse_first = coarse_searching();
+  /// compare_pair() and omega_derivatives_pair() register I_N and I_NN on two threads where
+  /// neither depends on the other (the results are the same bits either way).
+  bool parallel_pairs = true;
 
   /// The default `track` options: fine() with a +-24 x +-8 px search and a 0.05 px tolerance.
   [[nodiscard]] static RegistrationOptions tracking();
@@ -126,6 +130,10 @@ class MiComparator final : public ImageComparator {
   [[nodiscard]] Comparison compare(std::size_t reference, RegistrationMode mode) override;
   [[nodiscard]] Comparison compare_references(std::size_t a, std::size_t b) override;
   [[nodiscard]] OmegaDerivatives omega_derivatives(std::size_t reference) override;
+  [[nodiscard]] std::pair<Comparison, std::optional<Comparison>> compare_pair(
+      std::size_t a, std::optional<std::size_t> b, RegistrationMode mode) override;
+  [[nodiscard]] std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> omega_derivatives_pair(
+      std::size_t a, std::optional<std::size_t> b) override;
 
   /// MI(I_a, I_a) of the current frame, in nats.
   [[nodiscard]] double current_self_mi() const { return current_self_mi_; }
@@ -142,28 +150,43 @@ class MiComparator final : public ImageComparator {
     double zoom_mi = 0.0;               // MI at that zoom
   };
 
+  // The scratch buffers of one thread's comparisons.
+  struct Lane {
+    RegistrationWorkspace workspace;
+    cv::Mat shifted;  // the current image at the ω level, shifted
+    cv::Mat zoomed;   // the current image at the coarse level, zoomed
+  };
+
   void check_image(const cv::Mat& image, const char* what) const;
   Comparison to_comparison(const RegistrationResult& r, double self_mi,
                            RegistrationMode mode) const;
-  Translation initial_guess(std::size_t k, RegistrationMode mode);
+  [[nodiscard]] bool recent(const Key& key) const;
+  Translation initial_guess(std::size_t k, RegistrationMode mode, Lane& lane);
+  Comparison compare_on(std::size_t reference, RegistrationMode mode, Lane& lane);
+  OmegaDerivatives omega_on(std::size_t reference, Lane& lane);
   // Tracks the key image's zoom on this frame (zoom_compensation), once per frame; returns the
   // translation in full-resolution pixels after the zoom.
-  Translation track_zoom(Key& key);
+  Translation track_zoom(Key& key, Lane& lane);
+  // Whether a comparison of key k on this frame (compare, or omega_derivatives when `compares`)
+  // reads the state of key k - 1: its start is composed through the predecessor.
+  [[nodiscard]] bool reads_predecessor(std::size_t k, RegistrationMode mode) const;
+  // Runs first() on the worker thread and second() here, or both here in order.
+  template <class First, class Second>
+  void run_pair(bool parallel, First&& first, Second&& second);
 
   CameraIntrinsics camera_;
   MiComparatorOptions options_;
   // A deque: adding a key image never moves (copies) the prepared ones. cv::Mat's move is not
   // noexcept, so a std::vector would copy every ReferenceImage on each reallocation.
   std::deque<Key> keys_;
-  RegistrationWorkspace workspace_;
+  Lane lanes_[2];  // 0: this thread; 1: the worker of the pairs
+  std::unique_ptr<internal::TaskThread> worker_;
   cv::Mat current_;
   cv::Mat current_omega_level_;  // current image at the ω level
   cv::Mat current_coarse_;       // current image at the coarse level
   double current_coarse_self_mi_ = 0.0;
   int coarse_level_ = 0;  // pyramid level of the coarse registrations
   CameraIntrinsics coarse_camera_;
-  cv::Mat shifted_;      // scratch: the current image at the ω level, shifted
-  cv::Mat zoomed_;       // scratch: the current image at the coarse level, zoomed
   int omega_level_ = 0;  // effective ω level
   double current_self_mi_ = 0.0;
   long frame_ = -1;

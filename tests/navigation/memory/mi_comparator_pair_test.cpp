@@ -1,0 +1,117 @@
+// I_N and I_NN compared on two threads give the same bits as one after the other.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "tests/navigation/panorama_map.hpp"
+
+namespace minav::navigation {
+namespace {
+
+using testing::PanoramaPath;
+using testing::PanoramaViews;
+
+void expect_same(const Comparison& a, const Comparison& b, int frame) {
+  EXPECT_EQ(a.mi, b.mi) << "frame " << frame;
+  EXPECT_EQ(a.nmi, b.nmi) << "frame " << frame;
+  EXPECT_EQ(a.tx_px, b.tx_px) << "frame " << frame;
+  EXPECT_EQ(a.ty_px, b.ty_px) << "frame " << frame;
+  EXPECT_EQ(a.converged, b.converged) << "frame " << frame;
+  EXPECT_EQ(std::isnan(a.mi_zoomed), std::isnan(b.mi_zoomed)) << "frame " << frame;
+  if (!std::isnan(a.mi_zoomed)) {
+    EXPECT_EQ(a.mi_zoomed, b.mi_zoomed) << "frame " << frame;
+  }
+}
+
+void expect_same(const OmegaDerivatives& a, const OmegaDerivatives& b, int frame) {
+  EXPECT_EQ(a.mi, b.mi) << "frame " << frame;
+  EXPECT_EQ(a.gradient, b.gradient) << "frame " << frame;
+  EXPECT_EQ(a.hessian, b.hessian) << "frame " << frame;
+  EXPECT_EQ(a.offset_rad, b.offset_rad) << "frame " << frame;
+}
+
+void check_pairs_match(bool zoom_in_switching) {
+  const PanoramaViews views;
+  const PanoramaPath path;
+  const KeyImageMap map = testing::map_panorama_path(views);
+  ASSERT_GE(map.key_images.size(), 4u);
+  MiComparatorOptions options;
+  options.zoom_in_switching = zoom_in_switching;
+  options.parallel_pairs = true;
+  MiComparator two(views.camera(), options);
+  options.parallel_pairs = false;
+  MiComparator one(views.camera(), options);
+  for (const KeyImage& key : map.key_images) {
+    two.add_reference(key.image);
+    one.add_reference(key.image);
+  }
+  // The pair moves along the memory as a navigator's would: a new I_NN every few frames (its
+  // start is composed through I_N: compared after it), a key image far away now and then (no
+  // warm start at all), and the last key image alone.
+  std::size_t next = 0;
+  for (int frame = 0; frame < PanoramaPath::kFrames; frame += 2) {
+    const cv::Mat image = testing::path_view(views, path, frame, 0.01 * (frame % 5 - 2));
+    two.set_current(image);
+    one.set_current(image);
+    while (next + 1 < map.key_images.size() &&
+           map.key_images[next + 1].source_frame <= static_cast<std::size_t>(frame)) {
+      ++next;
+    }
+    std::optional<std::size_t> next_next;
+    if (next + 1 < map.key_images.size())
+      next_next = next + 1;
+    if (frame % 14 == 6 && next + 3 < map.key_images.size())
+      next_next = next + 3;
+    const auto [c2, cc2] = two.compare_pair(next, next_next, RegistrationMode::kCoarse);
+    const auto [c1, cc1] = one.compare_pair(next, next_next, RegistrationMode::kCoarse);
+    expect_same(c2, c1, frame);
+    ASSERT_EQ(cc2.has_value(), cc1.has_value());
+    if (cc2)
+      expect_same(*cc2, *cc1, frame);
+    // After a switch the derivatives of a key image not yet registered on this frame.
+    std::optional<std::size_t> omega_nn = next_next;
+    if (frame % 10 == 4 && next + 2 < map.key_images.size())
+      omega_nn = next + 2;
+    const auto [d2, dd2] = two.omega_derivatives_pair(next, omega_nn);
+    const auto [d1, dd1] = one.omega_derivatives_pair(next, omega_nn);
+    expect_same(d2, d1, frame);
+    ASSERT_EQ(dd2.has_value(), dd1.has_value());
+    if (dd2)
+      expect_same(*dd2, *dd1, frame);
+  }
+}
+
+TEST(MiComparatorPairs, TwoThreadsGiveTheBitsOfOne) {
+  check_pairs_match(false);
+}
+
+TEST(MiComparatorPairs, TwoThreadsGiveTheBitsOfOneWithZoomInSwitching) {
+  check_pairs_match(true);
+}
+
+TEST(MiComparatorPairs, MatchTheSingleCalls) {
+  const PanoramaViews views;
+  const KeyImageMap map = testing::map_panorama_path(views);
+  MiComparator pairs(views.camera());
+  MiComparator single(views.camera());
+  for (const KeyImage& key : map.key_images) {
+    pairs.add_reference(key.image);
+    single.add_reference(key.image);
+  }
+  const cv::Mat image = testing::path_view(views, PanoramaPath{}, 3);
+  pairs.set_current(image);
+  single.set_current(image);
+  const auto [a, b] = pairs.compare_pair(0, 1, RegistrationMode::kCoarse);
+  expect_same(a, single.compare(0, RegistrationMode::kCoarse), 3);
+  ASSERT_TRUE(b.has_value());
+  expect_same(*b, single.compare(1, RegistrationMode::kCoarse), 3);
+  const auto [d, none] = pairs.omega_derivatives_pair(0, std::nullopt);
+  expect_same(d, single.omega_derivatives(0), 3);
+  EXPECT_FALSE(none.has_value());
+  EXPECT_THROW((void)pairs.compare_pair(0, map.key_images.size(), RegistrationMode::kCoarse),
+               std::out_of_range);
+}
+
+}  // namespace
+}  // namespace minav::navigation
