@@ -95,11 +95,10 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
   return internal::mi_from_joint(hist.data(), n, static_cast<double>(current.rows) * current.cols);
 }
 
-// `v`: the level's scaled intensities (width x height).
+// `v`: the level's scaled intensities (width x height); level.code has that size.
 void make_codes(ReferenceImage::Level& level, const float* v, int bins) {
   const float to_code = 255.0f / static_cast<float>(bins - 1);
-  const size_t size = static_cast<size_t>(level.width) * static_cast<size_t>(level.height);
-  level.code.resize(size);
+  const size_t size = level.code.size();
   // Rounded to the nearest code (v >= 0, no libm call: the loop vectorizes).
   uint8_t* code = level.code.data();
   for (size_t i = 0; i < size; ++i) {
@@ -110,16 +109,11 @@ void make_codes(ReferenceImage::Level& level, const float* v, int bins) {
   }
 }
 
-// Central differences with the border replicated (clamped indices).
+// Central differences with the border replicated (clamped indices), into the level's arrays
+// (every element is written).
 void derivatives(ReferenceImage::Level& level, const float* v) {
   const int w = level.width;
   const int h = level.height;
-  const size_t size = static_cast<size_t>(w) * h;
-  level.gx.assign(size, 0.0f);
-  level.gy.assign(size, 0.0f);
-  level.gxx.assign(size, 0.0f);
-  level.gxy.assign(size, 0.0f);
-  level.gyy.assign(size, 0.0f);
   const auto at = [&](int x, int y) {
     x = std::clamp(x, 0, w - 1);
     y = std::clamp(y, 0, h - 1);
@@ -181,6 +175,8 @@ double mutual_information_shifted(const cv::Mat& current, const cv::Mat& referen
   internal::scale_image(current, bins, cur_scaled);
   level.width = reference.cols;
   level.height = reference.rows;
+  std::vector<uint8_t> codes(reference.total());
+  level.code = codes;
   make_codes(level, ref_scaled.ptr<float>(0), bins);
   internal::HistogramScratch scratch;
   internal::Evaluation e;
@@ -265,6 +261,19 @@ void ReferenceImage::build(const cv::Mat& reference) {
   const int stored = stored_levels_for(reference.cols, options_.levels);
   search_level_ = stored - 1;
   levels_.resize(static_cast<size_t>(stored));
+  // One block for the arrays of every level: level l is ceil(w / 2^l) x ceil(h / 2^l).
+  const auto rotation_at = [&](int l) {
+    return has_intrinsics_ && (options_.rotation_level == ReferenceOptions::kAllLevels ||
+                               options_.rotation_level == l);
+  };
+  std::size_t bytes = 0;
+  for (int l = 0, w = reference.cols, h = reference.rows; l < stored;
+       ++l, w = (w + 1) / 2, h = (h + 1) / 2) {
+    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    bytes += internal::PixelArena::bytes_for(n, 1) +
+             (rotation_at(l) ? 7 : 5) * internal::PixelArena::bytes_for(n, sizeof(float));
+  }
+  arena_ = internal::PixelArena(bytes);
   for (int l = 0; l < stored; ++l) {
     if (l > 0) {
       cv::Mat down;
@@ -274,12 +283,17 @@ void ReferenceImage::build(const cv::Mat& reference) {
     Level& level = levels_[static_cast<size_t>(l)];
     level.width = scaled.cols;
     level.height = scaled.rows;
+    const std::size_t n = scaled.total();
+    level.code = arena_.take<uint8_t>(n);
+    level.gx = arena_.take<float>(n);
+    level.gy = arena_.take<float>(n);
+    level.gxx = arena_.take<float>(n);
+    level.gxy = arena_.take<float>(n);
+    level.gyy = arena_.take<float>(n);
     const float* v = scaled.ptr<float>(0);
     make_codes(level, v, options_.bins);
     derivatives(level, v);
-    const bool rotation =
-        options_.rotation_level == ReferenceOptions::kAllLevels || options_.rotation_level == l;
-    if (has_intrinsics_ && rotation) {
+    if (rotation_at(l)) {
       const CameraIntrinsics k = level_intrinsics(intrinsics_, l);
       level.xn.resize(static_cast<size_t>(level.width));
       level.yn.resize(static_cast<size_t>(level.height));
@@ -291,8 +305,8 @@ void ReferenceImage::build(const cv::Mat& reference) {
       }
       // The key is sampled at w_{-theta}(x) = x - theta L + theta^2 / 2 H (eq. 22-23 with
       // L = [-(1 + x^2), -xy], H = [2x(1 + x^2), y(1 + 2x^2)]), here in pixels of this level.
-      level.rot_j.resize(level.code.size());
-      level.rot_s.resize(level.code.size());
+      level.rot_j = arena_.take<float>(n);
+      level.rot_s = arena_.take<float>(n);
       for (int y = 0; y < level.height; ++y) {
         const double yn = level.yn[static_cast<size_t>(y)];
         for (int x = 0; x < level.width; ++x) {

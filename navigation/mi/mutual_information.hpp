@@ -21,9 +21,11 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <opencv2/core/mat.hpp>
+#include <span>
 #include <vector>
 
 #include "navigation/camera_intrinsics.hpp"
+#include "navigation/mi/arena.hpp"
 
 namespace minav::navigation {
 
@@ -135,21 +137,22 @@ class ReferenceImage {
   [[nodiscard]] TranslationDerivatives translation_derivatives(const cv::Mat& current, double tx,
                                                                double ty, int level = 0) const;
 
-  /// Implementation data of one pyramid level (public for the registration code and tests).
+  /// Implementation data of one pyramid level (public for the registration code and tests). The
+  /// per-pixel arrays live in the reference's one block of memory (internal::PixelArena).
   struct Level {
     int width = 0;
     int height = 0;
     /// Gray code of each pixel: the intensity scaled to [0, bins - 1] (v) rounded to the nearest
     /// of 256 levels, c = v 255 / (bins - 1) (exact at level 0 for an 8-bit image); the
     /// histograms use it.
-    std::vector<uint8_t> code;
-    std::vector<float> gx, gy;         ///< dv/du, dv/dv (central differences, pixels).
-    std::vector<float> gxx, gxy, gyy;  ///< Second derivatives of v.
-    std::vector<float> xn, yn;         ///< Normalized coordinates per column / row (intrinsics).
+    std::span<uint8_t> code;
+    std::span<float> gx, gy;         ///< dv/du, dv/dv (central differences, pixels).
+    std::span<float> gxx, gxy, gyy;  ///< Second derivatives of v.
+    std::vector<float> xn, yn;       ///< Normalized coordinates per column / row (intrinsics).
     /// Per pixel dv/dtheta = grad v . L and d2v/dtheta2 = L^T (Hessian of v) L + grad v . H
     /// (eq. 16-17 with L, H of eq. 22-23 in pixels of this level; intrinsics only, and only at
     /// ReferenceOptions::rotation_level when that is set).
-    std::vector<float> rot_j, rot_s;
+    std::span<float> rot_j, rot_s;
     /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of this level), both
     /// sides binned from the gray codes (exact at level 0 of an 8-bit image).
     Eigen::Matrix2d self_translation_hessian = Eigen::Matrix2d::Zero();
@@ -171,6 +174,7 @@ class ReferenceImage {
   ReferenceOptions options_;
   CameraIntrinsics intrinsics_;
   bool has_intrinsics_ = false;
+  internal::PixelArena arena_;  // the per-pixel arrays of every level
   std::vector<Level> levels_;
   double self_mi_ = 0.0;
   int search_level_ = 0;

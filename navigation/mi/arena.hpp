@@ -1,0 +1,50 @@
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+namespace minav::navigation::internal {
+
+/// One zeroed block of memory that the arrays of a prepared reference image are carved from.
+/// A block of a few megabytes comes from the kernel directly, aligned to 2 MiB and advised for
+/// transparent huge pages: a key image is touched once, right after it is built, and with 4 kB
+/// pages that first touch costs one page fault per 4 kB (a few thousand per key image at
+/// 640 x 480, more than building its arrays). Move-only; the memory never moves, so the spans
+/// handed out stay valid when the arena is moved.
+class PixelArena {
+ public:
+  PixelArena() = default;
+  /// A zeroed block of `bytes` bytes.
+  explicit PixelArena(std::size_t bytes);
+  ~PixelArena();
+  PixelArena(PixelArena&& other) noexcept;
+  PixelArena& operator=(PixelArena&& other) noexcept;
+  PixelArena(const PixelArena&) = delete;
+  PixelArena& operator=(const PixelArena&) = delete;
+
+  /// Bytes to reserve for an array of `count` elements of `size` bytes (with its alignment).
+  [[nodiscard]] static std::size_t bytes_for(std::size_t count, std::size_t size) {
+    return (count * size + kAlignment - 1) / kAlignment * kAlignment;
+  }
+
+  /// The next `count` elements of the block (zeroed, 64-byte aligned). Throws std::logic_error
+  /// when the block is exhausted.
+  template <class T>
+  [[nodiscard]] std::span<T> take(std::size_t count) {
+    return std::span<T>(static_cast<T*>(take_bytes(bytes_for(count, sizeof(T)))), count);
+  }
+
+  static constexpr std::size_t kAlignment = 64;
+
+ private:
+  void* take_bytes(std::size_t bytes);
+  void release() noexcept;
+
+  std::byte* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t used_ = 0;
+  void* mapping_ = nullptr;  // the mmap'd region when the block is one (else data_ is calloc'd)
+  std::size_t mapping_size_ = 0;
+};
+
+}  // namespace minav::navigation::internal
