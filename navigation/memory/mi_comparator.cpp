@@ -150,13 +150,22 @@ void MiComparator::set_current(const cv::Mat& image) {
   image.copyTo(current_);
   ++frame_;
   current_self_mi_ = self_mutual_information(current_, options_.bins);
-  // The same reduction as the references' pyramid (cv::pyrDown), so the sizes agree.
-  current_omega_level_ = reduce(current_, omega_level_);
+  reduced_ready_ = false;  // reduced on first need: fine comparisons (mapping) never need them
+}
+
+void MiComparator::ensure_reduced() {
+  if (reduced_ready_)
+    return;
+  // The same reduction as the references' pyramid (cv::pyrDown), so the sizes agree; the ω level
+  // continues the coarse level's reduction when it is below it.
   if (coarse_level_ > 0) {
-    current_coarse_ =
-        coarse_level_ == omega_level_ ? current_omega_level_ : reduce(current_, coarse_level_);
+    current_coarse_ = reduce(current_, coarse_level_);
     current_coarse_self_mi_ = self_mutual_information(current_coarse_, options_.bins);
   }
+  current_omega_level_ = coarse_level_ > 0 && omega_level_ >= coarse_level_
+                             ? reduce(current_coarse_, omega_level_ - coarse_level_)
+                             : reduce(current_, omega_level_);
+  reduced_ready_ = true;
 }
 
 bool MiComparator::recent(const Key& key) const {
@@ -203,6 +212,8 @@ Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
   if (current_.empty())
     throw std::logic_error("MiComparator: compare before set_current");
   (void)keys_.at(reference);
+  if (mode == RegistrationMode::kCoarse)
+    ensure_reduced();
   return compare_on(reference, mode, lanes_[0]);
 }
 
@@ -348,6 +359,7 @@ OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
   if (current_.empty())
     throw std::logic_error("MiComparator: derivatives before set_current");
   (void)keys_.at(reference);
+  ensure_reduced();
   return omega_on(reference, lanes_[0]);
 }
 
@@ -412,6 +424,8 @@ std::pair<Comparison, std::optional<Comparison>> MiComparator::compare_pair(
   if (current_.empty())
     throw std::logic_error("MiComparator: compare before set_current");
   (void)keys_.at(a);
+  if (mode == RegistrationMode::kCoarse)
+    ensure_reduced();
   if (!b)
     return {compare_on(a, mode, lanes_[0]), std::nullopt};
   (void)keys_.at(*b);
@@ -432,6 +446,7 @@ std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> MiComparator::omega
   if (current_.empty())
     throw std::logic_error("MiComparator: derivatives before set_current");
   (void)keys_.at(a);
+  ensure_reduced();
   if (!b)
     return {omega_on(a, lanes_[0]), std::nullopt};
   (void)keys_.at(*b);

@@ -158,6 +158,9 @@ class MiComparator final : public ImageComparator {
   };
 
   void check_image(const cv::Mat& image, const char* what) const;
+  // Computes the current image's reduced copies (coarse and ω levels) once per frame; called
+  // before any comparison that may use them is dispatched, so the threads only read them.
+  void ensure_reduced();
   Comparison to_comparison(const RegistrationResult& r, double self_mi,
                            RegistrationMode mode) const;
   [[nodiscard]] bool recent(const Key& key) const;
@@ -185,6 +188,7 @@ class MiComparator final : public ImageComparator {
   cv::Mat current_omega_level_;  // current image at the ω level
   cv::Mat current_coarse_;       // current image at the coarse level
   double current_coarse_self_mi_ = 0.0;
+  bool reduced_ready_ = false;
   int coarse_level_ = 0;  // pyramid level of the coarse registrations
   CameraIntrinsics coarse_camera_;
   int omega_level_ = 0;  // effective ω level
