@@ -56,10 +56,10 @@ InitialLocalization localize_initially(ImageComparator& comparator, BracketRule 
   const std::size_t count = comparator.reference_count();
   std::vector<double> mi(count);
   std::vector<double> nmi(count);
+  const std::vector<Comparison> all = comparator.compare_all(RegistrationMode::kFine);
   for (std::size_t k = 0; k < count; ++k) {
-    const Comparison c = comparator.compare(k, RegistrationMode::kFine);
-    mi[k] = c.mi;
-    nmi[k] = c.nmi;
+    mi[k] = all.at(k).mi;
+    nmi[k] = all.at(k).nmi;
   }
   InitialLocalization result = bracket_from_mi(mi);
   const std::size_t best = result.best;

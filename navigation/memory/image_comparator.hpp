@@ -5,6 +5,7 @@
 #include <opencv2/core/mat.hpp>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace minav::navigation {
 
@@ -75,6 +76,15 @@ class ImageComparator {
     if (b)
       second = compare(*b, mode);
     return {first, second};
+  }
+
+  /// compare(k, mode) for every reference k in order (the initial localization), with the same
+  /// freedom and the same guarantee as compare_pair().
+  [[nodiscard]] virtual std::vector<Comparison> compare_all(RegistrationMode mode) {
+    std::vector<Comparison> out;
+    for (std::size_t k = 0; k < reference_count(); ++k)
+      out.push_back(compare(k, mode));
+    return out;
   }
 
   /// omega_derivatives(a), then omega_derivatives(*b) when b is given, with the same freedom and

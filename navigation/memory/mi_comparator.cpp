@@ -465,4 +465,30 @@ std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> MiComparator::omega
   return {first, second};
 }
 
+std::vector<Comparison> MiComparator::compare_all(RegistrationMode mode) {
+  if (current_.empty())
+    throw std::logic_error("MiComparator: compare before set_current");
+  if (mode == RegistrationMode::kCoarse)
+    ensure_reduced();
+  std::vector<Comparison> out(keys_.size());
+  // Fine: each start is the key image's own (initial_guess), so the odd key images go to the
+  // worker and the even ones stay here. Coarse starts may chain: in order, here.
+  if (!options_.parallel_pairs || mode == RegistrationMode::kCoarse || keys_.size() < 2) {
+    for (std::size_t k = 0; k < keys_.size(); ++k)
+      out[k] = compare_on(k, mode, lanes_[0]);
+    return out;
+  }
+  run_pair(
+      true,
+      [&] {
+        for (std::size_t k = 1; k < keys_.size(); k += 2)
+          out[k] = compare_on(k, mode, lanes_[1]);
+      },
+      [&] {
+        for (std::size_t k = 0; k < keys_.size(); k += 2)
+          out[k] = compare_on(k, mode, lanes_[0]);
+      });
+  return out;
+}
+
 }  // namespace minav::navigation

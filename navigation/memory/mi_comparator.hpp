@@ -5,6 +5,7 @@
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <optional>
+#include <vector>
 
 #include "navigation/camera_intrinsics.hpp"
 #include "navigation/memory/image_comparator.hpp"
@@ -67,7 +68,8 @@ struct MiComparatorOptions {
   /// of the reduced image (160 px wide: about 65 evaluations at its 80 px search level).
   RegistrationOptions coarse_first = coarse_searching();
   /// compare_pair() and omega_derivatives_pair() register I_N and I_NN on two threads where
-  /// neither depends on the other (the results are the same bits either way).
+  /// neither depends on the other, compare_all() in fine mode shares the key images between two
+  /// threads (the results are the same bits either way).
   bool parallel_pairs = true;
 
   /// The default `track` options: fine() with a +-24 x +-8 px search and a 0.05 px tolerance.
@@ -134,6 +136,9 @@ class MiComparator final : public ImageComparator {
       std::size_t a, std::optional<std::size_t> b, RegistrationMode mode) override;
   [[nodiscard]] std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> omega_derivatives_pair(
       std::size_t a, std::optional<std::size_t> b) override;
+  /// Fine comparisons never start from another key image's registration: with parallel_pairs
+  /// the key images are shared between two threads (the initial localization).
+  [[nodiscard]] std::vector<Comparison> compare_all(RegistrationMode mode) override;
 
   /// MI(I_a, I_a) of the current frame, in nats.
   [[nodiscard]] double current_self_mi() const { return current_self_mi_; }

@@ -90,6 +90,33 @@ TEST(MiComparatorPairs, TwoThreadsGiveTheBitsOfOneWithZoomInSwitching) {
   check_pairs_match(true);
 }
 
+TEST(MiComparatorPairs, AllKeyImagesOnTwoThreadsGiveTheBitsOfOne) {
+  const PanoramaViews views;
+  const KeyImageMap map = testing::map_panorama_path(views);
+  MiComparatorOptions options;
+  MiComparator two(views.camera(), options);
+  options.parallel_pairs = false;
+  MiComparator one(views.camera(), options);
+  for (const KeyImage& key : map.key_images) {
+    two.add_reference(key.image);
+    one.add_reference(key.image);
+  }
+  for (const int frame : {7, 8, 40}) {
+    const cv::Mat image = testing::path_view(views, PanoramaPath{}, frame, 0.02);
+    two.set_current(image);
+    one.set_current(image);
+    for (const RegistrationMode mode : {RegistrationMode::kFine, RegistrationMode::kCoarse}) {
+      const std::vector<Comparison> a = two.compare_all(mode);
+      std::vector<Comparison> b;
+      for (std::size_t k = 0; k < map.key_images.size(); ++k)
+        b.push_back(one.compare(k, mode));
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t k = 0; k < a.size(); ++k)
+        expect_same(a[k], b[k], frame);
+    }
+  }
+}
+
 TEST(MiComparatorPairs, MatchTheSingleCalls) {
   const PanoramaViews views;
   const KeyImageMap map = testing::map_panorama_path(views);
