@@ -78,6 +78,22 @@ class ImageComparator {
     return {first, second};
   }
 
+  /// Two consecutive frames against one reference (key-image selection): set_current(first),
+  /// compare(reference, mode), set_current(second), compare(reference, mode); `second` stays the
+  /// current image. An implementation may register both at once, the second from the start the
+  /// first had (not from the first's result): the results may then differ in the last bits from
+  /// the calls one after the other, but they are the same on every run.
+  [[nodiscard]] virtual std::pair<Comparison, Comparison> compare_frames(const cv::Mat& first,
+                                                                         const cv::Mat& second,
+                                                                         std::size_t reference,
+                                                                         RegistrationMode mode) {
+    set_current(first);
+    const Comparison a = compare(reference, mode);
+    set_current(second);
+    const Comparison b = compare(reference, mode);
+    return {a, b};
+  }
+
   /// compare(k, mode) for every reference k in order (the initial localization), with the same
   /// freedom and the same guarantee as compare_pair().
   [[nodiscard]] virtual std::vector<Comparison> compare_all(RegistrationMode mode) {

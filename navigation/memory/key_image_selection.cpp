@@ -31,39 +31,30 @@ void KeyImageSelector::store(const cv::Mat& image, std::size_t frame,
   map_.key_images.push_back(std::move(key));
 }
 
-bool KeyImageSelector::add_frame(const cv::Mat& image, const std::optional<KeyImagePose>& pose) {
+void KeyImageSelector::check_frame(const cv::Mat& image, std::size_t frame) const {
   if (finished_)
     throw std::logic_error("KeyImageSelector: add_frame after finish");
-  const std::size_t frame = map_.frame_count;
   if (image.empty() || image.type() != CV_8UC1 || image.cols != camera_.width ||
       image.rows != camera_.height) {
     throw InputError("frame " + std::to_string(frame) + ": expected an 8-bit gray image of " +
                      std::to_string(camera_.width) + " x " + std::to_string(camera_.height));
   }
-  ++map_.frame_count;
-  SelectionRecord record;
-  record.frame = frame;
+}
+
+bool KeyImageSelector::decide(const cv::Mat& image, const std::optional<KeyImagePose>& pose,
+                              SelectionRecord record, const Comparison& c) {
+  record.nmi = c.nmi;
+  record.heading_change_deg = std::atan(std::abs(c.tx_px) / camera_.fx) * 180.0 / std::numbers::pi;
   bool is_key = false;
-  if (frame == 0) {
-    record.reason = SelectionReason::kFirst;
+  if (!(c.nmi >= parameters_.nmi_threshold)) {  // a NaN MI counts as low
+    record.reason = SelectionReason::kLowMi;
     is_key = true;
-  } else {
-    record.key_reference = map_.key_images.size() - 1;
-    comparator_->set_current(image);
-    const Comparison c = comparator_->compare(record.key_reference, RegistrationMode::kFine);
-    record.nmi = c.nmi;
-    record.heading_change_deg =
-        std::atan(std::abs(c.tx_px) / camera_.fx) * 180.0 / std::numbers::pi;
-    if (!(c.nmi >= parameters_.nmi_threshold)) {  // a NaN MI counts as low
-      record.reason = SelectionReason::kLowMi;
-      is_key = true;
-    } else if (record.heading_change_deg > parameters_.max_heading_change_deg) {
-      record.reason = SelectionReason::kLargeTransform;
-      is_key = true;
-    }
+  } else if (record.heading_change_deg > parameters_.max_heading_change_deg) {
+    record.reason = SelectionReason::kLargeTransform;
+    is_key = true;
   }
   if (is_key) {
-    store(image, frame, pose);
+    store(image, record.frame, pose);
     last_image_.release();
   } else {
     image.copyTo(last_image_);
@@ -71,6 +62,51 @@ bool KeyImageSelector::add_frame(const cv::Mat& image, const std::optional<KeyIm
   }
   records_.push_back(record);
   return is_key;
+}
+
+bool KeyImageSelector::add_frame(const cv::Mat& image, const std::optional<KeyImagePose>& pose) {
+  const std::size_t frame = map_.frame_count;
+  check_frame(image, frame);
+  ++map_.frame_count;
+  SelectionRecord record;
+  record.frame = frame;
+  if (frame == 0) {
+    record.reason = SelectionReason::kFirst;
+    store(image, frame, pose);
+    records_.push_back(record);
+    return true;
+  }
+  record.key_reference = map_.key_images.size() - 1;
+  comparator_->set_current(image);
+  return decide(image, pose, record,
+                comparator_->compare(record.key_reference, RegistrationMode::kFine));
+}
+
+std::pair<bool, bool> KeyImageSelector::add_frames(const cv::Mat& first,
+                                                   const std::optional<KeyImagePose>& first_pose,
+                                                   const cv::Mat& second,
+                                                   const std::optional<KeyImagePose>& second_pose) {
+  const std::size_t frame = map_.frame_count;
+  check_frame(first, frame);
+  check_frame(second, frame + 1);
+  if (frame == 0) {
+    const bool a = add_frame(first, first_pose);
+    return {a, add_frame(second, second_pose)};
+  }
+  map_.frame_count += 2;
+  SelectionRecord record;
+  record.frame = frame;
+  record.key_reference = map_.key_images.size() - 1;
+  const auto [to_first, to_second] =
+      comparator_->compare_frames(first, second, record.key_reference, RegistrationMode::kFine);
+  const bool a = decide(first, first_pose, record, to_first);
+  record.frame = frame + 1;
+  if (!a)
+    return {false, decide(second, second_pose, record, to_second)};
+  // The first is the new key image: the second (the current image) is registered to it.
+  record.key_reference = map_.key_images.size() - 1;
+  return {true, decide(second, second_pose, record,
+                       comparator_->compare(record.key_reference, RegistrationMode::kFine))};
 }
 
 KeyImageMap KeyImageSelector::finish() {

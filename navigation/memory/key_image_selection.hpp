@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <opencv2/core/mat.hpp>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "navigation/camera_intrinsics.hpp"
@@ -42,6 +43,13 @@ class KeyImageSelector {
   /// Offers the next frame (8-bit gray, camera-sized); returns true when it became a key image.
   /// Throws minav::InputError for an image of the wrong type or size.
   bool add_frame(const cv::Mat& image, const std::optional<KeyImagePose>& pose = std::nullopt);
+  /// Offers the next two frames: the same rule as add_frame() on each, with both registered to
+  /// the last key image at once (ImageComparator::compare_frames) unless the first becomes a key
+  /// image, in which case the second is registered to it. Returns which became key images.
+  std::pair<bool, bool> add_frames(const cv::Mat& first,
+                                   const std::optional<KeyImagePose>& first_pose,
+                                   const cv::Mat& second,
+                                   const std::optional<KeyImagePose>& second_pose);
 
   /// Ends the sequence: the last frame becomes a key image if it is not one already. Needs at
   /// least two frames (throws minav::InputError otherwise). The selector is spent afterwards.
@@ -52,6 +60,10 @@ class KeyImageSelector {
 
  private:
   void store(const cv::Mat& image, std::size_t frame, const std::optional<KeyImagePose>& pose);
+  void check_frame(const cv::Mat& image, std::size_t frame) const;
+  // The rule applied to a registered frame; stores it when it is a key image.
+  bool decide(const cv::Mat& image, const std::optional<KeyImagePose>& pose, SelectionRecord record,
+              const Comparison& c);
 
   MappingParameters parameters_;
   CameraIntrinsics camera_;

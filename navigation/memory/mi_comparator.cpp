@@ -491,4 +491,43 @@ std::vector<Comparison> MiComparator::compare_all(RegistrationMode mode) {
   return out;
 }
 
+std::pair<Comparison, Comparison> MiComparator::compare_frames(const cv::Mat& first,
+                                                               const cv::Mat& second,
+                                                               std::size_t reference,
+                                                               RegistrationMode mode) {
+  if (!options_.parallel_pairs || mode == RegistrationMode::kCoarse)
+    return ImageComparator::compare_frames(first, second, reference, mode);
+  check_image(second, "current image");
+  (void)keys_.at(reference);
+  set_current(first);
+  Key& key = keys_[reference];
+  // Both from the start the first frame has: the previous registration if recent, else zero.
+  const RegistrationOptions& opts = recent(key) ? options_.track : options_.fine;
+  const Translation guess = initial_guess(reference, mode, lanes_[0]);
+  second.copyTo(second_);
+  RegistrationResult later;
+  double later_self_mi = 0.0;
+  RegistrationResult now;
+  run_pair(
+      true,
+      [&] {
+        later_self_mi = self_mutual_information(second_, options_.bins);
+        later = register_translation(second_, key.prepared->reference, opts, guess,
+                                     &lanes_[1].workspace);
+      },
+      [&] {
+        now = register_translation(current_, key.prepared->reference, opts, guess,
+                                   &lanes_[0].workspace);
+      });
+  const Comparison a = to_comparison(now, current_self_mi_, mode);
+  // The second frame becomes the current one, registered to the key image.
+  std::swap(current_, second_);
+  current_self_mi_ = later_self_mi;
+  ++frame_;
+  reduced_ready_ = false;
+  key.last = Translation{later.tx, later.ty};
+  key.registered_frame = frame_;
+  return {a, to_comparison(later, current_self_mi_, mode)};
+}
+
 }  // namespace minav::navigation

@@ -139,6 +139,12 @@ class MiComparator final : public ImageComparator {
   /// Fine comparisons never start from another key image's registration: with parallel_pairs
   /// the key images are shared between two threads (the initial localization).
   [[nodiscard]] std::vector<Comparison> compare_all(RegistrationMode mode) override;
+  /// In fine mode with parallel_pairs both frames are registered at once on two threads, both
+  /// from the start the first frame has; coarse mode runs them one after the other.
+  [[nodiscard]] std::pair<Comparison, Comparison> compare_frames(const cv::Mat& first,
+                                                                 const cv::Mat& second,
+                                                                 std::size_t reference,
+                                                                 RegistrationMode mode) override;
 
   /// MI(I_a, I_a) of the current frame, in nats.
   [[nodiscard]] double current_self_mi() const { return current_self_mi_; }
@@ -190,6 +196,7 @@ class MiComparator final : public ImageComparator {
   Lane lanes_[2];  // 0: this thread; 1: the worker of the pairs
   std::unique_ptr<internal::TaskThread> worker_;
   cv::Mat current_;
+  cv::Mat second_;               // compare_frames: the second frame while the first is current
   cv::Mat current_omega_level_;  // current image at the ω level
   cv::Mat current_coarse_;       // current image at the coarse level
   double current_coarse_self_mi_ = 0.0;

@@ -1,5 +1,6 @@
 #include "tools/minav/run_clients.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -127,23 +128,31 @@ void MappingSink::on_teach_frame(int frame, double t_s, const cv::Mat& gray,
 void MappingSink::work() {
   std::unique_lock lock(mutex_);
   for (;;) {
-    changed_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+    // Frames go in pairs, (0, 1), (2, 3), ...: both are registered at once on two threads. The
+    // pairing depends only on the frame numbers, so every run selects the same key images.
+    changed_.wait(lock, [&] { return closing_ || queue_.size() >= 2; });
     if (queue_.empty())
       return;  // closing, nothing left
-    Frame frame = std::move(queue_.front());
+    const std::size_t count = std::min<std::size_t>(queue_.size(), 2);
+    std::vector<Frame> frames;
+    for (std::size_t i = 0; i < count; ++i)
+      frames.push_back(std::move(queue_[i]));
     lock.unlock();
     const auto start = std::chrono::steady_clock::now();
     std::exception_ptr failure;
     try {
-      select(frame);
+      select(frames);
     } catch (...) {
       failure = std::current_exception();
     }
     const double busy = seconds_since(start);
     lock.lock();
     busy_time_s_ += busy;
-    queue_.pop_front();  // popped only once processed: an empty queue means all are done
-    spare_.push_back(std::move(frame.gray));
+    // Popped only once processed: an empty queue means all are done.
+    for (Frame& frame : frames) {
+      queue_.pop_front();
+      spare_.push_back(std::move(frame.gray));
+    }
     if (failure) {
       failure_ = failure;
       queue_.clear();
@@ -152,22 +161,36 @@ void MappingSink::work() {
   }
 }
 
-void MappingSink::select(const Frame& frame) {
-  if (!selector_->add_frame(frame.gray, frame.pose))
-    return;
-  const navigation::SelectionRecord& record = selector_->records().back();
-  engine::RunEvent event;
-  event.t_s = frame.t_s;
-  event.phase = engine::RunPhase::kMapping;
-  event.kind = engine::RunEventKind::kKeyImage;
-  event.frame = frame.index;
-  event.key_n = static_cast<int>(comparator_->reference_count()) - 1;
-  event.key_p = record.reason == navigation::SelectionReason::kFirst
-                    ? -1
-                    : static_cast<int>(record.key_reference);
-  event.mi_p = record.reason == navigation::SelectionReason::kFirst ? engine::kNoValue : record.nmi;
-  event.detail = selection_detail(record.reason);
-  events_.push_back(event);
+void MappingSink::select(const std::vector<Frame>& frames) {
+  std::vector<bool> keys;
+  if (frames.size() == 2) {
+    const auto [a, b] =
+        selector_->add_frames(frames[0].gray, frames[0].pose, frames[1].gray, frames[1].pose);
+    keys = {a, b};
+  } else {
+    keys = {selector_->add_frame(frames[0].gray, frames[0].pose)};
+  }
+  const std::vector<navigation::SelectionRecord>& records = selector_->records();
+  int key = static_cast<int>(comparator_->reference_count()) -
+            static_cast<int>(std::count(keys.begin(), keys.end(), true));
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (!keys[i])
+      continue;
+    const navigation::SelectionRecord& record = records[records.size() - frames.size() + i];
+    engine::RunEvent event;
+    event.t_s = frames[i].t_s;
+    event.phase = engine::RunPhase::kMapping;
+    event.kind = engine::RunEventKind::kKeyImage;
+    event.frame = frames[i].index;
+    event.key_n = key++;
+    event.key_p = record.reason == navigation::SelectionReason::kFirst
+                      ? -1
+                      : static_cast<int>(record.key_reference);
+    event.mi_p =
+        record.reason == navigation::SelectionReason::kFirst ? engine::kNoValue : record.nmi;
+    event.detail = selection_detail(record.reason);
+    events_.push_back(event);
+  }
 }
 
 navigation::KeyImageMap MappingSink::finish() {
@@ -175,8 +198,8 @@ navigation::KeyImageMap MappingSink::finish() {
     throw std::logic_error("MappingSink: finish called twice");
   const auto start = std::chrono::steady_clock::now();
   {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [&] { return queue_.empty(); });
+    // The worker drains the queue (a last odd frame alone) and ends.
+    const std::lock_guard lock(mutex_);
     closing_ = true;
   }
   changed_.notify_all();

@@ -73,7 +73,7 @@ class MappingSink final : public engine::TeachFrameSink {
     navigation::KeyImagePose pose;
   };
   void work();
-  void select(const Frame& frame);
+  void select(const std::vector<Frame>& frames);
 
   navigation::CameraIntrinsics camera_;
   std::unique_ptr<navigation::MiComparator> comparator_;

@@ -54,6 +54,44 @@ TEST(KeyImageSelection, LowMiTakesTheCurrentFrameAsKeyImage) {
   EXPECT_EQ(records[3].reason, SelectionReason::kNone);
 }
 
+// The same frames offered two at a time (the mapping thread's pairs) select the same key images
+// with the same records; a pair whose first frame becomes a key image registers its second to it.
+TEST(KeyImageSelection, FramesInPairsGiveTheSameSelection) {
+  MappingParameters p;
+  p.nmi_threshold = 0.5;
+  std::vector<FakeView> views = straight(23, 0.1);
+  for (int i = 10; i < 16; ++i)
+    views[static_cast<std::size_t>(i)].heading_rad = (i - 9) * 2.0 * kDeg;  // a turn
+  std::vector<SelectionRecord> single;
+  const KeyImageMap one = map_views(views, p, &single);
+
+  FakeComparator fake;
+  std::vector<cv::Mat> images;
+  for (const FakeView& v : views)
+    images.push_back(fake.image_of(v));
+  KeyImageSelector selector(p, FakeComparator::camera(), fake);
+  std::size_t i = 0;
+  int pairs_split_by_a_key = 0;
+  for (; i + 1 < images.size(); i += 2) {
+    const auto [a, b] = selector.add_frames(images[i], std::nullopt, images[i + 1], std::nullopt);
+    if (a && i > 0)
+      ++pairs_split_by_a_key;
+    (void)b;
+  }
+  if (i < images.size())
+    selector.add_frame(images[i]);
+  const KeyImageMap two = selector.finish();
+  EXPECT_EQ(two.key_frames(), one.key_frames());
+  EXPECT_GT(pairs_split_by_a_key, 0);
+  ASSERT_EQ(selector.records().size(), single.size());
+  for (std::size_t k = 0; k < single.size(); ++k) {
+    EXPECT_EQ(selector.records()[k].frame, single[k].frame);
+    EXPECT_EQ(selector.records()[k].key_reference, single[k].key_reference) << "frame " << k;
+    EXPECT_EQ(selector.records()[k].nmi, single[k].nmi) << "frame " << k;
+    EXPECT_EQ(selector.records()[k].reason, single[k].reason) << "frame " << k;
+  }
+}
+
 TEST(KeyImageSelection, LastFrameIsNotDuplicatedWhenAlreadyAKeyImage) {
   MappingParameters p;
   p.nmi_threshold = 0.5;

@@ -117,6 +117,29 @@ TEST(MiComparatorPairs, AllKeyImagesOnTwoThreadsGiveTheBitsOfOne) {
   }
 }
 
+TEST(MiComparatorPairs, MappingInPairsSelectsTheSameKeyImages) {
+  const PanoramaViews views;
+  const PanoramaPath path;
+  std::vector<SelectionRecord> single;
+  const KeyImageMap one = testing::map_panorama_path(views, {}, &single);
+  MiComparator comparator(views.camera());
+  KeyImageSelector selector(MappingParameters{}, views.camera(), comparator);
+  int i = 0;
+  for (; i + 1 < PanoramaPath::kFrames; i += 2) {
+    (void)selector.add_frames(testing::path_view(views, path, i), std::nullopt,
+                              testing::path_view(views, path, i + 1), std::nullopt);
+  }
+  if (i < PanoramaPath::kFrames)
+    (void)selector.add_frame(testing::path_view(views, path, i));
+  const KeyImageMap two = selector.finish();
+  EXPECT_EQ(two.key_frames(), one.key_frames());
+  ASSERT_EQ(selector.records().size(), single.size());
+  // The second frame of a pair starts from the registration of the frame before the pair: the
+  // same maximum, reached along another path.
+  for (std::size_t k = 0; k < single.size(); ++k)
+    EXPECT_NEAR(selector.records()[k].nmi, single[k].nmi, 1e-3) << "frame " << k;
+}
+
 TEST(MiComparatorPairs, MatchTheSingleCalls) {
   const PanoramaViews views;
   const KeyImageMap map = testing::map_panorama_path(views);
