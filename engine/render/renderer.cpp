@@ -176,7 +176,10 @@ struct Renderer::Impl {
 
   // Gray renders sample single-channel luminance textures (0.299 R + 0.587 G + 0.114 B, the
   // same weights as the output conversion; exact for white lights), colour renders RGBA8: both
-  // are llvmpipe's fast sampling formats, unlike RGB8.
+  // are llvmpipe's fast sampling formats, unlike RGB8. The luminance is stored as R16 (the 8-bit
+  // value times 257: the same normalized value): llvmpipe samples 8-bit formats on its
+  // four-channel packed path, which for a single channel costs more than its per-channel float
+  // path taken by R16 (about 6 % of a room frame).
   GLuint upload_texture(const cv::Mat& rgb, bool gray) {
     GLuint t = 0;
     gl.GenTextures(1, &t);
@@ -188,8 +191,10 @@ struct Renderer::Impl {
 
     cv::Mat data;
     if (gray) {
-      cv::cvtColor(flipped, data, cv::COLOR_RGB2GRAY);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, data.cols, data.rows, 0, GL_RED, GL_UNSIGNED_BYTE,
+      cv::Mat gray8;
+      cv::cvtColor(flipped, gray8, cv::COLOR_RGB2GRAY);
+      gray8.convertTo(data, CV_16U, 257.0);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R16, data.cols, data.rows, 0, GL_RED, GL_UNSIGNED_SHORT,
                     data.data);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_G, GL_RED);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_B, GL_RED);
@@ -349,7 +354,11 @@ struct Renderer::Impl {
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.color);
     gl.GenRenderbuffers(1, &t.depth);
     gl.BindRenderbuffer(GL_RENDERBUFFER, t.depth);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, camera.width, camera.height);
+    // 32-bit float depth: llvmpipe tests and writes it without the masking of its packed 24-bit
+    // depth + 8-bit stencil format (about 3 % of a room frame). Beyond twice the near plane
+    // (depth >= 0.5) its step is 2^-24, the same as 24 bits: about 1 mm at 30 m with near_m =
+    // 0.05, well under the 12 mm between a poster and its wall.
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, camera.width, camera.height);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw std::runtime_error("renderer: incomplete framebuffer");
