@@ -61,6 +61,8 @@ namespace minav::render::internal {
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                     \
   X(PFNGLTEXPARAMETERFPROC, TexParameterf)                     \
   X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                   \
+  X(PFNGLGETTEXIMAGEPROC, GetTexImage)                         \
+  X(PFNGLGETTEXLEVELPARAMETERIVPROC, GetTexLevelParameteriv)   \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                     \
   X(PFNGLDELETETEXTURESPROC, DeleteTextures)                   \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                 \
