@@ -210,8 +210,9 @@ struct Renderer::Impl {
   }
 
   // Gray renders sample single-channel luminance textures (0.299 R + 0.587 G + 0.114 B, the
-  // same weights as the output conversion; exact for white lights), colour renders RGBA8: both
-  // are llvmpipe's fast sampling formats, unlike RGB8.
+  // same weights as the output conversion; exact for white lights), mipmapped as R8 and stored
+  // as R16 (widen_to_r16); colour renders RGBA8. Both are llvmpipe's fast sampling formats,
+  // unlike RGB8 and, for one channel, R8.
   GLuint upload_texture(const cv::Mat& rgb, bool gray) {
     GLuint t = 0;
     gl.GenTextures(1, &t);
