@@ -61,6 +61,24 @@ struct Aggregator {
 
 constexpr int kFlushRows = 64;
 
+// Calls f(k) for k in [0, n) with four quarters of the row interleaved (k, k + n/4, k + n/2,
+// k + 3n/4, k + 1, ...). Neighbouring pixels of a smooth image often fall into the same table
+// cell, and consecutive read-modify-writes of one cell wait on each other (store-to-load
+// forwarding); pixels a quarter row apart rarely share a cell, so the scatter runs at the
+// throughput of its additions instead of their latency (low-texture images were twice as slow).
+template <class F>
+inline void for_each_interleaved(int n, F&& f) {
+  const int q = n / 4;
+  for (int k = 0; k < q; ++k) {
+    f(k);
+    f(k + q);
+    f(k + 2 * q);
+    f(k + 3 * q);
+  }
+  for (int k = 4 * q; k < n; ++k)
+    f(k);
+}
+
 // Translation, K = 2. M = 1 (value), 3 (gradient), 9 (Hessian): per pixel
 // [q, q gx, q gy, q gx^2, q gx gy, q gy^2, q gxx, q gxy, q gyy], q the sample weight.
 // Each row goes through vectorizable passes (vertical then horizontal cubic convolution, base bins,
@@ -159,7 +177,7 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
     // Rows without the second-order terms (second_step > 1) take the gradient's scatter only.
     const bool second = M > 3 && rows % second_step == 0;
     if (second) {
-      for (int k = 0; k < cols; ++k) {
+      for_each_interleaved(cols, [&](int k) {
         float* c = table + cells[k];
         const v4f wq = load4(rw + 4 * k);
         const v4f wgx = splat4(gx[k]) * wq;
@@ -173,11 +191,11 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
         add4(c + 24, gxx[k], wq);
         add4(c + 28, gxy[k], wq);
         add4(c + 32, gyy[k], wq);
-      }
+      });
       if (second_count != nullptr)
         *second_count += static_cast<double>(wrow) * col_sum;
     } else {
-      for (int k = 0; k < cols; ++k) {
+      for_each_interleaved(cols, [&](int k) {
         float* c = table + cells[k];
         const v4f wq = load4(rw + 4 * k);
         add4(c, wq);
@@ -185,7 +203,7 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
           add4(c + 4, gx[k], wq);
           add4(c + 8, gy[k], wq);
         }
-      }
+      });
     }
     count += static_cast<double>(wrow) * col_sum;
     if (++rows % kFlushRows == 0)

@@ -24,6 +24,13 @@ constexpr double kMaxStepPx = 2.0;
 // Convergence tolerance at the coarse levels, in pixels of the level.
 constexpr double kCoarseTolerancePx = 0.05;
 
+// Shortest retry after a rejected step, in pixels of the level: a shorter one ends the level.
+// Derivatives are taken on the reference (inverse compositional), so near the maximum the zero of
+// the gradient and the maximum of the sampled MI that accepts the steps differ by a few hundredths
+// of a pixel (more on low-texture pairs under an illumination change): retries that short along
+// the gradient's direction keep lowering MI, and each costs a full-resolution evaluation.
+constexpr double kMinRetryPx = 0.05;
+
 // Builds the scaled float pyramid of the current image into the workspace (no reallocation when
 // the sizes repeat).
 void build_pyramid(const cv::Mat& current, int bins, int levels, RegistrationWorkspace& ws) {
@@ -197,9 +204,11 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
         d *= radius / d.norm();
       ++it;
       // Converged: the Newton step (or the fallback step at unit gain) is this short, or the
-      // trust radius fell below twice this length after rejected steps (no nearby point along
-      // the Newton direction has a larger MI: on natural images the peak is noisy at that scale).
-      if (natural.norm() < level_tolerance || (exact && radius < 2.0 * level_tolerance) ||
+      // trust radius fell below twice this length (and below kMinRetryPx) after rejected steps
+      // (no nearby point along the Newton direction has a larger MI: on natural images the peak
+      // is noisy at that scale).
+      if (natural.norm() < level_tolerance ||
+          (exact && radius < std::max(2.0 * level_tolerance, kMinRetryPx)) ||
           (!exact && gain < 1.0 / 256.0)) {
         converged = true;
         break;

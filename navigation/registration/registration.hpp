@@ -24,7 +24,8 @@
 // shortened to the maximum of the parabola through MI and its slope along the step. Steps are
 // capped at 2 px of the level. Coarse levels stop at 0.05 px of their resolution; converged means
 // the last level stopped on `tolerance_px` (full-resolution pixels: the Newton step is that short,
-// or steps shortened below twice that length still lowered MI) before max_iterations. The current
+// or steps shortened below twice that length, and below 0.05 px of the level, still lowered MI)
+// before max_iterations. The current
 // image is sampled by cubic convolution, with a 3 px soft border so MI is continuous in the
 // translation.
 
