@@ -33,7 +33,7 @@ void alignment_hessians(const ReferenceImage::Level& ref, int bins, double* tran
     const float* gyy = ref.gyy.data() + row;
     const float* rj = rot ? ref.rot_j.data() + row : nullptr;
     const float* rs = rot ? ref.rot_s.data() + row : nullptr;
-    for (int x = 0; x < w; ++x) {
+    for_each_interleaved(w, [&](int x) {
       float* s = sums.data() + static_cast<ptrdiff_t>(code[x]) * kSums;
       add4(s, v4f{1.0f, gx[x], gy[x], gx[x] * gx[x]});
       add4(s + 4, v4f{gx[x] * gy[x], gy[x] * gy[x], gxx[x], gxy[x]});
@@ -41,7 +41,7 @@ void alignment_hessians(const ReferenceImage::Level& ref, int bins, double* tran
         add4(s + 8, v4f{gyy[x], rj[x], rj[x] * rj[x], rs[x]});
       else
         s[8] += gyy[x];
-    }
+    });
     if ((y + 1) % kFlushRows == 0 || y == h - 1) {
       for (size_t i = 0; i < sums.size(); ++i) {
         total_sums[i] += sums[i];

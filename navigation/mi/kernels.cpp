@@ -39,6 +39,55 @@ inline void cubic_weights(float t, float* w) {
   w[3] = 0.5f * t3 - 0.5f * t2;
 }
 
+#if defined(__AVX__)
+// Eight-float vectors for the row passes of an AVX build (MINAV_AVX2): the same element-wise
+// operations as their four-float counterparts of simd.hpp, so either width gives the same bits.
+#define MINAV_ROW_PASS_8 1
+using v8f = float __attribute__((vector_size(32)));
+using v8i = int __attribute__((vector_size(32)));
+
+inline v8f load8(const float* p) {
+  v8f v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline v8f splat8(float s) {
+  return v8f{s, s, s, s, s, s, s, s};
+}
+
+// Cubic B-spline weights of 8 samples (the operations of bspline_weights4).
+inline void bspline_weights8(v8f f, v8f& w0, v8f& w1, v8f& w2, v8f& w3) {
+  const v8f f2 = f * f;
+  const v8f f3 = f2 * f;
+  const v8f g = 1.0f - f;
+  w0 = g * g * g * (1.0f / 6.0f);
+  w1 = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
+  w2 = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
+  w3 = f3 * (1.0f / 6.0f);
+}
+
+// Clamps each element to [lo, hi].
+inline v8f clamp8(v8f v, float lo, float hi) {
+  v = v < lo ? splat8(lo) : v;
+  return v > hi ? splat8(hi) : v;
+}
+
+// Lanes 0-3 and 4-7.
+inline v4f low4(v8f v) {
+  return __builtin_shufflevector(v, v, 0, 1, 2, 3);
+}
+inline v4f high4(v8f v) {
+  return __builtin_shufflevector(v, v, 4, 5, 6, 7);
+}
+
+// store_transposed() of eight pixels' four weights: out[4 i + j] = column_j[i], i < 8.
+inline void store_transposed8(float* out, v8f a, v8f b, v8f c, v8f d) {
+  store_transposed(out, low4(a), low4(b), low4(c), low4(d));
+  store_transposed(out + 16, high4(a), high4(b), high4(c), high4(d));
+}
+#endif
+
 // Per-pixel accumulation by (reference gray code, current base bin): each pixel adds its 4
 // current weights times M per-pixel values (sample weight, gradients, ...) to one table row of
 // 4 * M floats; the reference's 4 Parzen weights and their derivatives, which depend only on its
@@ -50,8 +99,19 @@ struct Aggregator {
   double* td;
   int bins;
   size_t size;
-  // Float partial sums are moved to double every few rows (keeps the sums exact to ~1e-7).
+  bool first = true;
+  // Float partial sums are moved to double every few rows (keeps the sums exact to ~1e-7) and
+  // the float table is left zero (HistogramScratch's invariant); the first flush assigns, so the
+  // double table needs no clearing. Call it at least once per evaluation.
   void flush() {
+    if (first) {
+      for (size_t i = 0; i < size; ++i) {
+        td[i] = t[i];
+        t[i] = 0.0f;
+      }
+      first = false;
+      return;
+    }
     for (size_t i = 0; i < size; ++i) {
       td[i] += t[i];
       t[i] = 0.0f;
@@ -60,24 +120,6 @@ struct Aggregator {
 };
 
 constexpr int kFlushRows = 64;
-
-// Calls f(k) for k in [0, n) with four quarters of the row interleaved (k, k + n/4, k + n/2,
-// k + 3n/4, k + 1, ...). Neighbouring pixels of a smooth image often fall into the same table
-// cell, and consecutive read-modify-writes of one cell wait on each other (store-to-load
-// forwarding); pixels a quarter row apart rarely share a cell, so the scatter runs at the
-// throughput of its additions instead of their latency (low-texture images were twice as slow).
-template <class F>
-inline void for_each_interleaved(int n, F&& f) {
-  const int q = n / 4;
-  for (int k = 0; k < q; ++k) {
-    f(k);
-    f(k + q);
-    f(k + 2 * q);
-    f(k + 3 * q);
-  }
-  for (int k = 4 * q; k < n; ++k)
-    f(k);
-}
 
 // Translation, K = 2. M = 1 (value), 3 (gradient), 9 (Hessian): per pixel
 // [q, q gx, q gy, q gx^2, q gx gy, q gy^2, q gxx, q gxy, q gyy], q the sample weight.
@@ -114,8 +156,11 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
   count = 0.0;
   if (second_count != nullptr)
     *second_count = 0.0;
-  if (x_lo > x_hi || y_lo > y_hi)
+  if (x_lo > x_hi || y_lo > y_hi) {
+    // No sample: an empty table.
+    std::fill_n(scratch.table_d.begin(), static_cast<size_t>(256) * bins * 4 * M, 0.0);
     return;
+  }
   const int cols = x_hi - x_lo + 1;
   // Interior columns (border weight 1): s in [0, w - 1].
   const int xi_lo = std::max(x_lo, ax == 0.0f ? -ix : -ix + 1);
@@ -133,8 +178,8 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
     colw[k] = (x < xi_lo || x > xi_hi) ? border_weight(static_cast<float>(x + ix) + ax, w) : 1.0f;
     col_sum += colw[k];
   }
-  for (int k = cols; k < cols + 4; ++k)
-    colw[k] = 0.0f;  // padding of the last group of four
+  for (int k = cols; k < cols + 8; ++k)
+    colw[k] = 0.0f;  // padding of the last group of eight
   float* __restrict tmp = scratch.row_tmp.data();
   float* __restrict rw = scratch.row_weights.data();
   int* __restrict cells = scratch.row_cells.data();
@@ -149,10 +194,31 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
     // Vertical taps, then horizontal (the same float operations as the 4 x 4 sum per pixel).
     for (int k = 0; k < cols + 3; ++k)
       tmp[k] = wy[0] * r0[k] + wy[1] * r1[k] + wy[2] * r2[k] + wy[3] * r3[k];
-    for (int k = cols + 3; k < cols + 7; ++k)
-      tmp[k] = 0.0f;  // the vector pass below reads up to 3 columns past the row
+    for (int k = cols + 3; k < cols + 11; ++k)
+      tmp[k] = 0.0f;  // the vector pass below reads up to 10 columns past the row
     const size_t row = static_cast<size_t>(y) * w + static_cast<size_t>(x_lo);
     const uint8_t* code = ref.code.data() + row;
+#if defined(MINAV_ROW_PASS_8)
+    // Eight pixels at a time: value, base bin, weights times q, table cell.
+    for (int k = 0; k < cols; k += 8) {
+      const v8f v = clamp8(wx[0] * load8(tmp + k) + wx[1] * load8(tmp + k + 1) +
+                               wx[2] * load8(tmp + k + 2) + wx[3] * load8(tmp + k + 3),
+                           0.0f, vmax);
+      v8i b = __builtin_convertvector(v, v8i);
+      b = b > bins - 1 ? bins - 1 : b;
+      const v8f f = v - __builtin_convertvector(b, v8f);
+      const v8f q = wrow * load8(colw + k);
+      v8f w0, w1, w2, w3;
+      bspline_weights8(f, w0, w1, w2, w3);
+      store_transposed8(rw + 4 * k, q * w0, q * w1, q * w2, q * w3);
+      // Codes of the group (zero past the row: those lanes carry weight 0 and are not scattered).
+      v8i c = {0, 0, 0, 0, 0, 0, 0, 0};
+      for (int j = 0; j < 8 && k + j < cols; ++j)
+        c[j] = code[k + j];
+      const v8i cell = (c * bins + b) * (4 * M);
+      std::memcpy(cells + k, &cell, sizeof cell);
+    }
+#else
     // Four pixels at a time: value, base bin, weights times q, table cell.
     for (int k = 0; k < cols; k += 4) {
       const v4f v = clamp4(wx[0] * load4(tmp + k) + wx[1] * load4(tmp + k + 1) +
@@ -165,10 +231,14 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
       v4f w0, w1, w2, w3;
       bspline_weights4(f, w0, w1, w2, w3);
       store_transposed(rw + 4 * k, q * w0, q * w1, q * w2, q * w3);
-      const v4i c = {code[k], code[k + 1], code[k + 2], code[k + 3]};
+      // Codes of the group (zero past the row: those lanes carry weight 0 and are not scattered).
+      v4i c = {0, 0, 0, 0};
+      for (int j = 0; j < 4 && k + j < cols; ++j)
+        c[j] = code[k + j];
       const v4i cell = (c * bins + b) * (4 * M);
       std::memcpy(cells + k, &cell, sizeof cell);
     }
+#endif
     const float* gx = ref.gx.data() + row;
     const float* gy = ref.gy.data() + row;
     const float* gxx = ref.gxx.data() + row;
@@ -275,18 +345,18 @@ void HistogramScratch::ensure(int bins, int stride, int values) {
     table.resize(tsize);
   if (table_d.size() < tsize)
     table_d.resize(tsize);
-  std::fill(table.begin(), table.begin() + static_cast<ptrdiff_t>(tsize), 0.0f);
-  std::fill(table_d.begin(), table_d.begin() + static_cast<ptrdiff_t>(tsize), 0.0);
+  // The float table is zero here: resize() zeroes new entries and every kernel's last flush
+  // clears what it used. The double table is overwritten by each kernel's first flush.
 }
 
 void HistogramScratch::ensure_rows(int width) {
   const size_t w = static_cast<size_t>(width);
-  // Room for a last group of four pixels past the width (vector passes).
-  if (row_tmp.size() < w + 8) {
-    column_weight.resize(w + 4);
-    row_tmp.resize(w + 8);
-    row_cells.resize(w + 4);
-    row_weights.resize(4 * w + 16);
+  // Room for a last group of eight pixels past the width (vector passes).
+  if (row_tmp.size() < w + 16) {
+    column_weight.resize(w + 8);
+    row_tmp.resize(w + 16);
+    row_cells.resize(w + 8);
+    row_weights.resize(4 * w + 32);
   }
 }
 

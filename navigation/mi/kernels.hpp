@@ -20,8 +20,9 @@ struct HistogramScratch {
   std::vector<float> row_tmp;        ///< Vertically interpolated row (width + 3).
   std::vector<int> row_cells;        ///< Table offsets of its pixels.
   std::vector<float> row_weights;    ///< Its 4 B-spline weights per pixel.
-  /// Sizes (first use only) and zeroes the buffers for `stride` values per histogram cell and
-  /// `values` per table entry.
+  /// Sizes the buffers (first use only) for `stride` values per histogram cell and `values` per
+  /// table entry, and zeroes the histogram `total`. `table` stays zero between evaluations (each
+  /// kernel clears what it used); each kernel overwrites `table_d`.
   void ensure(int bins, int stride, int values);
   /// Sizes the row buffers for rows of `width` pixels (first use only).
   void ensure_rows(int width);

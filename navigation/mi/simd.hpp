@@ -64,4 +64,22 @@ inline v4f clamp4(v4f v, float lo, float hi) {
   return v > hi ? splat4(hi) : v;
 }
 
+/// Calls f(k) for k in [0, n) with four quarters of the row interleaved (k, k + n/4, k + n/2,
+/// k + 3n/4, k + 1, ...). Neighbouring pixels of a smooth image often fall into the same table
+/// cell, and consecutive read-modify-writes of one cell wait on each other (store-to-load
+/// forwarding); pixels a quarter row apart rarely share a cell, so the scatter runs at the
+/// throughput of its additions instead of their latency (low-texture images were twice as slow).
+template <class F>
+inline void for_each_interleaved(int n, F&& f) {
+  const int q = n / 4;
+  for (int k = 0; k < q; ++k) {
+    f(k);
+    f(k + q);
+    f(k + 2 * q);
+    f(k + 3 * q);
+  }
+  for (int k = 4 * q; k < n; ++k)
+    f(k);
+}
+
 }  // namespace minav::navigation::internal
