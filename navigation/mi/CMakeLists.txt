@@ -5,10 +5,10 @@ target_sources(minav_navigation PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/alignment.cpp)
 
 # The histogram kernels compiled for AVX2 (x86-64, the CI machines and this team's: AMD EPYC):
-# the auto-vectorized row passes run 8 floats wide. Every vector operation of the kernels is
-# element-wise and contraction into FMA is disabled, so the results are bit for bit those of the
-# SSE2 build. A binary built with it needs an AVX2 CPU (Intel Haswell / AMD Excavator or later);
-# -DMINAV_AVX2=OFF builds for any x86-64.
+# their row passes run 8 floats wide. Every vector operation there is element-wise (no
+# reassociated sums) and contraction into FMA is disabled, so the results are bit for bit those
+# of the SSE2 build. A binary built with it needs an AVX2 CPU (Intel Haswell, AMD Excavator or
+# later); -DMINAV_AVX2=OFF builds for any x86-64.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mavx2 MINAV_COMPILER_HAS_AVX2)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND MINAV_COMPILER_HAS_AVX2)
@@ -18,7 +18,10 @@ else()
 endif()
 option(MINAV_AVX2 "Compile the MI histogram kernels for AVX2 (x86-64)" ${_minav_avx2_default})
 if(MINAV_AVX2)
+  # EIGEN_MAX_ALIGN_BYTES=16: Eigen's fixed-size types keep the SSE layout (an AVX build aligns
+  # them to 32 bytes), so the file shares ReferenceImage and friends with the rest of minav.
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/kernels.cpp
-    TARGET_DIRECTORY minav_navigation PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+    TARGET_DIRECTORY minav_navigation PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off"
+    COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16")
 endif()
 message(STATUS "MI kernels for AVX2 (MINAV_AVX2): ${MINAV_AVX2}")
