@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "navigation/mi/parzen.hpp"
+#include "navigation/mi/simd.hpp"
 
 namespace minav::navigation::internal {
 
@@ -44,7 +45,8 @@ double mi_of_counts(const uint32_t* counts, double total, const LevelWeights& lw
         row[lw.base[c] + j] += k * lw.w[c][j];
     }
   }
-  double joint[67 * 67] = {};
+  double joint[67 * 67];
+  std::fill_n(joint, n * n, 0.0);  // only the n x n cells in use (n = bins + 3)
   for (int r = 0; r < kQ; ++r) {
     const double* row = spread.data() + static_cast<ptrdiff_t>(r) * n;
     for (int i = 0; i < 4; ++i) {
@@ -127,8 +129,9 @@ SearchResult search_integer_shifts(const ReferenceImage::Level& ref, int bins,
       for (int y = y0; y < y1; ++y) {
         const uint16_t* r = scratch.ref_q.data() + static_cast<size_t>(y) * w;
         const uint8_t* c = scratch.cur_q.data() + static_cast<ptrdiff_t>(y - sy) * w - sx;
-        for (int x = x0; x < x1; ++x)
-          ++counts[r[x] + c[x]];
+        // Quarters of the row interleaved: neighbouring pixels of a smooth image often count the
+        // same pair, and consecutive increments of one counter wait on each other.
+        for_each_interleaved(x1 - x0, [&](int k) { ++counts[r[x0 + k] + c[x0 + k]]; });
       }
       const double mi = mi_of_counts(counts, total, lw, bins, scratch.spread);
       scratch.mi[static_cast<size_t>(j) * gw + i] = mi;
