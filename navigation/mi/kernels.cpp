@@ -86,6 +86,14 @@ inline void store_transposed8(float* out, v8f a, v8f b, v8f c, v8f d) {
   store_transposed(out, low4(a), low4(b), low4(c), low4(d));
   store_transposed(out + 16, high4(a), high4(b), high4(c), high4(d));
 }
+
+/// cell[0..7] += (lo, hi): two neighbouring four-float additions of the scatter in one.
+inline void add8(float* cell, v4f lo, v4f hi) {
+  v8f c;
+  std::memcpy(&c, cell, sizeof c);
+  c += __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+  std::memcpy(cell, &c, sizeof c);
+}
 #endif
 
 // Per-pixel accumulation by (reference gray code, current base bin): each pixel adds its 4
@@ -252,6 +260,13 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
         const v4f wq = load4(rw + 4 * k);
         const v4f wgx = splat4(gx[k]) * wq;
         const v4f wgy = splat4(gy[k]) * wq;
+#if defined(MINAV_ROW_PASS_8)
+        add8(c, wq, wgx);
+        add8(c + 8, wgy, splat4(gx[k]) * wgx);
+        add8(c + 16, splat4(gy[k]) * wgx, splat4(gy[k]) * wgy);
+        add8(c + 24, splat4(gxx[k]) * wq, splat4(gxy[k]) * wq);
+        add4(c + 32, gyy[k], wq);
+#else
         add4(c, wq);
         add4(c + 4, wgx);
         add4(c + 8, wgy);
@@ -261,6 +276,7 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
         add4(c + 24, gxx[k], wq);
         add4(c + 28, gxy[k], wq);
         add4(c + 32, gyy[k], wq);
+#endif
       });
       if (second_count != nullptr)
         *second_count += static_cast<double>(wrow) * col_sum;
@@ -268,10 +284,16 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
       for_each_interleaved(cols, [&](int k) {
         float* c = table + cells[k];
         const v4f wq = load4(rw + 4 * k);
-        add4(c, wq);
         if constexpr (M > 1) {
+#if defined(MINAV_ROW_PASS_8)
+          add8(c, wq, splat4(gx[k]) * wq);
+#else
+          add4(c, wq);
           add4(c + 4, gx[k], wq);
+#endif
           add4(c + 8, gy[k], wq);
+        } else {
+          add4(c, wq);
         }
       });
     }
