@@ -39,63 +39,6 @@ inline void cubic_weights(float t, float* w) {
   w[3] = 0.5f * t3 - 0.5f * t2;
 }
 
-#if defined(__AVX__)
-// Eight-float vectors for the row passes of an AVX build (MINAV_AVX2): the same element-wise
-// operations as their four-float counterparts of simd.hpp, so either width gives the same bits.
-#define MINAV_ROW_PASS_8 1
-using v8f = float __attribute__((vector_size(32)));
-using v8i = int __attribute__((vector_size(32)));
-
-inline v8f load8(const float* p) {
-  v8f v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-inline v8f splat8(float s) {
-  return v8f{s, s, s, s, s, s, s, s};
-}
-
-// Cubic B-spline weights of 8 samples (the operations of bspline_weights4).
-inline void bspline_weights8(v8f f, v8f& w0, v8f& w1, v8f& w2, v8f& w3) {
-  const v8f f2 = f * f;
-  const v8f f3 = f2 * f;
-  const v8f g = 1.0f - f;
-  w0 = g * g * g * (1.0f / 6.0f);
-  w1 = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
-  w2 = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
-  w3 = f3 * (1.0f / 6.0f);
-}
-
-// Clamps each element to [lo, hi].
-inline v8f clamp8(v8f v, float lo, float hi) {
-  v = v < lo ? splat8(lo) : v;
-  return v > hi ? splat8(hi) : v;
-}
-
-// Lanes 0-3 and 4-7.
-inline v4f low4(v8f v) {
-  return __builtin_shufflevector(v, v, 0, 1, 2, 3);
-}
-inline v4f high4(v8f v) {
-  return __builtin_shufflevector(v, v, 4, 5, 6, 7);
-}
-
-// store_transposed() of eight pixels' four weights: out[4 i + j] = column_j[i], i < 8.
-inline void store_transposed8(float* out, v8f a, v8f b, v8f c, v8f d) {
-  store_transposed(out, low4(a), low4(b), low4(c), low4(d));
-  store_transposed(out + 16, high4(a), high4(b), high4(c), high4(d));
-}
-
-/// cell[0..7] += (lo, hi): two neighbouring four-float additions of the scatter in one.
-inline void add8(float* cell, v4f lo, v4f hi) {
-  v8f c;
-  std::memcpy(&c, cell, sizeof c);
-  c += __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
-  std::memcpy(cell, &c, sizeof c);
-}
-#endif
-
 // Per-pixel accumulation by (reference gray code, current base bin): each pixel adds its 4
 // current weights times M per-pixel values (sample weight, gradients, ...) to one table row of
 // 4 * M floats; the reference's 4 Parzen weights and their derivatives, which depend only on its
