@@ -50,8 +50,19 @@ struct Aggregator {
   double* td;
   int bins;
   size_t size;
-  // Float partial sums are moved to double every few rows (keeps the sums exact to ~1e-7).
+  bool first = true;
+  // Float partial sums are moved to double every few rows (keeps the sums exact to ~1e-7) and
+  // the float table is left zero (HistogramScratch's invariant); the first flush assigns, so the
+  // double table needs no clearing. Call it at least once per evaluation.
   void flush() {
+    if (first) {
+      for (size_t i = 0; i < size; ++i) {
+        td[i] = t[i];
+        t[i] = 0.0f;
+      }
+      first = false;
+      return;
+    }
     for (size_t i = 0; i < size; ++i) {
       td[i] += t[i];
       t[i] = 0.0f;
@@ -96,8 +107,11 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
   count = 0.0;
   if (second_count != nullptr)
     *second_count = 0.0;
-  if (x_lo > x_hi || y_lo > y_hi)
+  if (x_lo > x_hi || y_lo > y_hi) {
+    // No sample: an empty table.
+    std::fill_n(scratch.table_d.begin(), static_cast<size_t>(256) * bins * 4 * M, 0.0);
     return;
+  }
   const int cols = x_hi - x_lo + 1;
   // Interior columns (border weight 1): s in [0, w - 1].
   const int xi_lo = std::max(x_lo, ax == 0.0f ? -ix : -ix + 1);
@@ -115,8 +129,8 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
     colw[k] = (x < xi_lo || x > xi_hi) ? border_weight(static_cast<float>(x + ix) + ax, w) : 1.0f;
     col_sum += colw[k];
   }
-  for (int k = cols; k < cols + 4; ++k)
-    colw[k] = 0.0f;  // padding of the last group of four
+  for (int k = cols; k < cols + 8; ++k)
+    colw[k] = 0.0f;  // padding of the last group of eight
   float* __restrict tmp = scratch.row_tmp.data();
   float* __restrict rw = scratch.row_weights.data();
   int* __restrict cells = scratch.row_cells.data();
@@ -131,10 +145,31 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
     // Vertical taps, then horizontal (the same float operations as the 4 x 4 sum per pixel).
     for (int k = 0; k < cols + 3; ++k)
       tmp[k] = wy[0] * r0[k] + wy[1] * r1[k] + wy[2] * r2[k] + wy[3] * r3[k];
-    for (int k = cols + 3; k < cols + 7; ++k)
-      tmp[k] = 0.0f;  // the vector pass below reads up to 3 columns past the row
+    for (int k = cols + 3; k < cols + 11; ++k)
+      tmp[k] = 0.0f;  // the vector pass below reads up to 10 columns past the row
     const size_t row = static_cast<size_t>(y) * w + static_cast<size_t>(x_lo);
     const uint8_t* code = ref.code.data() + row;
+#if defined(MINAV_ROW_PASS_8)
+    // Eight pixels at a time: value, base bin, weights times q, table cell.
+    for (int k = 0; k < cols; k += 8) {
+      const v8f v = clamp8(wx[0] * load8(tmp + k) + wx[1] * load8(tmp + k + 1) +
+                               wx[2] * load8(tmp + k + 2) + wx[3] * load8(tmp + k + 3),
+                           0.0f, vmax);
+      v8i b = __builtin_convertvector(v, v8i);
+      b = b > bins - 1 ? bins - 1 : b;
+      const v8f f = v - __builtin_convertvector(b, v8f);
+      const v8f q = wrow * load8(colw + k);
+      v8f w0, w1, w2, w3;
+      bspline_weights8(f, w0, w1, w2, w3);
+      store_transposed8(rw + 4 * k, q * w0, q * w1, q * w2, q * w3);
+      // Codes of the group (zero past the row: those lanes carry weight 0 and are not scattered).
+      v8i c = {0, 0, 0, 0, 0, 0, 0, 0};
+      for (int j = 0; j < 8 && k + j < cols; ++j)
+        c[j] = code[k + j];
+      const v8i cell = (c * bins + b) * (4 * M);
+      std::memcpy(cells + k, &cell, sizeof cell);
+    }
+#else
     // Four pixels at a time: value, base bin, weights times q, table cell.
     for (int k = 0; k < cols; k += 4) {
       const v4f v = clamp4(wx[0] * load4(tmp + k) + wx[1] * load4(tmp + k + 1) +
@@ -147,10 +182,14 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
       v4f w0, w1, w2, w3;
       bspline_weights4(f, w0, w1, w2, w3);
       store_transposed(rw + 4 * k, q * w0, q * w1, q * w2, q * w3);
-      const v4i c = {code[k], code[k + 1], code[k + 2], code[k + 3]};
+      // Codes of the group (zero past the row: those lanes carry weight 0 and are not scattered).
+      v4i c = {0, 0, 0, 0};
+      for (int j = 0; j < 4 && k + j < cols; ++j)
+        c[j] = code[k + j];
       const v4i cell = (c * bins + b) * (4 * M);
       std::memcpy(cells + k, &cell, sizeof cell);
     }
+#endif
     const float* gx = ref.gx.data() + row;
     const float* gy = ref.gy.data() + row;
     const float* gxx = ref.gxx.data() + row;
@@ -159,11 +198,18 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
     // Rows without the second-order terms (second_step > 1) take the gradient's scatter only.
     const bool second = M > 3 && rows % second_step == 0;
     if (second) {
-      for (int k = 0; k < cols; ++k) {
+      for_each_interleaved(cols, [&](int k) {
         float* c = table + cells[k];
         const v4f wq = load4(rw + 4 * k);
         const v4f wgx = splat4(gx[k]) * wq;
         const v4f wgy = splat4(gy[k]) * wq;
+#if defined(MINAV_ROW_PASS_8)
+        add8(c, wq, wgx);
+        add8(c + 8, wgy, splat4(gx[k]) * wgx);
+        add8(c + 16, splat4(gy[k]) * wgx, splat4(gy[k]) * wgy);
+        add8(c + 24, splat4(gxx[k]) * wq, splat4(gxy[k]) * wq);
+        add4(c + 32, gyy[k], wq);
+#else
         add4(c, wq);
         add4(c + 4, wgx);
         add4(c + 8, wgy);
@@ -173,19 +219,26 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
         add4(c + 24, gxx[k], wq);
         add4(c + 28, gxy[k], wq);
         add4(c + 32, gyy[k], wq);
-      }
+#endif
+      });
       if (second_count != nullptr)
         *second_count += static_cast<double>(wrow) * col_sum;
     } else {
-      for (int k = 0; k < cols; ++k) {
+      for_each_interleaved(cols, [&](int k) {
         float* c = table + cells[k];
         const v4f wq = load4(rw + 4 * k);
-        add4(c, wq);
         if constexpr (M > 1) {
+#if defined(MINAV_ROW_PASS_8)
+          add8(c, wq, splat4(gx[k]) * wq);
+#else
+          add4(c, wq);
           add4(c + 4, gx[k], wq);
+#endif
           add4(c + 8, gy[k], wq);
+        } else {
+          add4(c, wq);
         }
-      }
+      });
     }
     count += static_cast<double>(wrow) * col_sum;
     if (++rows % kFlushRows == 0)
@@ -257,18 +310,18 @@ void HistogramScratch::ensure(int bins, int stride, int values) {
     table.resize(tsize);
   if (table_d.size() < tsize)
     table_d.resize(tsize);
-  std::fill(table.begin(), table.begin() + static_cast<ptrdiff_t>(tsize), 0.0f);
-  std::fill(table_d.begin(), table_d.begin() + static_cast<ptrdiff_t>(tsize), 0.0);
+  // The float table is zero here: resize() zeroes new entries and every kernel's last flush
+  // clears what it used. The double table is overwritten by each kernel's first flush.
 }
 
 void HistogramScratch::ensure_rows(int width) {
   const size_t w = static_cast<size_t>(width);
-  // Room for a last group of four pixels past the width (vector passes).
-  if (row_tmp.size() < w + 8) {
-    column_weight.resize(w + 4);
-    row_tmp.resize(w + 8);
-    row_cells.resize(w + 4);
-    row_weights.resize(4 * w + 16);
+  // Room for a last group of eight pixels past the width (vector passes).
+  if (row_tmp.size() < w + 16) {
+    column_weight.resize(w + 8);
+    row_tmp.resize(w + 16);
+    row_cells.resize(w + 8);
+    row_weights.resize(4 * w + 32);
   }
 }
 
