@@ -2,12 +2,13 @@
 
 #include <sys/mman.h>
 
-#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <mutex>
 #include <new>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace minav::navigation::internal {
 namespace {
@@ -16,38 +17,79 @@ constexpr std::size_t kHugePage = std::size_t{2} << 20;
 // Below this a block comes from the allocator: the heap recycles small blocks without faults.
 constexpr std::size_t kMapThreshold = std::size_t{1} << 20;
 
+// Released mappings kept for reuse.
+struct Mapping {
+  void* address = nullptr;
+  std::size_t size = 0;
+};
+std::mutex cache_mutex;
+std::vector<Mapping> cache;  // guarded by cache_mutex
+std::size_t cached_bytes = 0;
+
+// A cached mapping of at least `size` bytes and not much more, or none.
+Mapping reuse(std::size_t size) {
+  const std::lock_guard lock(cache_mutex);
+  for (std::size_t i = 0; i < cache.size(); ++i) {
+    if (cache[i].size >= size && cache[i].size <= size + size / 4) {
+      const Mapping m = cache[i];
+      cache.erase(cache.begin() + static_cast<std::ptrdiff_t>(i));
+      cached_bytes -= m.size;
+      return m;
+    }
+  }
+  return {};
+}
+
+void give_back(Mapping m) {
+  {
+    const std::lock_guard lock(cache_mutex);
+    if (cached_bytes + m.size <= PixelArena::kCachedBytes) {
+      cache.push_back(m);
+      cached_bytes += m.size;
+      return;
+    }
+  }
+  munmap(m.address, m.size);
+}
+
 }  // namespace
 
 PixelArena::PixelArena(std::size_t bytes) : size_(bytes) {
   if (bytes == 0)
     return;
   if (bytes >= kMapThreshold) {
+    const std::size_t kept = (bytes + 4095) / 4096 * 4096;  // whole pages
+    const Mapping cached = reuse(kept);
+    if (cached.address != nullptr) {
+      mapping_ = cached.address;
+      mapping_size_ = cached.size;
+      data_ = static_cast<std::byte*>(mapping_);
+      return;
+    }
     // Over-map by a huge page to align the block on one, then return the margins.
-    const std::size_t length = bytes + kHugePage;
+    const std::size_t length = kept + kHugePage;
     void* p = mmap(nullptr, length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED)
       throw std::bad_alloc();
     const auto base = reinterpret_cast<std::uintptr_t>(p);
     const std::uintptr_t aligned = (base + kHugePage - 1) & ~(kHugePage - 1);
     const std::size_t head = aligned - base;
-    const std::size_t tail = length - head - bytes;
-    const std::size_t kept = (bytes + 4095) / 4096 * 4096;  // whole pages
+    const std::size_t tail = length - head - kept;
     if (head > 0)
       munmap(p, head);
-    if (tail > kept - bytes)
-      munmap(reinterpret_cast<void*>(aligned + kept), tail - (kept - bytes));
+    if (tail > 0)
+      munmap(reinterpret_cast<void*>(aligned + kept), tail);
     mapping_ = reinterpret_cast<void*>(aligned);
     mapping_size_ = kept;
-    // Only advice: without transparent huge pages the block is ordinary zeroed memory.
+    // Only advice: without transparent huge pages the block is ordinary memory.
     (void)madvise(mapping_, mapping_size_, MADV_HUGEPAGE);
     data_ = static_cast<std::byte*>(mapping_);
   } else {
-    // calloc: zeroed; the kAlignment of the arrays is kept by aligning the start.
+    // The kAlignment of the arrays is kept by aligning the start.
     void* p = std::aligned_alloc(kAlignment, bytes_for(bytes, 1));
     if (p == nullptr)
       throw std::bad_alloc();
     data_ = static_cast<std::byte*>(p);
-    std::fill(data_, data_ + bytes, std::byte{0});
   }
 }
 
@@ -76,7 +118,7 @@ PixelArena& PixelArena::operator=(PixelArena&& other) noexcept {
 
 void PixelArena::release() noexcept {
   if (mapping_ != nullptr)
-    munmap(mapping_, mapping_size_);
+    give_back(Mapping{mapping_, mapping_size_});
   else
     std::free(data_);
   data_ = nullptr;

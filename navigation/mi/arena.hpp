@@ -5,16 +5,18 @@
 
 namespace minav::navigation::internal {
 
-/// One zeroed block of memory that the arrays of a prepared reference image are carved from.
-/// A block of a few megabytes comes from the kernel directly, aligned to 2 MiB and advised for
-/// transparent huge pages: a key image is touched once, right after it is built, and with 4 kB
-/// pages that first touch costs one page fault per 4 kB (a few thousand per key image at
-/// 640 x 480, more than building its arrays). Move-only; the memory never moves, so the spans
-/// handed out stay valid when the arena is moved.
+/// One block of memory that the arrays of a prepared reference image are carved from (not
+/// zeroed: the caller writes every element). A block of a megabyte or more comes from the kernel
+/// directly, aligned to 2 MiB and advised for transparent huge pages: a key image is touched once,
+/// right after it is built, and with 4 kB pages that first touch costs one page fault per 4 kB (a
+/// few thousand per key image at 640 x 480, more than building its arrays). Released blocks are
+/// kept for reuse (a few, up to kCachedBytes), so references built and dropped in a loop do not
+/// fault again. Move-only; the memory never moves, so the spans handed out stay valid when the
+/// arena is moved. Thread-safe.
 class PixelArena {
  public:
   PixelArena() = default;
-  /// A zeroed block of `bytes` bytes.
+  /// A block of `bytes` bytes.
   explicit PixelArena(std::size_t bytes);
   ~PixelArena();
   PixelArena(PixelArena&& other) noexcept;
@@ -27,14 +29,16 @@ class PixelArena {
     return (count * size + kAlignment - 1) / kAlignment * kAlignment;
   }
 
-  /// The next `count` elements of the block (zeroed, 64-byte aligned). Throws std::logic_error
-  /// when the block is exhausted.
+  /// The next `count` elements of the block (64-byte aligned, not initialized). Throws
+  /// std::logic_error when the block is exhausted.
   template <class T>
   [[nodiscard]] std::span<T> take(std::size_t count) {
     return std::span<T>(static_cast<T*>(take_bytes(bytes_for(count, sizeof(T)))), count);
   }
 
   static constexpr std::size_t kAlignment = 64;
+  /// At most this many bytes of released blocks are kept for reuse.
+  static constexpr std::size_t kCachedBytes = std::size_t{64} << 20;
 
  private:
   void* take_bytes(std::size_t bytes);

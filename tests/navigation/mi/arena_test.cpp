@@ -17,10 +17,11 @@ void check_block(std::size_t count) {
   ASSERT_EQ(c.size(), count);
   EXPECT_EQ(reinterpret_cast<std::uintptr_t>(f.data()) % PixelArena::kAlignment, 0u);
   EXPECT_EQ(reinterpret_cast<std::uintptr_t>(c.data()) % PixelArena::kAlignment, 0u);
-  for (std::size_t i = 0; i < count; i += 997) {
-    EXPECT_EQ(f[i], 0.0f);
-    EXPECT_EQ(c[i], 0u);
+  for (std::size_t i = 0; i < count; ++i) {
+    f[i] = static_cast<float>(i);
+    c[i] = static_cast<std::uint8_t>(i);
   }
+  EXPECT_EQ(f[count / 2], static_cast<float>(count / 2));
   f.back() = 1.5f;
   c.back() = 7;
   EXPECT_THROW((void)arena.take<std::uint8_t>(1), std::logic_error);
@@ -33,12 +34,26 @@ void check_block(std::size_t count) {
   EXPECT_EQ(f.back(), 1.5f);
 }
 
-TEST(PixelArena, SmallBlocksAreZeroedAlignedAndBounded) {
+TEST(PixelArena, SmallBlocksAreAlignedAndBounded) {
   check_block(1000);
 }
 
-TEST(PixelArena, LargeBlocksAreZeroedAlignedAndBounded) {
+TEST(PixelArena, LargeBlocksAreAlignedAndBounded) {
   check_block(640 * 480 * 3);
+}
+
+TEST(PixelArena, ReleasedLargeBlocksAreReused) {
+  const std::size_t bytes = std::size_t{8} << 20;
+  void* first = nullptr;
+  {
+    PixelArena arena(bytes);
+    first = arena.take<std::uint8_t>(bytes).data();
+  }
+  PixelArena again(bytes);
+  EXPECT_EQ(again.take<std::uint8_t>(bytes).data(), first);
+  // A much smaller block does not take a large cached one.
+  PixelArena small(std::size_t{2} << 20);
+  EXPECT_NE(small.take<std::uint8_t>(std::size_t{2} << 20).data(), first);
 }
 
 TEST(PixelArena, EmptyBlockGivesEmptySpans) {
