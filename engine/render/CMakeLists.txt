@@ -6,7 +6,8 @@ target_sources(minav_engine PRIVATE
   gl_context.cpp
   image_stats.cpp
   renderer.cpp
-  shaders.cpp)
+  shaders.cpp
+  textures.cpp)
 target_link_libraries(minav_engine PRIVATE PkgConfig::OSMESA)
 option(MINAV_WITH_EGL "Offer the EGL surfaceless backend (needs libegl-dev)" ON)
 if(MINAV_WITH_EGL AND TARGET PkgConfig::EGL)
