@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <optional>
+#include <utility>
 
 #include "tests/navigation/panorama_map.hpp"
 
@@ -31,6 +33,20 @@ void expect_same(const OmegaDerivatives& a, const OmegaDerivatives& b, int frame
   EXPECT_EQ(a.offset_rad, b.offset_rad) << "frame " << frame;
 }
 
+// Two comparators holding the map's key images: one with parallel_pairs, one without.
+std::pair<std::unique_ptr<MiComparator>, std::unique_ptr<MiComparator>> two_and_one_thread(
+    const PanoramaViews& views, const KeyImageMap& map, MiComparatorOptions options) {
+  options.parallel_pairs = true;
+  auto two = std::make_unique<MiComparator>(views.camera(), options);
+  options.parallel_pairs = false;
+  auto one = std::make_unique<MiComparator>(views.camera(), options);
+  for (const KeyImage& key : map.key_images) {
+    two->add_reference(key.image);
+    one->add_reference(key.image);
+  }
+  return {std::move(two), std::move(one)};
+}
+
 void check_pairs_match(bool zoom_in_switching) {
   const PanoramaViews views;
   const PanoramaPath path;
@@ -38,22 +54,15 @@ void check_pairs_match(bool zoom_in_switching) {
   ASSERT_GE(map.key_images.size(), 4u);
   MiComparatorOptions options;
   options.zoom_in_switching = zoom_in_switching;
-  options.parallel_pairs = true;
-  MiComparator two(views.camera(), options);
-  options.parallel_pairs = false;
-  MiComparator one(views.camera(), options);
-  for (const KeyImage& key : map.key_images) {
-    two.add_reference(key.image);
-    one.add_reference(key.image);
-  }
+  auto [two, one] = two_and_one_thread(views, map, options);
   // The pair moves along the memory as a navigator's would: a new I_NN every few frames (its
   // start is composed through I_N: compared after it), a key image far away now and then (no
-  // warm start at all), and the last key image alone.
+  // warm start at all), and the last key image alone->
   std::size_t next = 0;
   for (int frame = 0; frame < PanoramaPath::kFrames; frame += 2) {
     const cv::Mat image = testing::path_view(views, path, frame, 0.01 * (frame % 5 - 2));
-    two.set_current(image);
-    one.set_current(image);
+    two->set_current(image);
+    one->set_current(image);
     while (next + 1 < map.key_images.size() &&
            map.key_images[next + 1].source_frame <= static_cast<std::size_t>(frame)) {
       ++next;
@@ -63,8 +72,8 @@ void check_pairs_match(bool zoom_in_switching) {
       next_next = next + 1;
     if (frame % 14 == 6 && next + 3 < map.key_images.size())
       next_next = next + 3;
-    const auto [c2, cc2] = two.compare_pair(next, next_next, RegistrationMode::kCoarse);
-    const auto [c1, cc1] = one.compare_pair(next, next_next, RegistrationMode::kCoarse);
+    const auto [c2, cc2] = two->compare_pair(next, next_next, RegistrationMode::kCoarse);
+    const auto [c1, cc1] = one->compare_pair(next, next_next, RegistrationMode::kCoarse);
     expect_same(c2, c1, frame);
     ASSERT_EQ(cc2.has_value(), cc1.has_value());
     if (cc2)
@@ -73,8 +82,8 @@ void check_pairs_match(bool zoom_in_switching) {
     std::optional<std::size_t> omega_nn = next_next;
     if (frame % 10 == 4 && next + 2 < map.key_images.size())
       omega_nn = next + 2;
-    const auto [d2, dd2] = two.omega_derivatives_pair(next, omega_nn);
-    const auto [d1, dd1] = one.omega_derivatives_pair(next, omega_nn);
+    const auto [d2, dd2] = two->omega_derivatives_pair(next, omega_nn);
+    const auto [d1, dd1] = one->omega_derivatives_pair(next, omega_nn);
     expect_same(d2, d1, frame);
     ASSERT_EQ(dd2.has_value(), dd1.has_value());
     if (dd2)
@@ -93,23 +102,16 @@ TEST(MiComparatorPairs, TwoThreadsGiveTheBitsOfOneWithZoomInSwitching) {
 TEST(MiComparatorPairs, AllKeyImagesOnTwoThreadsGiveTheBitsOfOne) {
   const PanoramaViews views;
   const KeyImageMap map = testing::map_panorama_path(views);
-  MiComparatorOptions options;
-  MiComparator two(views.camera(), options);
-  options.parallel_pairs = false;
-  MiComparator one(views.camera(), options);
-  for (const KeyImage& key : map.key_images) {
-    two.add_reference(key.image);
-    one.add_reference(key.image);
-  }
+  auto [two, one] = two_and_one_thread(views, map, MiComparatorOptions{});
   for (const int frame : {7, 8, 40}) {
     const cv::Mat image = testing::path_view(views, PanoramaPath{}, frame, 0.02);
-    two.set_current(image);
-    one.set_current(image);
+    two->set_current(image);
+    one->set_current(image);
     for (const RegistrationMode mode : {RegistrationMode::kFine, RegistrationMode::kCoarse}) {
-      const std::vector<Comparison> a = two.compare_all(mode);
+      const std::vector<Comparison> a = two->compare_all(mode);
       std::vector<Comparison> b;
       for (std::size_t k = 0; k < map.key_images.size(); ++k)
-        b.push_back(one.compare(k, mode));
+        b.push_back(one->compare(k, mode));
       ASSERT_EQ(a.size(), b.size());
       for (std::size_t k = 0; k < a.size(); ++k)
         expect_same(a[k], b[k], frame);
