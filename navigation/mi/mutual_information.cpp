@@ -142,12 +142,18 @@ void derivatives(ReferenceImage::Level& level, const float* v) {
     const float* row = up + w;
     const float* dn = row + w;
     const size_t o = static_cast<size_t>(y) * w;
+    // The five arrays do not overlap (one arena, disjoint spans): restrict lets it vectorize.
+    float* __restrict gx = level.gx.data() + o;
+    float* __restrict gy = level.gy.data() + o;
+    float* __restrict gxx = level.gxx.data() + o;
+    float* __restrict gyy = level.gyy.data() + o;
+    float* __restrict gxy = level.gxy.data() + o;
     for (int x = 1; x < w - 1; ++x) {
-      level.gx[o + x] = 0.5f * (row[x + 1] - row[x - 1]);
-      level.gy[o + x] = 0.5f * (dn[x] - up[x]);
-      level.gxx[o + x] = row[x + 1] - 2.0f * row[x] + row[x - 1];
-      level.gyy[o + x] = dn[x] - 2.0f * row[x] + up[x];
-      level.gxy[o + x] = 0.25f * (dn[x + 1] - dn[x - 1] - up[x + 1] + up[x - 1]);
+      gx[x] = 0.5f * (row[x + 1] - row[x - 1]);
+      gy[x] = 0.5f * (dn[x] - up[x]);
+      gxx[x] = row[x + 1] - 2.0f * row[x] + row[x - 1];
+      gyy[x] = dn[x] - 2.0f * row[x] + up[x];
+      gxy[x] = 0.25f * (dn[x + 1] - dn[x - 1] - up[x + 1] + up[x - 1]);
     }
   }
 }
@@ -309,18 +315,25 @@ void ReferenceImage::build(const cv::Mat& reference) {
       level.rot_s = arena_.take<float>(n);
       for (int y = 0; y < level.height; ++y) {
         const double yn = level.yn[static_cast<size_t>(y)];
+        const size_t o = static_cast<size_t>(y) * static_cast<size_t>(level.width);
+        // Disjoint spans of one arena: restrict lets the row vectorize.
+        float* __restrict rot_j = level.rot_j.data() + o;
+        float* __restrict rot_s = level.rot_s.data() + o;
+        const float* __restrict gxr = level.gx.data() + o;
+        const float* __restrict gyr = level.gy.data() + o;
+        const float* __restrict gxxr = level.gxx.data() + o;
+        const float* __restrict gxyr = level.gxy.data() + o;
+        const float* __restrict gyyr = level.gyy.data() + o;
         for (int x = 0; x < level.width; ++x) {
           const double xn = level.xn[static_cast<size_t>(x)];
-          const size_t i = static_cast<size_t>(y) * level.width + static_cast<size_t>(x);
           const double dx = k.fx * (1.0 + xn * xn);
           const double dy = k.fy * (xn * yn);
           const double hx = k.fx * (2.0 * xn * (1.0 + xn * xn));
           const double hy = k.fy * (yn * (1.0 + 2.0 * xn * xn));
-          const double gx = level.gx[i], gy = level.gy[i];
-          level.rot_j[i] = static_cast<float>(gx * dx + gy * dy);  // eq. (16)
-          level.rot_s[i] =
-              static_cast<float>(dx * dx * level.gxx[i] + 2.0 * dx * dy * level.gxy[i] +
-                                 dy * dy * level.gyy[i] + gx * hx + gy * hy);  // (17)
+          const double gx = gxr[x], gy = gyr[x];
+          rot_j[x] = static_cast<float>(gx * dx + gy * dy);  // eq. (16)
+          rot_s[x] = static_cast<float>(dx * dx * gxxr[x] + 2.0 * dx * dy * gxyr[x] +
+                                        dy * dy * gyyr[x] + gx * hx + gy * hy);  // (17)
         }
       }
     }
