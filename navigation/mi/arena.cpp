@@ -26,10 +26,10 @@ std::mutex cache_mutex;
 std::vector<Mapping> cache;  // guarded by cache_mutex
 std::size_t cached_bytes = 0;
 
-// A cached mapping of at least `size` bytes and not much more, or none.
+// The most recently released cached mapping of at least `size` bytes and not much more, or none.
 Mapping reuse(std::size_t size) {
   const std::lock_guard lock(cache_mutex);
-  for (std::size_t i = 0; i < cache.size(); ++i) {
+  for (std::size_t i = cache.size(); i-- > 0;) {
     if (cache[i].size >= size && cache[i].size <= size + size / 4) {
       const Mapping m = cache[i];
       cache.erase(cache.begin() + static_cast<std::ptrdiff_t>(i));
