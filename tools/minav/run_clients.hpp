@@ -33,8 +33,9 @@ namespace minav::cli {
 
 /// Selects key images from the teach frames as they are rendered (section II.C), on a thread of
 /// its own: the teach loop (physics, rendering) goes on while the frames are registered. Frames
-/// are processed one after the other in their order, so the memory is the same as inline; a
-/// queue of a few frames bounds the memory, and the teach loop waits when it is full.
+/// are processed in their order, in pairs fixed by their numbers ((0, 1), (2, 3), ...; both of a
+/// pair registered at once, KeyImageSelector::add_frames), so every run selects the same key
+/// images; a queue of a few frames bounds the memory, and the teach loop waits when it is full.
 class MappingSink final : public engine::TeachFrameSink {
  public:
   explicit MappingSink(const engine::Scenario& scenario);
