@@ -152,15 +152,15 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
 #if defined(MINAV_ROW_PASS_8)
     // Eight pixels at a time: value, base bin, weights times q, table cell.
     for (int k = 0; k < cols; k += 8) {
-      const v8f v = clamp8(wx[0] * load8(tmp + k) + wx[1] * load8(tmp + k + 1) +
-                               wx[2] * load8(tmp + k + 2) + wx[3] * load8(tmp + k + 3),
-                           0.0f, vmax);
+      const v8f v = clamp_lanes(wx[0] * load8(tmp + k) + wx[1] * load8(tmp + k + 1) +
+                                    wx[2] * load8(tmp + k + 2) + wx[3] * load8(tmp + k + 3),
+                                0.0f, vmax);
       v8i b = __builtin_convertvector(v, v8i);
       b = b > bins - 1 ? bins - 1 : b;
       const v8f f = v - __builtin_convertvector(b, v8f);
       const v8f q = wrow * load8(colw + k);
       v8f w0, w1, w2, w3;
-      bspline_weights8(f, w0, w1, w2, w3);
+      bspline_weights(f, w0, w1, w2, w3);
       store_transposed8(rw + 4 * k, q * w0, q * w1, q * w2, q * w3);
       // Codes of the group (zero past the row: those lanes carry weight 0 and are not scattered).
       v8i c = {0, 0, 0, 0, 0, 0, 0, 0};
@@ -172,15 +172,15 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
 #else
     // Four pixels at a time: value, base bin, weights times q, table cell.
     for (int k = 0; k < cols; k += 4) {
-      const v4f v = clamp4(wx[0] * load4(tmp + k) + wx[1] * load4(tmp + k + 1) +
-                               wx[2] * load4(tmp + k + 2) + wx[3] * load4(tmp + k + 3),
-                           0.0f, vmax);
+      const v4f v = clamp_lanes(wx[0] * load4(tmp + k) + wx[1] * load4(tmp + k + 1) +
+                                    wx[2] * load4(tmp + k + 2) + wx[3] * load4(tmp + k + 3),
+                                0.0f, vmax);
       v4i b = __builtin_convertvector(v, v4i);
       b = b > bins - 1 ? bins - 1 : b;
       const v4f f = v - __builtin_convertvector(b, v4f);
       const v4f q = wrow * load4(colw + k);
       v4f w0, w1, w2, w3;
-      bspline_weights4(f, w0, w1, w2, w3);
+      bspline_weights(f, w0, w1, w2, w3);
       store_transposed(rw + 4 * k, q * w0, q * w1, q * w2, q * w3);
       // Codes of the group (zero past the row: those lanes carry weight 0 and are not scattered).
       v4i c = {0, 0, 0, 0};
@@ -499,11 +499,11 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
           v[k] = v0[x + k];
           c[k] = code[x + k];
         }
-        v = clamp4(v, 0.0f, vmax);
+        v = clamp_lanes(v, 0.0f, vmax);
         v4i b = __builtin_convertvector(v, v4i);
         b = b > bins - 1 ? bins - 1 : b;
         v4f w0, w1, w2, w3;
-        bspline_weights4(v - __builtin_convertvector(b, v4f), w0, w1, w2, w3);
+        bspline_weights(v - __builtin_convertvector(b, v4f), w0, w1, w2, w3);
         store_transposed(rw + 4 * x, w0, w1, w2, w3);
         const v4i cell = (c * bins + b) * (4 * M);
         std::memcpy(cells + x, &cell, sizeof cell);

@@ -47,21 +47,26 @@ inline void store_transposed(float* out, v4f a, v4f b, v4f c, v4f d) {
   store4(out + 12, __builtin_shufflevector(ab_hi, cd_hi, 2, 3, 6, 7));
 }
 
-/// Cubic B-spline weights of 4 samples with fractions f (one vector per weight k, eq. 13).
-inline void bspline_weights4(v4f f, v4f& w0, v4f& w1, v4f& w2, v4f& w3) {
-  const v4f f2 = f * f;
-  const v4f f3 = f2 * f;
-  const v4f g = 1.0f - f;
+/// Cubic B-spline weights of the samples with fractions f (one vector per weight k, eq. 13), for
+/// any float vector width (v4f, v8f): the same element-wise operations, so the same bits.
+template <class V>
+inline void bspline_weights(V f, V& w0, V& w1, V& w2, V& w3) {
+  const V f2 = f * f;
+  const V f3 = f2 * f;
+  const V g = 1.0f - f;
   w0 = g * g * g * (1.0f / 6.0f);
   w1 = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
   w2 = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
   w3 = f3 * (1.0f / 6.0f);
 }
 
-/// Clamps each element to [lo, hi].
-inline v4f clamp4(v4f v, float lo, float hi) {
-  v = v < lo ? splat4(lo) : v;
-  return v > hi ? splat4(hi) : v;
+/// Clamps each element to [lo, hi] (any float vector width).
+template <class V>
+inline V clamp_lanes(V v, float lo, float hi) {
+  const V vlo = V{} + lo;
+  const V vhi = V{} + hi;
+  v = v < lo ? vlo : v;
+  return v > hi ? vhi : v;
 }
 
 /// Calls f(k) for k in [0, n) with four quarters of the row interleaved (k, k + n/4, k + n/2,
@@ -94,27 +99,6 @@ inline v8f load8(const float* p) {
   v8f v;
   std::memcpy(&v, p, sizeof v);
   return v;
-}
-
-inline v8f splat8(float s) {
-  return v8f{s, s, s, s, s, s, s, s};
-}
-
-/// Cubic B-spline weights of 8 samples (the operations of bspline_weights4).
-inline void bspline_weights8(v8f f, v8f& w0, v8f& w1, v8f& w2, v8f& w3) {
-  const v8f f2 = f * f;
-  const v8f f3 = f2 * f;
-  const v8f g = 1.0f - f;
-  w0 = g * g * g * (1.0f / 6.0f);
-  w1 = (3.0f * f3 - 6.0f * f2 + 4.0f) * (1.0f / 6.0f);
-  w2 = (-3.0f * f3 + 3.0f * f2 + 3.0f * f + 1.0f) * (1.0f / 6.0f);
-  w3 = f3 * (1.0f / 6.0f);
-}
-
-/// Clamps each element to [lo, hi].
-inline v8f clamp8(v8f v, float lo, float hi) {
-  v = v < lo ? splat8(lo) : v;
-  return v > hi ? splat8(hi) : v;
 }
 
 /// Lanes 0-3 and 4-7.
