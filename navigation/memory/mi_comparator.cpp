@@ -46,6 +46,10 @@ void MiComparatorOptions::validate() const {
     throw InputError("mi.zoom_step: expected a value in (1, 1.2], got " +
                      std::to_string(zoom_step));
   }
+  if (track_min_width_px < 16) {
+    throw InputError("mi.track_min_width_px: expected at least 16, got " +
+                     std::to_string(track_min_width_px));
+  }
   if (omega_level < kCoarsestLevel || omega_level > 8) {
     throw InputError("mi.omega_level: expected -1 (coarsest) or a value in [0, 8], got " +
                      std::to_string(omega_level));
@@ -69,7 +73,11 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
        {&options_.fine, &options_.coarse, &options_.track, &options_.coarse_first}) {
     o->bins = options_.bins;
     o->levels = options_.levels;
+    o->finest_level = std::min(o->finest_level, o->levels - 1);
   }
+  while (options_.track.finest_level < options_.levels - 1 &&
+         (camera_.width >> (options_.track.finest_level + 1)) >= options_.track_min_width_px)
+    ++options_.track.finest_level;
   while ((camera_.width >> (coarse_level_ + 1)) >= options_.coarse_min_width_px)
     ++coarse_level_;
   const int coarsest = ReferenceImage::stored_levels_for(camera_.width, options_.levels) - 1;

@@ -58,9 +58,16 @@ struct MiComparatorOptions {
   /// A fine comparison with a key image registered on one of the last two frames (mapping: every
   /// learning frame against the last key image) starts from that translation and only searches
   /// around it: consecutive frames differ by a few pixels (about 12 px per frame in a 0.3 rad/s
-  /// turn at 15 Hz), so a +-24 px window keeps a wide margin, and 0.05 px is far below what the
-  /// selection thresholds resolve (0.005 deg of heading).
+  /// turn at 15 Hz), so a +-24 px window keeps a wide margin. Its finest_level is raised to
+  /// track_min_width_px below.
   RegistrationOptions track = tracking();
+  /// The tracking registrations end their Newton steps at the coarsest pyramid level at least
+  /// this wide (640 px -> level 1, within about 0.1 px of its maximum; 320 px and less -> full
+  /// resolution) and take M̂I at full resolution there: the selection needs M̂I, flat near its
+  /// maximum, and a heading to within a fraction of its 3 deg threshold, not a sub-pixel
+  /// translation, and the full-resolution steps took most of the mapping's time. Below 320 px
+  /// the half-resolution maximum is too coarse: on the 160 px panorama path it moved key images.
+  int track_min_width_px = 320;
   /// A coarse comparison with a key image not registered on one of the last two frames (the new
   /// I_NN after a switch) starts from a guess composed through its predecessor; that guess can be
   /// several pixels off, and a few Newton iterations from it can stop on a side maximum, which

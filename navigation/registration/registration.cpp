@@ -110,6 +110,11 @@ void RegistrationOptions::validate() const {
     throw std::invalid_argument("max_iterations: expected >= 1, got " +
                                 std::to_string(max_iterations));
   }
+  if (finest_level < 0 || finest_level >= levels) {
+    throw std::invalid_argument(
+        "finest_level: expected a value in [0, levels - 1 = " + std::to_string(levels - 1) +
+        "], got " + std::to_string(finest_level));
+  }
   if (!(tolerance_px > 0.0))
     throw std::invalid_argument("tolerance_px: expected > 0");
   if (!(search_x_px >= 0.0) || !(search_y_px >= 0.0)) {
@@ -165,7 +170,8 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
   }
 
   RegistrationResult result;
-  for (int l = search_level; l >= 0; --l) {
+  const int finest = options.finest_level;
+  for (int l = search_level; l >= finest; --l) {
     const double s = std::ldexp(1.0, l);
     const ReferenceImage::Level& lvl = reference.level(l);
     const internal::PaddedImage& cur = ws.padded[static_cast<size_t>(l)];
@@ -183,6 +189,7 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     double gain = 1.0;           // length factor of the fallback step
     double radius = kMaxStepPx;  // trust radius of the exact Newton step (pixels of the level)
     bool converged = false;
+    bool retry = false;  // the last trial was rejected (fallback steps)
     int it = 0;
     // Coarse levels are cheap: every trial point there brings a fresh exact Hessian (true Newton
     // steps). On the two finest levels a Hessian costs about twice a gradient, so the one
@@ -206,10 +213,11 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
       // Converged: the Newton step (or the fallback step at unit gain) is this short, or the
       // trust radius fell below twice this length (and below kMinRetryPx) after rejected steps
       // (no nearby point along the Newton direction has a larger MI: on natural images the peak
-      // is noisy at that scale).
+      // is noisy at that scale), or a fallback step after a rejected one would be shorter than
+      // kMinRetryPx.
       if (natural.norm() < level_tolerance ||
           (exact && radius < std::max(2.0 * level_tolerance, kMinRetryPx)) ||
-          (!exact && gain < 1.0 / 256.0)) {
+          (!exact && (gain < 1.0 / 256.0 || (retry && d.norm() < kMinRetryPx)))) {
         converged = true;
         break;
       }
@@ -225,6 +233,7 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
         radius = std::min(kMaxStepPx, std::max(radius, 2.0 * d.norm()));
         if (!exact)
           gain = std::min(2.0 * gain, 64.0);
+        retry = false;
         if (refresh && exact_is_concave(trial)) {
           exact = true;
           hessian << trial.hessian[0], trial.hessian[1], trial.hessian[2], trial.hessian[3];
@@ -241,15 +250,23 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
         radius = alpha * d.norm();
       } else {
         gain *= 0.25;
+        retry = true;
       }
     }
     result.iterations += it;
     tx = lx * s;
     ty = ly * s;
-    if (l == 0) {
+    if (l == finest) {
       result.converged = converged;
       result.mi = e.mi;
     }
+  }
+  // Refinement ended above full resolution: M̂I is still the full-resolution MI, at the
+  // translation found.
+  if (finest > 0) {
+    internal::evaluate_translation(reference.level(0), options.bins, ws.padded[0], tx, ty,
+                                   Order::kValue, 1, ws.scratch, e);
+    result.mi = e.mi;
   }
   result.tx = tx;
   result.ty = ty;

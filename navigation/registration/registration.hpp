@@ -46,6 +46,11 @@ struct RegistrationOptions {
   int levels = 3;              ///< Pyramid levels, in [1, 8]; refinement ends at full resolution.
   int max_iterations = 20;     ///< Newton iterations per level at most (>= 1).
   double tolerance_px = 0.01;  ///< Stop when a step is shorter (full-resolution pixels).
+  /// The finest pyramid level refined, in [0, levels - 1]; 0 = full resolution. Above 0 the
+  /// translation is that level's maximum (it stops at max(tolerance_px / 2^level, 0.05) px of
+  /// the level) and `mi` is still taken at full resolution there: about a fifth of the cost of a
+  /// full-resolution refinement, for uses that need M̂I but not a sub-pixel translation.
+  int finest_level = 0;
   /// Half width of the exhaustive search at the top level, in full-resolution pixels around the
   /// initial guess (0 disables it). Horizontal and vertical.
   double search_x_px = 64.0;

@@ -1,7 +1,9 @@
 // I_N and I_NN compared on two threads give the same bits as one after the other.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -119,27 +121,64 @@ TEST(MiComparatorPairs, AllKeyImagesOnTwoThreadsGiveTheBitsOfOne) {
   }
 }
 
-TEST(MiComparatorPairs, MappingInPairsSelectsTheSameKeyImages) {
-  const PanoramaViews views;
+// Key-image selection over the panorama path, frame by frame or two frames at a time.
+KeyImageMap select_on_path(const PanoramaViews& views, const MiComparatorOptions& options,
+                           bool in_pairs, std::vector<SelectionRecord>& records) {
   const PanoramaPath path;
-  std::vector<SelectionRecord> single;
-  const KeyImageMap one = testing::map_panorama_path(views, {}, &single);
-  MiComparator comparator(views.camera());
+  MiComparator comparator(views.camera(), options);
   KeyImageSelector selector(MappingParameters{}, views.camera(), comparator);
   int i = 0;
-  for (; i + 1 < PanoramaPath::kFrames; i += 2) {
+  for (; in_pairs && i + 1 < PanoramaPath::kFrames; i += 2) {
     (void)selector.add_frames(testing::path_view(views, path, i), std::nullopt,
                               testing::path_view(views, path, i + 1), std::nullopt);
   }
-  if (i < PanoramaPath::kFrames)
+  for (; i < PanoramaPath::kFrames; ++i)
     (void)selector.add_frame(testing::path_view(views, path, i));
-  const KeyImageMap two = selector.finish();
+  KeyImageMap map = selector.finish();
+  records = selector.records();
+  return map;
+}
+
+TEST(MiComparatorPairs, MappingInPairsSelectsTheSameKeyImages) {
+  const PanoramaViews views;
+  std::vector<SelectionRecord> single, paired;
+  const KeyImageMap one = select_on_path(views, MiComparatorOptions{}, false, single);
+  const KeyImageMap two = select_on_path(views, MiComparatorOptions{}, true, paired);
   EXPECT_EQ(two.key_frames(), one.key_frames());
-  ASSERT_EQ(selector.records().size(), single.size());
+  ASSERT_EQ(paired.size(), single.size());
   // The second frame of a pair starts from the registration of the frame before the pair: the
   // same maximum, reached along another path.
   for (std::size_t k = 0; k < single.size(); ++k)
-    EXPECT_NEAR(selector.records()[k].nmi, single[k].nmi, 1e-3) << "frame " << k;
+    EXPECT_NEAR(paired[k].nmi, single[k].nmi, 1e-3) << "frame " << k;
+}
+
+TEST(MiComparatorPairs, TrackingEndingAtHalfResolutionMeasuresTheSameMi) {
+  // At 640 x 480 the tracking registrations of the mapping end their Newton steps at half
+  // resolution (M̂I at full resolution). Against the same key image, a frame gets the M̂I of a
+  // full-resolution refinement to within a hundredth, and the selection about as many key images.
+  const PanoramaViews views(640, 480, 60.0, 1.5);
+  MiComparatorOptions full;
+  full.track_min_width_px = 640;
+  std::vector<SelectionRecord> exact, half;
+  const KeyImageMap a = select_on_path(views, full, false, exact);
+  const KeyImageMap b = select_on_path(views, MiComparatorOptions{}, true, half);
+  const double count = static_cast<double>(a.key_images.size());
+  EXPECT_NEAR(static_cast<double>(b.key_images.size()), count, 0.1 * count);
+  ASSERT_EQ(half.size(), exact.size());
+  double worst = 0.0;
+  int compared = 0;
+  for (std::size_t k = 1; k < exact.size(); ++k) {
+    const std::size_t from_a = a.key_images.at(exact[k].key_reference).source_frame;
+    const std::size_t from_b = b.key_images.at(half[k].key_reference).source_frame;
+    if (from_a != from_b)
+      continue;
+    ++compared;
+    worst = std::max(worst, std::abs(half[k].nmi - exact[k].nmi));
+    EXPECT_NEAR(half[k].nmi, exact[k].nmi, 0.01) << "frame " << k;
+  }
+  EXPECT_GT(compared, static_cast<int>(exact.size()) / 2);
+  std::printf("%d frames against the same key image; largest normalized-MI difference %.4f\n",
+              compared, worst);
 }
 
 TEST(MiComparatorPairs, MatchTheSingleCalls) {

@@ -121,6 +121,24 @@ TEST(Registration, LocalMaximumReportsALowerMi) {
   EXPECT_LT(stuck.mi, good.mi - 0.05);
 }
 
+TEST(Registration, RefinementEndingAtHalfResolutionReportsFullResolutionMi) {
+  // finest_level = 1 stops the Newton steps at half resolution: the translation is that level's
+  // maximum (within a few tenths of a full-resolution pixel), M̂I is the full-resolution MI there.
+  for (size_t photo = 0; photo < 3; ++photo) {
+    const test::PhotoPair p = make_pair(photo, -9.4, 3.7);
+    const ReferenceImage ref(p.b);
+    RegistrationOptions o = RegistrationOptions::fine();
+    o.finest_level = 1;
+    const RegistrationResult half = register_translation(p.a, ref, o);
+    const RegistrationResult full = register_translation(p.a, ref, RegistrationOptions::fine());
+    EXPECT_LT(error_px(half, p), 0.5) << "photo " << photo;
+    EXPECT_DOUBLE_EQ(half.mi, ref.mi(p.a, half.tx, half.ty, 0)) << "photo " << photo;
+    // Near the maximum MI is flat: the half-resolution answer loses little of it.
+    EXPECT_LE(half.mi, full.mi + 1e-4) << "photo " << photo;
+    EXPECT_GT(half.mi, full.mi - 0.01 * full.mi) << "photo " << photo;
+  }
+}
+
 TEST(Registration, RejectsBadInput) {
   const test::PhotoPair p = make_pair(0, 0, 0);
   const cv::Mat small = p.a(cv::Rect(0, 0, 320, 240)).clone();
@@ -134,6 +152,11 @@ TEST(Registration, RejectsBadInput) {
   o.levels = 2;
   o.bins = 16;
   EXPECT_THROW((void)register_translation(p.a, ref, o), std::invalid_argument);
+  o = RegistrationOptions{};
+  o.finest_level = 3;  // levels 0..2
+  EXPECT_THROW((void)register_translation(p.a, p.b, o), std::invalid_argument);
+  o.finest_level = -1;
+  EXPECT_THROW((void)register_translation(p.a, p.b, o), std::invalid_argument);
 }
 
 }  // namespace
