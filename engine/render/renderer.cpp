@@ -93,6 +93,7 @@ struct Renderer::Impl {
     Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  // pose, as drawn this frame
   };
   std::vector<GpuWalker> walkers;
+  bool walkers_visible = true;
   GLuint white_texture[2] = {0, 0};
 
   // Light uniforms, packed once.
@@ -365,6 +366,8 @@ struct Renderer::Impl {
     for (const GpuMesh& m : meshes)
       add(m, &identity);
     for (const GpuWalker& w : walkers) {
+      if (!walkers_visible)
+        break;
       for (const GpuMesh& m : w.meshes)
         add(m, &w.model);
     }
@@ -530,6 +533,13 @@ void Renderer::set_emissive_scale(double scale) {
 }
 double Renderer::emissive_scale() const {
   return impl_->emissive_scale;
+}
+
+void Renderer::set_walkers_visible(bool visible) {
+  impl_->walkers_visible = visible;
+}
+bool Renderer::walkers_visible() const {
+  return impl_->walkers_visible;
 }
 
 void Renderer::set_time(double t_s) {

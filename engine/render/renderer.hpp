@@ -62,6 +62,10 @@ class Renderer {
   void set_time(double t_s);
   /// Places the walkers explicitly (X_W_walker, one per world walker, feet frame).
   void set_walker_poses(const std::vector<Eigen::Isometry3d>& poses);
+  /// Whether the walkers are drawn (default true). Hidden, the images are those of a renderer
+  /// built without them: one renderer serves a run's teach phase (no walkers) and its repeat.
+  void set_walkers_visible(bool visible);
+  [[nodiscard]] bool walkers_visible() const;
 
   /// The image seen from the camera pose X_WC (optical frame, see camera.hpp).
   [[nodiscard]] cv::Mat render_gray(const Eigen::Isometry3d& X_WC);

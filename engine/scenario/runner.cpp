@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include "core/error.hpp"
 #include "engine/physics/physics_world.hpp"
@@ -95,61 +96,81 @@ StampedPose odometry_pose(const Pose2D& odometry, double t_s) {
   return pose;
 }
 
-// One phase's simulated world: the loaded mesh, the Bullet world with the robot, the renderer and
-// the walkers' kinematic bodies.
-struct SimulatedWorld {
+// A walker's feet frame to its upright capsule's centre.
+Eigen::Isometry3d capsule_pose(const Eigen::Isometry3d& X_WF, double height_m) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = X_WF.translation() + Eigen::Vector3d(0.0, 0.0, 0.5 * height_m);
+  return X;
+}
+
+}  // namespace
+
+struct SimulationScene::Impl {
   world::World world;
-  std::unique_ptr<PhysicsWorld> physics;
+  std::vector<std::array<std::uint32_t, 3>> collision_triangles;
   std::unique_ptr<render::Renderer> renderer;
-  std::vector<KinematicBodyId> walker_bodies;
   Eigen::Isometry3d X_RC = Eigen::Isometry3d::Identity();
+};
+
+SimulationScene::SimulationScene(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
+  world::WorldOptions options;
+  for (const LightConfig& light : scenario.lights)
+    options.lights.push_back(to_world_light(light));
+  for (std::size_t i = 0; i < scenario.repeat.walkers.size(); ++i)
+    options.walkers.push_back(to_walker_spec(scenario.repeat.walkers[i], i));
+  Impl& s = *impl_;
+  s.world = world::load_world(scenario.world.string(), options);
+  const world::CollisionMesh& collision = s.world.collision;
+  s.collision_triangles.resize(collision.triangle_count());
+  for (std::size_t t = 0; t < s.collision_triangles.size(); ++t) {
+    s.collision_triangles[t] = {collision.indices[3 * t], collision.indices[3 * t + 1],
+                                collision.indices[3 * t + 2]};
+  }
+  const CameraConfig& camera = scenario.camera;
+  render::CameraMount mount;
+  mount.height_m = camera.height_m;
+  mount.forward_m = camera.forward_m;
+  mount.pitch_deg = camera.pitch_deg;
+  s.X_RC = mount.X_RC();
+  s.renderer = std::make_unique<render::Renderer>(
+      s.world, render::PinholeCamera::from_hfov(camera.width, camera.height, camera.hfov_deg));
+}
+
+SimulationScene::~SimulationScene() = default;
+
+namespace {
+
+// One phase's simulated world: the shared scene (mesh, renderer) set up for the phase's lighting
+// and walkers, and the phase's own Bullet world with the robot and the walkers' kinematic bodies.
+struct SimulatedWorld {
+  const world::World& world;
+  render::Renderer& renderer;
+  Eigen::Isometry3d X_RC;
+  std::unique_ptr<PhysicsWorld> physics;
+  std::vector<KinematicBodyId> walker_bodies;
   cv::Mat image;
 
-  SimulatedWorld(const Scenario& scenario, const std::vector<WalkerConfig>& walkers,
-                 double lighting, double emissive_scale, std::mt19937_64& rng) {
-    world::WorldOptions options;
-    for (const LightConfig& light : scenario.lights)
-      options.lights.push_back(to_world_light(light));
-    for (std::size_t i = 0; i < walkers.size(); ++i) {
-      options.walkers.push_back(to_walker_spec(walkers[i], i));
-    }
-    world = world::load_world(scenario.world.string(), options);
-
+  SimulatedWorld(const Scenario& scenario, SimulationScene::Impl& scene, bool walkers,
+                 double lighting, double emissive_scale, std::mt19937_64& rng)
+      : world(scene.world), renderer(*scene.renderer), X_RC(scene.X_RC) {
     PioneerParams params;
     params.time_step_s = scenario.physics.dt_s;
     physics = std::make_unique<PhysicsWorld>(params, rng);
-    const world::CollisionMesh& collision = world.collision;
-    if (collision.triangle_count() > 0) {
-      std::vector<std::array<std::uint32_t, 3>> triangles(collision.triangle_count());
-      for (std::size_t t = 0; t < triangles.size(); ++t) {
-        triangles[t] = {collision.indices[3 * t], collision.indices[3 * t + 1],
-                        collision.indices[3 * t + 2]};
+    if (!scene.collision_triangles.empty()) {
+      physics->add_static_mesh(world.collision.vertices, scene.collision_triangles,
+                               scenario.world.string());
+    }
+    if (walkers) {
+      for (const world::Walker& walker : world.walkers) {
+        const Eigen::Isometry3d X_WF = world::walker_pose(walker.spec, 0.0);
+        walker_bodies.push_back(physics->add_kinematic_capsule(
+            walker.spec.radius_m, walker.spec.height_m, capsule_pose(X_WF, walker.spec.height_m)));
       }
-      physics->add_static_mesh(collision.vertices, triangles, scenario.world.string());
     }
-    for (const world::Walker& walker : world.walkers) {
-      const Eigen::Isometry3d X_WF = world::walker_pose(walker.spec, 0.0);
-      walker_bodies.push_back(physics->add_kinematic_capsule(
-          walker.spec.radius_m, walker.spec.height_m, capsule_pose(X_WF, walker.spec.height_m)));
-    }
-
-    const CameraConfig& camera = scenario.camera;
-    render::CameraMount mount;
-    mount.height_m = camera.height_m;
-    mount.forward_m = camera.forward_m;
-    mount.pitch_deg = camera.pitch_deg;
-    X_RC = mount.X_RC();
-    renderer = std::make_unique<render::Renderer>(
-        world, render::PinholeCamera::from_hfov(camera.width, camera.height, camera.hfov_deg));
-    renderer->set_lighting_scale(lighting);
-    renderer->set_emissive_scale(emissive_scale);
-  }
-
-  // A walker's feet frame to its upright capsule's centre.
-  static Eigen::Isometry3d capsule_pose(const Eigen::Isometry3d& X_WF, double height_m) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = X_WF.translation() + Eigen::Vector3d(0.0, 0.0, 0.5 * height_m);
-    return X;
+    renderer.set_walkers_visible(walkers);
+    renderer.set_lighting_scale(lighting);
+    renderer.set_emissive_scale(emissive_scale);
+    renderer.set_time(0.0);
   }
 
   // Moves every walker to where it is at time t (reached at the end of the next step).
@@ -162,8 +183,8 @@ struct SimulatedWorld {
   }
 
   const cv::Mat& render(double t_s) {
-    renderer->set_time(t_s);
-    renderer->render_gray_into(isometry_of(physics->ground_truth()) * X_RC, image);
+    renderer.set_time(t_s);
+    renderer.render_gray_into(isometry_of(physics->ground_truth()) * X_RC, image);
     return image;
   }
 };
@@ -246,8 +267,17 @@ class PhaseRecorder {
 PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt19937_64& rng,
                       const ProgressCallback& progress) {
   const Clock::time_point start = Clock::now();
+  SimulationScene scene(scenario);
+  return run_teach(scenario, scene, sink, rng, progress, start);
+}
+
+PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFrameSink& sink,
+                      std::mt19937_64& rng, const ProgressCallback& progress,
+                      std::optional<std::chrono::steady_clock::time_point> started) {
+  const Clock::time_point start = started.value_or(Clock::now());
   PhaseResult result;
-  SimulatedWorld sim(scenario, {}, scenario.teach.lighting, scenario.teach.emissive_scale, rng);
+  SimulatedWorld sim(scenario, scene.parts(), false, scenario.teach.lighting,
+                     scenario.teach.emissive_scale, rng);
   result.profile.setup_s = seconds_since(start);
 
   const Polyline path(scenario.teach.waypoints);
@@ -299,8 +329,17 @@ PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt199
 PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller, std::mt19937_64& rng,
                        const ProgressCallback& progress) {
   const Clock::time_point start = Clock::now();
+  SimulationScene scene(scenario);
+  return run_repeat(scenario, scene, controller, rng, progress, start);
+}
+
+PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
+                       RepeatController& controller, std::mt19937_64& rng,
+                       const ProgressCallback& progress,
+                       std::optional<std::chrono::steady_clock::time_point> started) {
+  const Clock::time_point start = started.value_or(Clock::now());
   PhaseResult result;
-  SimulatedWorld sim(scenario, scenario.repeat.walkers, scenario.repeat.lighting,
+  SimulatedWorld sim(scenario, scene.parts(), true, scenario.repeat.lighting,
                      scenario.repeat.emissive_scale, rng);
   result.profile.setup_s = seconds_since(start);
 

@@ -1,10 +1,14 @@
 #pragma once
 // The simulated phases of a run: teach (pure pursuit on ground truth, camera frames handed to a
-// sink) and repeat (camera frames handed to a controller whose command drives the robot). Both
-// build a fresh world: the mesh loaded with assimp, the Bullet robot, the off-screen renderer.
+// sink) and repeat (camera frames handed to a controller whose command drives the robot). They
+// share a SimulationScene (the mesh loaded with assimp, the off-screen renderer); each builds a
+// fresh Bullet world with the robot.
 
+#include <chrono>
 #include <functional>
+#include <memory>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -61,6 +65,27 @@ using ProgressCallback = std::function<void(RunPhase, int frames, double sim_s, 
 /// Trajectories are recorded at this period of simulated time (and at the end of a phase).
 inline constexpr double kTrajectoryPeriodS = 0.05;
 
+/// What the phases of one run share: the world loaded with assimp (with the repeat's walkers), its
+/// collision triangles and the off-screen renderer (textures, baked lighting, compiled shaders:
+/// about half a second at 640 x 480). The teach phase renders it with the walkers hidden, so its
+/// images are those of the world without them. Built from the scenario the phases run.
+class SimulationScene {
+ public:
+  /// Throws minav::InputError when the world or a texture cannot be read, std::runtime_error
+  /// when no OpenGL context can be created.
+  explicit SimulationScene(const Scenario& scenario);
+  ~SimulationScene();
+  SimulationScene(const SimulationScene&) = delete;
+  SimulationScene& operator=(const SimulationScene&) = delete;
+
+  /// The scene's parts, defined in runner.cpp for the phases.
+  struct Impl;
+  [[nodiscard]] Impl& parts() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 /// The teach phase: the robot starts at the first waypoint facing the second, the pure-pursuit
 /// driver follows the waypoints at the teach speed under the teach lighting, and every camera
 /// frame (teach.camera_rate_hz) goes to `sink`. Ends when the driver finishes (end_reason
@@ -68,6 +93,12 @@ inline constexpr double kTrajectoryPeriodS = 0.05;
 /// loaded.
 [[nodiscard]] PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink,
                                     std::mt19937_64& rng, const ProgressCallback& progress = {});
+/// The same in a scene built from `scenario`; the phase's setup time counts from `started` when
+/// given (e.g. when the scene was built for it), else from the call.
+[[nodiscard]] PhaseResult run_teach(
+    const Scenario& scenario, SimulationScene& scene, TeachFrameSink& sink, std::mt19937_64& rng,
+    const ProgressCallback& progress = {},
+    std::optional<std::chrono::steady_clock::time_point> started = std::nullopt);
 
 /// The repeat phase: the robot starts at repeat.start with the walkers moving, under the repeat
 /// lighting; every camera frame (repeat.camera_rate_hz) goes to `controller`, whose command is
@@ -75,5 +106,10 @@ inline constexpr double kTrajectoryPeriodS = 0.05;
 /// when the controller has been lost for repeat.lost_timeout_s.
 [[nodiscard]] PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
                                      std::mt19937_64& rng, const ProgressCallback& progress = {});
+/// The same in a scene built from `scenario` (see run_teach).
+[[nodiscard]] PhaseResult run_repeat(
+    const Scenario& scenario, SimulationScene& scene, RepeatController& controller,
+    std::mt19937_64& rng, const ProgressCallback& progress = {},
+    std::optional<std::chrono::steady_clock::time_point> started = std::nullopt);
 
 }  // namespace minav::engine

@@ -115,7 +115,11 @@ int run_scenario(const RunOptions& options) {
 
   // Teach, with the key-image selection running on every frame.
   MappingSink mapping(scenario);
-  const engine::PhaseResult teach = engine::run_teach(scenario, mapping, rng, progress.callback());
+  // One scene (world, renderer) for both phases; building it is part of the teach's setup.
+  const auto teach_start = std::chrono::steady_clock::now();
+  engine::SimulationScene scene(scenario);
+  const engine::PhaseResult teach =
+      engine::run_teach(scenario, scene, mapping, rng, progress.callback(), teach_start);
   progress.done();
   engine::write_tum(out.teach_tum(), teach.ground_truth);
   std::vector<engine::RunEvent> events = teach.events;
@@ -139,7 +143,7 @@ int run_scenario(const RunOptions& options) {
     metrics.mapping.wall_time_s =
         teach_waits_s +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - mapping_start).count();
-    repeat = engine::run_repeat(scenario, controller, rng, progress.callback());
+    repeat = engine::run_repeat(scenario, scene, controller, rng, progress.callback());
     progress.done();
     append(events, controller.events());
     append(events, repeat.events);

@@ -276,6 +276,12 @@ TEST(Renderer, WalkerOccludesThePixelsItShould) {
   // Explicit poses do the same as set_time.
   r.set_walker_poses({world::walker_pose(s, 0.0)});
   EXPECT_EQ(cv::norm(r.render_gray(X_WC), with, cv::NORM_INF), 0.0);
+  // Hidden in view, the walker leaves the image of a renderer built without it.
+  EXPECT_TRUE(r.walkers_visible());
+  r.set_walkers_visible(false);
+  EXPECT_EQ(cv::norm(r.render_gray(X_WC), without, cv::NORM_INF), 0.0);
+  r.set_walkers_visible(true);
+  EXPECT_EQ(cv::norm(r.render_gray(X_WC), with, cv::NORM_INF), 0.0);
 }
 
 TEST(Renderer, EmissiveScaleIsIndependentOfLighting) {
