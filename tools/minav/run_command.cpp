@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <random>
 #include <string>
@@ -132,19 +133,25 @@ int run_scenario(const RunOptions& options) {
     const auto mapping_start = std::chrono::steady_clock::now();
     teach_waits_s = mapping.wait_time_s();
     const navigation::KeyImageMap map = mapping.finish();
-    navigation::save_map(map, out.keyimages_dir());
-    engine::write_keyimages_csv(out.keyimages_csv(), key_image_records(map));
+    // The key images are written while the repeat runs (its physics steps leave a core idle). A
+    // failed write is reported after the repeat; if the repeat throws, the future's destructor
+    // still waits for the files.
+    std::future<void> saved = std::async(std::launch::async, [&map, &out] {
+      navigation::save_map(map, out.keyimages_dir());
+      engine::write_keyimages_csv(out.keyimages_csv(), key_image_records(map));
+    });
     metrics.key_images = static_cast<int>(map.key_images.size());
     append(events, mapping.events());
     // The navigator takes the key images as the mapping prepared them.
     NavigatorController controller(map, scenario, mapping.take_prepared());
-    // The mapping runs alongside the teach loop: its phase is the time the run waited for it,
-    // saved the memory and handed it to the navigator.
+    // The mapping runs alongside the teach loop: its phase is the time the run waited for it
+    // and handed the memory to the navigator (the memory is saved during the repeat).
     metrics.mapping.wall_time_s =
         teach_waits_s +
         std::chrono::duration<double>(std::chrono::steady_clock::now() - mapping_start).count();
     repeat = engine::run_repeat(scenario, scene, controller, rng, progress.callback());
     progress.done();
+    saved.get();
     append(events, controller.events());
     append(events, repeat.events);
     engine::write_localization_csv(out.localization(), controller.localization());
