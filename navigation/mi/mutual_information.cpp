@@ -337,15 +337,30 @@ void ReferenceImage::build(const cv::Mat& reference) {
         }
       }
     }
-    // The Hessians at alignment, d2 MI(ref, ref(x + delta)) / d delta2 at 0 (negative definite,
-    // the fallback of the Newton steps where the exact Hessian is not, far from the maximum) and
-    // the same w.r.t. theta.
-    double th[4];
-    internal::alignment_hessians(level, options_.bins, th,
-                                 has_intrinsics_ ? &level.self_rotation_hessian : nullptr);
-    level.self_translation_hessian << th[0], th[1], th[2], th[3];
   }
+  alignment_ = std::make_unique<AlignmentHessians[]>(static_cast<size_t>(stored));
   self_mi_ = joint_mi_8bit(reference, reference, options_.bins);
+}
+
+const ReferenceImage::AlignmentHessians& ReferenceImage::alignment(int l) const {
+  const Level& lv = levels_.at(static_cast<size_t>(l));
+  AlignmentHessians& a = alignment_[static_cast<size_t>(l)];
+  // d2 MI(ref, ref(x + delta)) / d delta2 at 0 (negative definite, the fallback of the Newton
+  // steps where the exact Hessian is not, far from the maximum) and the same w.r.t. theta.
+  std::call_once(a.once, [&] {
+    double th[4];
+    internal::alignment_hessians(lv, options_.bins, th, has_intrinsics_ ? &a.rotation : nullptr);
+    a.translation << th[0], th[1], th[2], th[3];
+  });
+  return a;
+}
+
+const Eigen::Matrix2d& ReferenceImage::self_translation_hessian(int l) const {
+  return alignment(l).translation;
+}
+
+double ReferenceImage::self_rotation_hessian(int l) const {
+  return alignment(l).rotation;
 }
 
 int ReferenceImage::stored_levels_for(int width, int levels) {
@@ -434,8 +449,7 @@ RotationDerivatives ReferenceImage::rotation_derivatives(const cv::Mat& current,
     const cv::Mat cur = current_at_level(current, *this, level);
     internal::evaluate_rotation(lv, options_.bins, cur.ptr<float>(0), nullptr, scratch, e);
   }
-  return RotationDerivatives{e.mi, e.gradient[0], e.hessian[0],
-                             levels_[static_cast<size_t>(level)].self_rotation_hessian};
+  return RotationDerivatives{e.mi, e.gradient[0], e.hessian[0], self_rotation_hessian(level)};
 }
 
 TranslationDerivatives ReferenceImage::translation_derivatives(const cv::Mat& current, double tx,

@@ -20,6 +20,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <opencv2/core/mat.hpp>
 #include <span>
 #include <vector>
@@ -153,14 +155,16 @@ class ReferenceImage {
     /// (eq. 16-17 with L, H of eq. 22-23 in pixels of this level; intrinsics only, and only at
     /// ReferenceOptions::rotation_level when that is set).
     std::span<float> rot_j, rot_s;
-    /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of this level), both
-    /// sides binned from the gray codes (exact at level 0 of an 8-bit image).
-    Eigen::Matrix2d self_translation_hessian = Eigen::Matrix2d::Zero();
-    /// Hessian at alignment w.r.t. theta (needs intrinsics, gray codes on both sides as above),
-    /// see RotationDerivatives.
-    double self_rotation_hessian = 0.0;
   };
   [[nodiscard]] const Level& level(int l) const { return levels_.at(static_cast<size_t>(l)); }
+  /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of level l), both
+  /// sides binned from the gray codes (exact at level 0 of an 8-bit image). Computed on the
+  /// first call for a level (from any thread), then kept: the registration needs it only where
+  /// the exact Hessian is not negative definite, so most references never compute it.
+  [[nodiscard]] const Eigen::Matrix2d& self_translation_hessian(int l) const;
+  /// Hessian at alignment w.r.t. theta at level l (gray codes on both sides as above; 0 at a
+  /// level without the ω derivatives), see RotationDerivatives. Computed like the above.
+  [[nodiscard]] double self_rotation_hessian(int l) const;
   /// Levels stored: options().levels, plus coarser ones down to about 96 px wide that serve the
   /// registration's exhaustive search (the mi() and derivative functions accept any of them).
   [[nodiscard]] int stored_levels() const { return static_cast<int>(levels_.size()); }
@@ -176,6 +180,14 @@ class ReferenceImage {
   bool has_intrinsics_ = false;
   internal::PixelArena arena_;  // the per-pixel arrays of every level
   std::vector<Level> levels_;
+  // The Hessians at alignment of each level, computed on first use.
+  struct AlignmentHessians {
+    std::once_flag once;
+    Eigen::Matrix2d translation = Eigen::Matrix2d::Zero();
+    double rotation = 0.0;
+  };
+  const AlignmentHessians& alignment(int l) const;
+  std::unique_ptr<AlignmentHessians[]> alignment_;
   double self_mi_ = 0.0;
   int search_level_ = 0;
 };

@@ -202,7 +202,7 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     hessian << e.hessian[0], e.hessian[1], e.hessian[2], e.hessian[3];
     bool exact = exact_is_concave(e);
     if (!exact)
-      hessian = lvl.self_translation_hessian;
+      hessian = reference.self_translation_hessian(l);
     while (it < options.max_iterations) {
       const Eigen::Vector2d g(e.gradient[0], e.gradient[1]);
       const Eigen::Vector2d natural = ascent_step(g, hessian, 1.0);

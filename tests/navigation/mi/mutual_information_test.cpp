@@ -161,8 +161,8 @@ TEST(MutualInformationDerivatives, TranslationMatchesFiniteDifferences) {
       const TranslationDerivatives at = ref.translation_derivatives(p.a, 4.4 * s, -1.6 * s, level);
       EXPECT_LT(at.hessian(0, 0), 0.0) << "photo " << photo << " level " << level;
       EXPECT_GT(at.hessian.determinant(), 0.0) << "photo " << photo << " level " << level;
-      EXPECT_LT(lv.self_translation_hessian(0, 0), 0.0);
-      EXPECT_GT(lv.self_translation_hessian.determinant(), 0.0);
+      EXPECT_LT(ref.self_translation_hessian(level)(0, 0), 0.0);
+      EXPECT_GT(ref.self_translation_hessian(level).determinant(), 0.0);
     }
   }
 }
