@@ -9,6 +9,7 @@
 
 #include "navigation/mi/kernels.hpp"
 #include "navigation/mi/parzen.hpp"
+#include "navigation/mi/simd.hpp"
 
 namespace minav::navigation {
 
@@ -47,6 +48,28 @@ void check_pair(const cv::Mat& current, const cv::Mat& reference) {
   }
 }
 
+// Pixels per gray level. Four tables for consecutive pixels: neighbours often share a level, and
+// increments of one counter wait on each other.
+std::array<uint32_t, 256> gray_counts(const cv::Mat& image) {
+  std::array<std::array<uint32_t, 256>, 4> part{};
+  for (int y = 0; y < image.rows; ++y) {
+    const uint8_t* c = image.ptr<uint8_t>(y);
+    int x = 0;
+    for (; x + 4 <= image.cols; x += 4) {
+      ++part[0][c[x]];
+      ++part[1][c[x + 1]];
+      ++part[2][c[x + 2]];
+      ++part[3][c[x + 3]];
+    }
+    for (; x < image.cols; ++x)
+      ++part[0][c[x]];
+  }
+  std::array<uint32_t, 256> counts{};
+  for (size_t g = 0; g < 256; ++g)
+    counts[g] = part[0][g] + part[1][g] + part[2][g] + part[3][g];
+  return counts;
+}
+
 // Joint histogram of two 8-bit images through the gray-level tables (16 products per pixel).
 double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins) {
   const BinTable table(bins);
@@ -66,12 +89,7 @@ double joint_mi_8bit(const cv::Mat& current, const cv::Mat& reference, int bins)
   };
   if (current.data == reference.data && current.step == reference.step) {
     // MI(I, I): only the diagonal pairs, spread in the same order as below (same operations).
-    std::array<uint32_t, 256> counts{};
-    for (int y = 0; y < current.rows; ++y) {
-      const uint8_t* c = current.ptr<uint8_t>(y);
-      for (int x = 0; x < current.cols; ++x)
-        ++counts[c[x]];
-    }
+    const std::array<uint32_t, 256> counts = gray_counts(current);
     for (size_t g = 0; g < 256; ++g) {
       if (counts[g] != 0)
         spread(g, g, counts[g]);
@@ -148,7 +166,22 @@ void derivatives(ReferenceImage::Level& level, const float* v) {
     float* __restrict gxx = level.gxx.data() + o;
     float* __restrict gyy = level.gyy.data() + o;
     float* __restrict gxy = level.gxy.data() + o;
-    for (int x = 1; x < w - 1; ++x) {
+    // Four pixels at a time (the same element-wise operations as the scalar tail).
+    int x = 1;
+    for (; x + 4 <= w - 1; x += 4) {
+      using internal::load4;
+      using internal::store4;
+      const internal::v4f left = load4(row + x - 1), centre = load4(row + x);
+      const internal::v4f right = load4(row + x + 1), above = load4(up + x);
+      const internal::v4f below = load4(dn + x);
+      store4(gx + x, 0.5f * (right - left));
+      store4(gy + x, 0.5f * (below - above));
+      store4(gxx + x, right - 2.0f * centre + left);
+      store4(gyy + x, below - 2.0f * centre + above);
+      store4(gxy + x, 0.25f * (load4(dn + x + 1) - load4(dn + x - 1) - load4(up + x + 1) +
+                               load4(up + x - 1)));
+    }
+    for (; x < w - 1; ++x) {
       gx[x] = 0.5f * (row[x + 1] - row[x - 1]);
       gy[x] = 0.5f * (dn[x] - up[x]);
       gxx[x] = row[x + 1] - 2.0f * row[x] + row[x - 1];
@@ -202,12 +235,7 @@ double entropy(const cv::Mat& image, int bins) {
   internal::check_bins(bins);
   const BinTable table(bins);
   std::vector<double> hist(static_cast<size_t>(padded(bins)), 0.0);
-  std::array<uint32_t, 256> counts{};
-  for (int y = 0; y < image.rows; ++y) {
-    const uint8_t* p = image.ptr<uint8_t>(y);
-    for (int x = 0; x < image.cols; ++x)
-      ++counts[p[x]];
-  }
+  const std::array<uint32_t, 256> counts = gray_counts(image);
   for (size_t g = 0; g < 256; ++g) {
     for (size_t k = 0; k < 4; ++k) {
       hist[static_cast<size_t>(table.base[g]) + k] += table.w[g][k] * counts[g];
