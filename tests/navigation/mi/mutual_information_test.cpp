@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <opencv2/core.hpp>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "navigation/mi/kernels.hpp"
@@ -259,6 +260,37 @@ TEST(ReferenceImage, OmegaDerivativesStoredAtOneLevelGiveTheSameValues) {
   const ReferenceImage none(p.b, k, ReferenceOptions{8, 3, ReferenceOptions::kNoLevel});
   EXPECT_THROW((void)none.rotation_derivatives(p.a, 2), std::invalid_argument);
   EXPECT_THROW(ReferenceImage(p.b, k, ReferenceOptions{8, 3, 9}), std::invalid_argument);
+}
+
+TEST(ReferenceImage, HessiansAtAlignmentComputedOnFirstUseFromAnyThread) {
+  const CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, 60.0);
+  const test::PhotoPair p = make_pair(0, 2.0, 1.0);
+  const ReferenceImage alone(p.b, k, ReferenceOptions{8, 3, 2});
+  const ReferenceImage shared(p.b, k, ReferenceOptions{8, 3, 2});
+  for (int level = 0; level < shared.stored_levels(); ++level) {
+    // Two threads ask at once; both get the value a single caller gets.
+    Eigen::Matrix2d first, second;
+    double rotation_first = 0.0, rotation_second = 0.0;
+    std::thread other([&] {
+      first = shared.self_translation_hessian(level);
+      rotation_first = shared.self_rotation_hessian(level);
+    });
+    second = shared.self_translation_hessian(level);
+    rotation_second = shared.self_rotation_hessian(level);
+    other.join();
+    EXPECT_EQ(first, alone.self_translation_hessian(level)) << "level " << level;
+    EXPECT_EQ(second, first) << "level " << level;
+    EXPECT_EQ(rotation_first, alone.self_rotation_hessian(level)) << "level " << level;
+    EXPECT_EQ(rotation_second, rotation_first) << "level " << level;
+    // Negative definite in translation; in rotation only where the ω terms are stored.
+    EXPECT_LT(first(0, 0), 0.0) << "level " << level;
+    EXPECT_GT(first.determinant(), 0.0) << "level " << level;
+    if (level == 2) {
+      EXPECT_LT(rotation_first, 0.0);
+    } else {
+      EXPECT_EQ(rotation_first, 0.0) << "level " << level;
+    }
+  }
 }
 
 }  // namespace minav::navigation
