@@ -295,6 +295,9 @@ cv::Matx23d zoom_shift(double zoom, double cx, double cy, double tx, double ty) 
 // again. 2: the key image seen from half the depth.
 constexpr double kMinZoom = 1.0;
 constexpr double kMaxZoom = 2.0;
+// The upper end of the scan that starts a stale estimate: I_NN lies at most about a metre
+// ahead, so the scene at 2-3 m is magnified by less than this.
+constexpr double kScanMaxZoom = 1.6;
 
 }  // namespace
 
@@ -307,54 +310,55 @@ Translation MiComparator::track_zoom(Key& key, Lane& lane) {
       coarse_level_ > 0 ? *key.prepared->reduced : key.prepared->reference;
   const double cx = coarse_level_ > 0 ? coarse_camera_.cx : camera_.cx;
   const double cy = coarse_level_ > 0 ? coarse_camera_.cy : camera_.cy;
-  // A stale estimate (the key image was out of use) restarts from no zoom and the translation
-  // registered on this frame.
-  if (!key.zoomed || key.zoom_frame < frame_ - kRecentFrames) {
-    key.zoom = 1.0;
-    key.zoomed = Translation{key.last->tx / scale, key.last->ty / scale};
-  }
-  // Register at the current zoom estimate; at a zoom_step smaller and larger only MI at the
-  // translation carried over (a registration there only when that neighbour wins), unless the
-  // switching rule uses the zoomed MI.
-  const auto register_at = [&](double zoom, const Translation& guess) {
+  const auto register_at = [&](double zoom, const Translation& guess,
+                               const RegistrationOptions& options) {
     cv::warpAffine(current, lane.zoomed, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
                    cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-    return register_translation(lane.zoomed, reference, options_.coarse, guess, &lane.workspace);
+    return register_translation(lane.zoomed, reference, options, guess, &lane.workspace);
   };
-  const RegistrationResult here = register_at(key.zoom, *key.zoomed);
+  // A stale estimate (the key image was out of use, or never used: the new I_NN after a switch)
+  // restarts from a scan of the zoom range, each zoom registered from the translation found at
+  // the one below (the translation follows the zoom continuously). Starting from no zoom left
+  // the new I_NN with the translation-only bias for the dozen frames its estimate took to climb
+  // to the zoom of a key image half a metre ahead (about 1.25 in the room).
+  if (!key.zoomed || key.zoom_frame < frame_ - kRecentFrames) {
+    Translation guess{key.last->tx / scale, key.last->ty / scale};
+    double best_mi = -1.0;
+    for (double zoom = kMinZoom; zoom <= kScanMaxZoom;
+         zoom *= options_.zoom_step * options_.zoom_step) {
+      const RegistrationResult r = register_at(zoom, guess, options_.coarse);
+      guess = Translation{r.tx, r.ty};
+      if (r.mi > best_mi) {
+        best_mi = r.mi;
+        key.zoom = zoom;
+        key.zoomed = guess;
+      }
+    }
+  }
+  // Register at the current zoom estimate and at a zoom_step smaller and larger; the best wins.
+  // Each neighbour is registered: the translation that maximizes MI moves with the zoom by
+  // several pixels per step wherever the scene is not centred on the image (0.06 rad of heading
+  // between zoom 1 and 1.24 toward the end wall of the room), so MI at the translation carried
+  // over favours the current zoom and kept the estimate at 1 there, with the heading bias the
+  // zoom is meant to remove.
+  RegistrationOptions neighbour = options_.coarse;
+  neighbour.levels = 1;
+  neighbour.finest_level = 0;
+  neighbour.max_iterations = 2;
+  const RegistrationResult here = register_at(key.zoom, *key.zoomed, options_.coarse);
   double best_mi = here.mi;
   double best_zoom = key.zoom;
   Translation best{here.tx, here.ty};
-  double best_factor = 1.0;
   for (const double factor : {1.0 / options_.zoom_step, options_.zoom_step}) {
     const double zoom = std::clamp(key.zoom * factor, kMinZoom, kMaxZoom);
     if (zoom == key.zoom)
       continue;
-    // The translation after the zoom moves with it.
-    double mi = 0.0;
-    if (options_.zoom_in_switching) {
-      // The switching rule compares these MI values across key images: each zoom registered.
-      const RegistrationResult r =
-          register_at(zoom, Translation{key.zoomed->tx * factor, key.zoomed->ty * factor});
-      mi = r.mi;
-      if (mi > best_mi)
-        best = Translation{r.tx, r.ty};
-    } else {
-      cv::warpAffine(current, lane.zoomed, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
-                     cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-      mi = reference.mi(lane.zoomed, here.tx * factor, here.ty * factor);
-    }
-    if (mi > best_mi) {
-      best_mi = mi;
+    const RegistrationResult r = register_at(zoom, Translation{here.tx, here.ty}, neighbour);
+    if (r.mi > best_mi) {
+      best_mi = r.mi;
       best_zoom = zoom;
-      best_factor = factor;
+      best = Translation{r.tx, r.ty};
     }
-  }
-  if (best_factor != 1.0 && !options_.zoom_in_switching) {
-    const RegistrationResult r =
-        register_at(best_zoom, Translation{here.tx * best_factor, here.ty * best_factor});
-    best_mi = r.mi;
-    best = Translation{r.tx, r.ty};
   }
   key.zoom = best_zoom;
   key.zoomed = best;

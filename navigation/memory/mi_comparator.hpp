@@ -44,14 +44,14 @@ struct MiComparatorOptions {
   /// zoom follows the side with more texture, a heading bias that grows with the distance (in the
   /// room, 0.05 rad toward I_NN 1 m ahead where the true heading error was -0.02 rad, which
   /// the h2 term turned into a steady drift). Each key image keeps a zoom estimate, tracked from
-  /// frame to frame: the translation is registered at the zoom, MI is taken at a zoom_step
-  /// smaller and larger, and the best wins; the zoom stays in [1, 2] (key images ahead).
+  /// frame to frame: the translation is registered at the zoom and at a zoom_step smaller and
+  /// larger, and the best MI wins; the zoom stays in [1, 2] (key images ahead). A key image
+  /// whose estimate is stale (the new I_NN) starts from a scan of zooms 1 to 1.6.
   /// Switching uses the translation-only M̂I unless zoom_in_switching.
   bool zoom_compensation = true;
   double zoom_step = 1.02;
   /// The switching rule compares the zoom-compensated M̂I (the larger of it and the
-  /// translation-only one) instead of the translation-only M̂I; every zoom tried is then
-  /// registered, since those values are compared across key images.
+  /// translation-only one) instead of the translation-only M̂I.
   bool zoom_in_switching = false;
   RegistrationOptions fine = RegistrationOptions::fine();
   RegistrationOptions coarse = RegistrationOptions::coarse();
