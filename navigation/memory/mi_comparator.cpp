@@ -341,10 +341,6 @@ Translation MiComparator::track_zoom(Key& key, Lane& lane) {
   // between zoom 1 and 1.24 toward the end wall of the room), so MI at the translation carried
   // over favours the current zoom and kept the estimate at 1 there, with the heading bias the
   // zoom is meant to remove.
-  RegistrationOptions neighbour = options_.coarse;
-  neighbour.levels = 1;
-  neighbour.finest_level = 0;
-  neighbour.max_iterations = 2;
   const RegistrationResult here = register_at(key.zoom, *key.zoomed, options_.coarse);
   double best_mi = here.mi;
   double best_zoom = key.zoom;
@@ -353,7 +349,7 @@ Translation MiComparator::track_zoom(Key& key, Lane& lane) {
     const double zoom = std::clamp(key.zoom * factor, kMinZoom, kMaxZoom);
     if (zoom == key.zoom)
       continue;
-    const RegistrationResult r = register_at(zoom, Translation{here.tx, here.ty}, neighbour);
+    const RegistrationResult r = register_at(zoom, Translation{here.tx, here.ty}, options_.coarse);
     if (r.mi > best_mi) {
       best_mi = r.mi;
       best_zoom = zoom;
