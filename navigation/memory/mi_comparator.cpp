@@ -320,13 +320,16 @@ Translation MiComparator::track_zoom(Key& key, Lane& lane) {
   // restarts from a scan of the zoom range, each zoom registered from the translation found at
   // the one below (the translation follows the zoom continuously). Starting from no zoom left
   // the new I_NN with the translation-only bias for the dozen frames its estimate took to climb
-  // to the zoom of a key image half a metre ahead (about 1.25 in the room).
+  // to the zoom of a key image half a metre ahead (about 1.25 in the room). Each zoom of the
+  // scan searches around its start (coarse_first): the translation-only registration of a new
+  // I_NN can sit on a side maximum (61 px off, held for 16 frames, at 0.3 lighting), and the
+  // plain Newton steps of the scan stayed on it.
   if (!key.zoomed || key.zoom_frame < frame_ - kRecentFrames) {
     Translation guess{key.last->tx / scale, key.last->ty / scale};
     double best_mi = -1.0;
     for (double zoom = kMinZoom; zoom <= kScanMaxZoom;
          zoom *= options_.zoom_step * options_.zoom_step) {
-      const RegistrationResult r = register_at(zoom, guess, options_.coarse);
+      const RegistrationResult r = register_at(zoom, guess, options_.coarse_first);
       guess = Translation{r.tx, r.ty};
       if (r.mi > best_mi) {
         best_mi = r.mi;
