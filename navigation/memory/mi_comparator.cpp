@@ -324,11 +324,14 @@ Translation MiComparator::track_zoom(Key& key, Lane& lane) {
   // scan searches around its start (coarse_first): the translation-only registration of a new
   // I_NN can sit on a side maximum (61 px off, held for 16 frames, at 0.3 lighting), and the
   // plain Newton steps of the scan stayed on it.
+  // The scan steps by zoom_step^4 (1.08: 6 zooms up to 1.6); the tracking below refines the
+  // estimate by zoom_step from the frame on. Steps of zoom_step^2 gave the same drift in the five
+  // scenarios at twice the cost of a switch frame.
   if (!key.zoomed || key.zoom_frame < frame_ - kRecentFrames) {
     Translation guess{key.last->tx / scale, key.last->ty / scale};
     double best_mi = -1.0;
-    for (double zoom = kMinZoom; zoom <= kScanMaxZoom;
-         zoom *= options_.zoom_step * options_.zoom_step) {
+    const double scan_step = std::pow(options_.zoom_step, 4);
+    for (double zoom = kMinZoom; zoom <= kScanMaxZoom; zoom *= scan_step) {
       const RegistrationResult r = register_at(zoom, guess, options_.coarse_first);
       guess = Translation{r.tx, r.ty};
       if (r.mi > best_mi) {

@@ -46,7 +46,8 @@ struct MiComparatorOptions {
   /// the h2 term turned into a steady drift). Each key image keeps a zoom estimate, tracked from
   /// frame to frame: the translation is registered at the zoom and at a zoom_step smaller and
   /// larger, and the best MI wins; the zoom stays in [1, 2] (key images ahead). A key image
-  /// whose estimate is stale (the new I_NN) starts from a scan of zooms 1 to 1.6.
+  /// whose estimate is stale (the new I_NN) starts from a scan of zooms 1 to 1.6 (steps of
+  /// zoom_step^4).
   /// Switching uses the translation-only M̂I unless zoom_in_switching.
   bool zoom_compensation = true;
   double zoom_step = 1.02;
