@@ -50,6 +50,10 @@ void MiComparatorOptions::validate() const {
     throw InputError("mi.track_min_width_px: expected at least 16, got " +
                      std::to_string(track_min_width_px));
   }
+  if (fine_min_width_px < 16) {
+    throw InputError("mi.fine_min_width_px: expected at least 16, got " +
+                     std::to_string(fine_min_width_px));
+  }
   if (omega_level < kCoarsestLevel || omega_level > 8) {
     throw InputError("mi.omega_level: expected -1 (coarsest) or a value in [0, 8], got " +
                      std::to_string(omega_level));
@@ -75,9 +79,13 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
     o->levels = options_.levels;
     o->finest_level = std::min(o->finest_level, o->levels - 1);
   }
-  while (options_.track.finest_level < options_.levels - 1 &&
-         (camera_.width >> (options_.track.finest_level + 1)) >= options_.track_min_width_px)
-    ++options_.track.finest_level;
+  const auto raise_finest = [&](RegistrationOptions& o, int min_width_px) {
+    while (o.finest_level < o.levels - 1 && (camera_.width >> (o.finest_level + 1)) >= min_width_px)
+      ++o.finest_level;
+  };
+  raise_finest(options_.track, options_.track_min_width_px);
+  fine_full_ = options_.fine;
+  raise_finest(fine_full_, options_.fine_min_width_px);
   while ((camera_.width >> (coarse_level_ + 1)) >= options_.coarse_min_width_px)
     ++coarse_level_;
   const int coarsest = ReferenceImage::stored_levels_for(camera_.width, options_.levels) - 1;
@@ -207,7 +215,7 @@ Translation MiComparator::initial_guess(std::size_t k, RegistrationMode mode, La
       key.relative = Translation{r.tx * scale, r.ty * scale};
     } else {
       const RegistrationResult r =
-          register_translation(key.prepared->image, keys_[k - 1].prepared->reference, options_.fine,
+          register_translation(key.prepared->image, keys_[k - 1].prepared->reference, fine_full_,
                                Translation{}, &lane.workspace);
       key.relative = Translation{r.tx, r.ty};
     }
@@ -231,7 +239,7 @@ Comparison MiComparator::compare_on(std::size_t reference, RegistrationMode mode
   const RegistrationOptions& opts = mode == RegistrationMode::kCoarse
                                         ? (warm ? options_.coarse : options_.coarse_first)
                                     : warm ? options_.track
-                                           : options_.fine;
+                                           : fine_full_;
   const Translation guess = initial_guess(reference, mode, lane);
   RegistrationResult r;
   double self_mi = current_self_mi_;
@@ -275,7 +283,7 @@ Comparison MiComparator::to_comparison(const RegistrationResult& r, double self_
 Comparison MiComparator::compare_references(std::size_t a, std::size_t b) {
   const Key& from = keys_.at(a);
   const RegistrationResult r =
-      register_translation(from.prepared->image, keys_.at(b).prepared->reference, options_.fine,
+      register_translation(from.prepared->image, keys_.at(b).prepared->reference, fine_full_,
                            Translation{}, &lanes_[0].workspace);
   return to_comparison(r, self_mutual_information(from.prepared->image, options_.bins),
                        RegistrationMode::kFine);
@@ -516,7 +524,7 @@ std::pair<Comparison, Comparison> MiComparator::compare_frames(const cv::Mat& fi
   set_current(first);
   Key& key = keys_[reference];
   // Both from the start the first frame has: the previous registration if recent, else zero.
-  const RegistrationOptions& opts = recent(key) ? options_.track : options_.fine;
+  const RegistrationOptions& opts = recent(key) ? options_.track : fine_full_;
   const Translation guess = initial_guess(reference, mode, lanes_[0]);
   second.copyTo(second_);
   RegistrationResult later;

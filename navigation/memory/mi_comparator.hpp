@@ -69,6 +69,14 @@ struct MiComparatorOptions {
   /// translation, and the full-resolution steps took most of the mapping's time. Below 320 px
   /// the half-resolution maximum is too coarse: on the 160 px panorama path it moved key images.
   int track_min_width_px = 320;
+  /// The fine registrations of the full-resolution images (initial localization, the first
+  /// learning frame against a new key image) end their Newton steps by the same rule, with M̂I
+  /// at full resolution at the translation found: localization ranks key images by M̂I and hands
+  /// the navigation a start, which a tenth of a pixel of level 1 does not change. Level 0's
+  /// derivative arrays are then never built (ReferenceImage::level), 6 MB of the 10 MB of a key
+  /// image at 640 x 480. The fine registrations of the reduced images (a starting guess between
+  /// neighbouring key images) keep fine.finest_level.
+  int fine_min_width_px = 320;
   /// A coarse comparison with a key image not registered on one of the last two frames (the new
   /// I_NN after a switch) starts from a guess composed through its predecessor; that guess can be
   /// several pixels off, and a few Newton iterations from it can stop on a side maximum, which
@@ -210,6 +218,8 @@ class MiComparator final : public ImageComparator {
   double current_coarse_self_mi_ = 0.0;
   bool reduced_ready_ = false;
   int coarse_level_ = 0;  // pyramid level of the coarse registrations
+  // options_.fine with its finest level raised by fine_min_width_px (full-resolution images).
+  RegistrationOptions fine_full_;
   CameraIntrinsics coarse_camera_;
   int omega_level_ = 0;  // effective ω level
   double current_self_mi_ = 0.0;

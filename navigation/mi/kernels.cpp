@@ -190,11 +190,16 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
       std::memcpy(cells + k, &cell, sizeof cell);
     }
 #endif
-    const float* gx = ref.gx.data() + row;
-    const float* gy = ref.gy.data() + row;
-    const float* gxx = ref.gxx.data() + row;
-    const float* gxy = ref.gxy.data() + row;
-    const float* gyy = ref.gyy.data() + row;
+    // MI values (M = 1) read the codes only: the derivative arrays may not exist (see
+    // ReferenceImage::level_codes).
+    const auto at_row = [&](const std::span<const float> a) {
+      return M > 1 ? a.data() + row : nullptr;
+    };
+    const float* gx = at_row(ref.gx);
+    const float* gy = at_row(ref.gy);
+    const float* gxx = at_row(ref.gxx);
+    const float* gxy = at_row(ref.gxy);
+    const float* gyy = at_row(ref.gyy);
     // Rows without the second-order terms (second_step > 1) take the gradient's scatter only.
     const bool second = M > 3 && rows % second_step == 0;
     if (second) {

@@ -127,6 +127,35 @@ void make_codes(ReferenceImage::Level& level, const float* v, int bins) {
   }
 }
 
+// The five derivative arrays of a level, carved from `arena`.
+void take_derivative_arrays(ReferenceImage::Level& level, internal::PixelArena& arena) {
+  const std::size_t n = level.code.size();
+  level.gx = arena.take<float>(n);
+  level.gy = arena.take<float>(n);
+  level.gxx = arena.take<float>(n);
+  level.gxy = arena.take<float>(n);
+  level.gyy = arena.take<float>(n);
+}
+
+// Whether the gray codes of an 8-bit image at level 0 are its intensities, so that the scaled
+// values (and the derivatives) can be rebuilt from the codes alone.
+bool codes_are_intensities(int bins) {
+  cv::Mat ramp(1, 256, CV_8UC1);
+  for (int g = 0; g < 256; ++g)
+    ramp.at<uint8_t>(0, g) = static_cast<uint8_t>(g);
+  cv::Mat scaled;
+  internal::scale_image(ramp, bins, scaled);
+  std::vector<uint8_t> codes(256);
+  ReferenceImage::Level level;
+  level.code = codes;
+  make_codes(level, scaled.ptr<float>(0), bins);
+  for (int g = 0; g < 256; ++g) {
+    if (codes[static_cast<size_t>(g)] != g)
+      return false;
+  }
+  return true;
+}
+
 // Central differences with the border replicated (clamped indices), into the level's arrays
 // (every element is written).
 void derivatives(ReferenceImage::Level& level, const float* v) {
@@ -300,14 +329,19 @@ void ReferenceImage::build(const cv::Mat& reference) {
     return has_intrinsics_ && (options_.rotation_level == ReferenceOptions::kAllLevels ||
                                options_.rotation_level == l);
   };
+  // Level 0's derivatives wait for their first use when they can be rebuilt from its codes alone
+  // (the codes are the intensities) and the ω derivatives do not need them now.
+  const bool defer = !rotation_at(0) && codes_are_intensities(options_.bins);
   std::size_t bytes = 0;
   for (int l = 0, w = reference.cols, h = reference.rows; l < stored;
        ++l, w = (w + 1) / 2, h = (h + 1) / 2) {
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    const int arrays = (l == 0 && defer) ? 0 : (rotation_at(l) ? 7 : 5);
     bytes += internal::PixelArena::bytes_for(n, 1) +
-             (rotation_at(l) ? 7 : 5) * internal::PixelArena::bytes_for(n, sizeof(float));
+             arrays * internal::PixelArena::bytes_for(n, sizeof(float));
   }
   arena_ = internal::PixelArena(bytes);
+  deferred_ = defer ? std::make_unique<DeferredDerivatives>() : nullptr;
   for (int l = 0; l < stored; ++l) {
     if (l > 0) {
       cv::Mat down;
@@ -319,13 +353,11 @@ void ReferenceImage::build(const cv::Mat& reference) {
     level.height = scaled.rows;
     const std::size_t n = scaled.total();
     level.code = arena_.take<uint8_t>(n);
-    level.gx = arena_.take<float>(n);
-    level.gy = arena_.take<float>(n);
-    level.gxx = arena_.take<float>(n);
-    level.gxy = arena_.take<float>(n);
-    level.gyy = arena_.take<float>(n);
     const float* v = scaled.ptr<float>(0);
     make_codes(level, v, options_.bins);
+    if (l == 0 && defer)
+      continue;  // no rotation arrays at level 0 either (rotation_at(0) is false)
+    take_derivative_arrays(level, arena_);
     derivatives(level, v);
     if (rotation_at(l)) {
       const CameraIntrinsics k = level_intrinsics(intrinsics_, l);
@@ -370,8 +402,33 @@ void ReferenceImage::build(const cv::Mat& reference) {
   self_mi_ = joint_mi_8bit(reference, reference, options_.bins);
 }
 
-const ReferenceImage::AlignmentHessians& ReferenceImage::alignment(int l) const {
+const ReferenceImage::Level& ReferenceImage::level(int l) const {
   const Level& lv = levels_.at(static_cast<size_t>(l));
+  if (l == 0 && deferred_) {
+    std::call_once(deferred_->once, [&] {
+      // The codes of level 0 are its 8-bit intensities (codes_are_intensities), so scaling them
+      // again gives the very values the other levels were built from.
+      Level& target = const_cast<Level&>(lv);  // levels_ is not const; only this once
+      const cv::Mat codes(lv.height, lv.width, CV_8UC1, target.code.data());
+      cv::Mat scaled;
+      internal::scale_image(codes, options_.bins, scaled);
+      const std::size_t n = lv.code.size();
+      deferred_->arena =
+          internal::PixelArena(5 * internal::PixelArena::bytes_for(n, sizeof(float)));
+      take_derivative_arrays(target, deferred_->arena);
+      derivatives(target, scaled.ptr<float>(0));
+      deferred_->ready.store(true, std::memory_order_release);
+    });
+  }
+  return lv;
+}
+
+bool ReferenceImage::full_resolution_derivatives_ready() const {
+  return !deferred_ || deferred_->ready.load(std::memory_order_acquire);
+}
+
+const ReferenceImage::AlignmentHessians& ReferenceImage::alignment(int l) const {
+  const Level& lv = level(l);
   AlignmentHessians& a = alignment_[static_cast<size_t>(l)];
   // d2 MI(ref, ref(x + delta)) / d delta2 at 0 (negative definite, the fallback of the Newton
   // steps where the exact Hessian is not, far from the maximum) and the same w.r.t. theta.
@@ -413,7 +470,7 @@ namespace {
 // pyrDown chain as the reference, so both levels are built alike).
 cv::Mat current_at_level(const cv::Mat& current, const ReferenceImage& ref, int level) {
   internal::check_gray8(current, "current image");
-  const ReferenceImage::Level& target = ref.level(level);
+  const ReferenceImage::Level& target = ref.level_codes(level);
   cv::Mat scaled;
   if (current.cols == target.width && current.rows == target.height) {
     internal::scale_image(current, ref.options().bins, scaled);
@@ -488,8 +545,8 @@ TranslationDerivatives ReferenceImage::translation_derivatives(const cv::Mat& cu
   internal::Evaluation e;
   internal::PaddedImage padded_cur;
   internal::pad_image(cur, padded_cur);
-  internal::evaluate_translation(levels_[static_cast<size_t>(level)], options_.bins, padded_cur, tx,
-                                 ty, internal::Order::kHessian, 1, scratch, e);
+  internal::evaluate_translation(this->level(level), options_.bins, padded_cur, tx, ty,
+                                 internal::Order::kHessian, 1, scratch, e);
   TranslationDerivatives d;
   d.mi = e.mi;
   d.gradient = Eigen::Vector2d(e.gradient[0], e.gradient[1]);

@@ -19,6 +19,7 @@
 //   hessian < 0 (the caller must check the sign of hessian).
 
 #include <Eigen/Core>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -156,7 +157,16 @@ class ReferenceImage {
     /// ReferenceOptions::rotation_level when that is set).
     std::span<float> rot_j, rot_s;
   };
-  [[nodiscard]] const Level& level(int l) const { return levels_.at(static_cast<size_t>(l)); }
+  /// Level l with every array it stores. Level 0's derivative arrays (gx ... gyy, 20 of its 21
+  /// bytes per pixel) are computed on the first call that needs them (from any thread), unless
+  /// level 0 is the rotation level: MI values need only the codes, and a comparator whose
+  /// registrations end at a coarser level never computes them.
+  [[nodiscard]] const Level& level(int l) const;
+  /// Level l's size and codes only: its derivative spans may still be empty (level 0, see
+  /// level()). For MI values and the exhaustive search, which read nothing else.
+  [[nodiscard]] const Level& level_codes(int l) const { return levels_.at(static_cast<size_t>(l)); }
+  /// Whether level 0's derivative arrays exist yet (they are made on first use, see level()).
+  [[nodiscard]] bool full_resolution_derivatives_ready() const;
   /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of level l), both
   /// sides binned from the gray codes (exact at level 0 of an 8-bit image). Computed on the
   /// first call for a level (from any thread), then kept: the registration needs it only where
@@ -188,6 +198,13 @@ class ReferenceImage {
   };
   const AlignmentHessians& alignment(int l) const;
   std::unique_ptr<AlignmentHessians[]> alignment_;
+  // Level 0's derivative arrays when they are made on first use (null: made with the others).
+  struct DeferredDerivatives {
+    std::once_flag once;
+    std::atomic<bool> ready{false};
+    internal::PixelArena arena;
+  };
+  std::unique_ptr<DeferredDerivatives> deferred_;
   double self_mi_ = 0.0;
   int search_level_ = 0;
 };

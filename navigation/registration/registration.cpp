@@ -162,9 +162,9 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
     const int rx = static_cast<int>(std::ceil(options.search_x_px / s));
     const int ry = static_cast<int>(std::ceil(options.search_y_px / s));
     const internal::SearchResult best = internal::search_integer_shifts(
-        reference.level(search_level), options.bins, ws.pyramid[static_cast<size_t>(search_level)],
-        static_cast<int>(std::round(tx / s)), static_cast<int>(std::round(ty / s)), rx, ry,
-        ws.search);
+        reference.level_codes(search_level), options.bins,
+        ws.pyramid[static_cast<size_t>(search_level)], static_cast<int>(std::round(tx / s)),
+        static_cast<int>(std::round(ty / s)), rx, ry, ws.search);
     tx = best.tx * s;
     ty = best.ty * s;
   }
@@ -264,7 +264,7 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
   // Refinement ended above full resolution: M̂I is still the full-resolution MI, at the
   // translation found.
   if (finest > 0) {
-    internal::evaluate_translation(reference.level(0), options.bins, ws.padded[0], tx, ty,
+    internal::evaluate_translation(reference.level_codes(0), options.bins, ws.padded[0], tx, ty,
                                    Order::kValue, 1, ws.scratch, e);
     result.mi = e.mi;
   }

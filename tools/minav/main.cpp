@@ -2,12 +2,16 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <opencv2/core/utility.hpp>
 #include <vector>
 
 #include "core/error.hpp"
 #include "tools/minav/command.hpp"
 
 int main(int argc, char** argv) {
+  // The run spreads its own work over the cores (mapping thread, paired registrations, the
+  // renderer's threads); OpenCV's pool on top only spun its idle workers against them.
+  cv::setNumThreads(1);
   using namespace minav::cli;
   CLI::App root{
       "minav: a closed-loop testbed for appearance-based navigation by mutual information"};

@@ -152,13 +152,15 @@ TEST(MiComparatorPairs, MappingInPairsSelectsTheSameKeyImages) {
     EXPECT_NEAR(paired[k].nmi, single[k].nmi, 1e-3) << "frame " << k;
 }
 
-TEST(MiComparatorPairs, TrackingEndingAtHalfResolutionMeasuresTheSameMi) {
-  // At 640 x 480 the tracking registrations of the mapping end their Newton steps at half
-  // resolution (M̂I at full resolution). Against the same key image, a frame gets the M̂I of a
-  // full-resolution refinement to within a hundredth, and the selection about as many key images.
+TEST(MiComparatorPairs, RegistrationsEndingAtHalfResolutionMeasureTheSameMi) {
+  // At 640 x 480 the tracking and fine registrations of the mapping end their Newton steps at
+  // half resolution (M̂I at full resolution). Against the same key image, a frame gets the M̂I of
+  // a full-resolution refinement to within a hundredth, and the selection about as many key
+  // images.
   const PanoramaViews views(640, 480, 60.0, 1.5);
   MiComparatorOptions full;
   full.track_min_width_px = 640;
+  full.fine_min_width_px = 640;
   std::vector<SelectionRecord> exact, half;
   const KeyImageMap a = select_on_path(views, full, false, exact);
   const KeyImageMap b = select_on_path(views, MiComparatorOptions{}, true, half);
@@ -179,6 +181,57 @@ TEST(MiComparatorPairs, TrackingEndingAtHalfResolutionMeasuresTheSameMi) {
   EXPECT_GT(compared, static_cast<int>(exact.size()) / 2);
   std::printf("%d frames against the same key image; largest normalized-MI difference %.4f\n",
               compared, worst);
+}
+
+TEST(MiComparatorPairs, LocalizationEndingAtHalfResolutionRanksKeyImagesAlike) {
+  // The fine comparisons of the initial localization at 640 x 480 end at half resolution: the
+  // normalized M̂I of each key image that shares the view is within a hundredth of a
+  // full-resolution refinement's, the best key image is the same, and neither the mapping nor
+  // the localization builds a key image's full-resolution derivative arrays.
+  const PanoramaViews views(640, 480, 60.0, 1.5);
+  std::vector<std::shared_ptr<const PreparedKeyImage>> prepared;
+  const KeyImageMap map = testing::map_panorama_path(views, {}, nullptr, &prepared);
+  ASSERT_GE(map.key_images.size(), 4u);
+  ASSERT_EQ(prepared.size(), map.key_images.size());
+  for (std::size_t k = 0; k < prepared.size(); ++k) {
+    EXPECT_FALSE(prepared[k]->reference.full_resolution_derivatives_ready())
+        << "mapping, key image " << k;
+  }
+  MiComparatorOptions full_options;
+  full_options.fine_min_width_px = 640;
+  MiComparator half(views.camera());
+  MiComparator full(views.camera(), full_options);
+  for (std::size_t k = 0; k < prepared.size(); ++k) {
+    half.add_reference(prepared[k]);
+    full.add_reference(map.key_images[k].image);
+  }
+  PanoramaPath path;
+  for (const int frame : {7, 23, 41}) {
+    const cv::Mat image = testing::path_view(views, path, frame);
+    half.set_current(image);
+    full.set_current(image);
+    const std::vector<Comparison> a = half.compare_all(RegistrationMode::kFine);
+    const std::vector<Comparison> b = full.compare_all(RegistrationMode::kFine);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      // Key images sharing the view; on the others (normalized M̂I below 0.2 here) MI has no
+      // clear maximum and the two refinements end on different ones (up to 0.025 apart).
+      if (b[k].nmi >= 0.25) {
+        EXPECT_NEAR(a[k].nmi, b[k].nmi, 0.01) << "frame " << frame << ", key image " << k;
+      }
+    }
+    const auto best = [](const std::vector<Comparison>& c) {
+      return std::max_element(
+                 c.begin(), c.end(),
+                 [](const Comparison& x, const Comparison& y) { return x.mi < y.mi; }) -
+             c.begin();
+    };
+    EXPECT_EQ(best(a), best(b)) << "frame " << frame;
+  }
+  for (std::size_t k = 0; k < prepared.size(); ++k) {
+    EXPECT_FALSE(prepared[k]->reference.full_resolution_derivatives_ready())
+        << "localization, key image " << k;
+  }
 }
 
 TEST(MiComparatorPairs, MatchTheSingleCalls) {

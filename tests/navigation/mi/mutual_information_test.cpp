@@ -293,4 +293,41 @@ TEST(ReferenceImage, HessiansAtAlignmentComputedOnFirstUseFromAnyThread) {
   }
 }
 
+TEST(ReferenceImage, FullResolutionDerivativesBuiltOnFirstUseLikeTheOthers) {
+  // Level 0's derivative arrays wait for the first call that needs them (MI values do not); when
+  // made, from two threads at once, they hold the bits a reference that built them at once holds
+  // (level 0 as the rotation level makes them with the others).
+  const CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, 60.0);
+  const test::PhotoPair p = make_pair(0, 2.0, 1.0);
+  for (const int bins : {4, 8, 16}) {
+    const ReferenceImage deferred(p.b, k, ReferenceOptions{bins, 3, 2});
+    const ReferenceImage at_once(p.b, k, ReferenceOptions{bins, 3, 0});
+    EXPECT_TRUE(at_once.full_resolution_derivatives_ready());
+    EXPECT_FALSE(deferred.full_resolution_derivatives_ready());
+    EXPECT_TRUE(deferred.level_codes(0).gx.empty());
+    EXPECT_EQ(deferred.mi(p.a, 1.25, -0.5), at_once.mi(p.a, 1.25, -0.5));
+    EXPECT_FALSE(deferred.full_resolution_derivatives_ready());
+    const ReferenceImage::Level* seen_by_other = nullptr;
+    std::thread other([&] { seen_by_other = &deferred.level(0); });
+    const ReferenceImage::Level& lv = deferred.level(0);
+    other.join();
+    EXPECT_EQ(seen_by_other, &lv);
+    EXPECT_TRUE(deferred.full_resolution_derivatives_ready());
+    const ReferenceImage::Level& ref = at_once.level(0);
+    const auto same = [](std::span<const float> x, std::span<const float> y) {
+      return x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin());
+    };
+    EXPECT_TRUE(same(lv.gx, ref.gx)) << "bins " << bins;
+    EXPECT_TRUE(same(lv.gy, ref.gy)) << "bins " << bins;
+    EXPECT_TRUE(same(lv.gxx, ref.gxx)) << "bins " << bins;
+    EXPECT_TRUE(same(lv.gxy, ref.gxy)) << "bins " << bins;
+    EXPECT_TRUE(same(lv.gyy, ref.gyy)) << "bins " << bins;
+    const TranslationDerivatives a = deferred.translation_derivatives(p.a, 0.5, 0.25);
+    const TranslationDerivatives b = at_once.translation_derivatives(p.a, 0.5, 0.25);
+    EXPECT_EQ(a.mi, b.mi);
+    EXPECT_EQ(a.gradient, b.gradient);
+    EXPECT_EQ(a.hessian, b.hessian);
+  }
+}
+
 }  // namespace minav::navigation
