@@ -473,13 +473,16 @@ std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> MiComparator::omega
     return {omega_on(a, lanes_[0]), std::nullopt};
   (void)keys_.at(*b);
   // A key not registered on this frame is registered first (compare_on), maybe from its
-  // predecessor's registration.
-  const auto reads = [&](std::size_t k) {
+  // predecessor's registration of this frame: that one must be done first unless it already is
+  // (after a switch the new I_N was registered for switching; only the new I_NN was not). The
+  // ω side of a key registered on this frame writes only its zoom estimate.
+  const auto waits_for = [&](std::size_t k, std::size_t predecessor) {
     return options_.omega_at_registration && keys_[k].registered_frame != frame_ &&
-           reads_predecessor(k, RegistrationMode::kCoarse);
+           reads_predecessor(k, RegistrationMode::kCoarse) &&
+           keys_[predecessor].registered_frame != frame_;
   };
-  const bool parallel = options_.parallel_pairs && a != *b && !(*b == a + 1 && reads(*b)) &&
-                        !(a == *b + 1 && reads(a));
+  const bool parallel = options_.parallel_pairs && a != *b && !(*b == a + 1 && waits_for(*b, a)) &&
+                        !(a == *b + 1 && waits_for(a, *b));
   OmegaDerivatives first;
   OmegaDerivatives second;
   run_pair(
