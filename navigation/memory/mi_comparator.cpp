@@ -86,6 +86,12 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
   raise_finest(options_.track, options_.track_min_width_px);
   fine_full_ = options_.fine;
   raise_finest(fine_full_, options_.fine_min_width_px);
+  // A neighbouring zoom starts at the maximum found at the current zoom, under a pixel of the
+  // reduced image from its own (a zoom_step of 1.02 moves content by 1.6 px at the edge of a
+  // 160 px image, the maximum by less): the coarser levels would only repeat that start.
+  zoom_neighbour_ = options_.coarse;
+  zoom_neighbour_.levels = 1;
+  zoom_neighbour_.finest_level = 0;
   while ((camera_.width >> (coarse_level_ + 1)) >= options_.coarse_min_width_px)
     ++coarse_level_;
   const int coarsest = ReferenceImage::stored_levels_for(camera_.width, options_.levels) - 1;
@@ -363,7 +369,7 @@ Translation MiComparator::track_zoom(Key& key, Lane& lane) {
     const double zoom = std::clamp(key.zoom * factor, kMinZoom, kMaxZoom);
     if (zoom == key.zoom)
       continue;
-    const RegistrationResult r = register_at(zoom, Translation{here.tx, here.ty}, options_.coarse);
+    const RegistrationResult r = register_at(zoom, Translation{here.tx, here.ty}, zoom_neighbour_);
     if (r.mi > best_mi) {
       best_mi = r.mi;
       best_zoom = zoom;

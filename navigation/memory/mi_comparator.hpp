@@ -220,6 +220,9 @@ class MiComparator final : public ImageComparator {
   int coarse_level_ = 0;  // pyramid level of the coarse registrations
   // options_.fine with its finest level raised by fine_min_width_px (full-resolution images).
   RegistrationOptions fine_full_;
+  // The registrations of the neighbouring zooms in track_zoom(): options_.coarse on the finest
+  // level of the reduced images only.
+  RegistrationOptions zoom_neighbour_;
   CameraIntrinsics coarse_camera_;
   int omega_level_ = 0;  // effective ω level
   double current_self_mi_ = 0.0;
