@@ -138,22 +138,28 @@ void take_derivative_arrays(ReferenceImage::Level& level, internal::PixelArena& 
 }
 
 // Whether the gray codes of an 8-bit image at level 0 are its intensities, so that the scaled
-// values (and the derivatives) can be rebuilt from the codes alone.
+// values (and the derivatives) can be rebuilt from the codes alone; checked once per bin count.
 bool codes_are_intensities(int bins) {
-  cv::Mat ramp(1, 256, CV_8UC1);
-  for (int g = 0; g < 256; ++g)
-    ramp.at<uint8_t>(0, g) = static_cast<uint8_t>(g);
-  cv::Mat scaled;
-  internal::scale_image(ramp, bins, scaled);
-  std::vector<uint8_t> codes(256);
-  ReferenceImage::Level level;
-  level.code = codes;
-  make_codes(level, scaled.ptr<float>(0), bins);
-  for (int g = 0; g < 256; ++g) {
-    if (codes[static_cast<size_t>(g)] != g)
-      return false;
-  }
-  return true;
+  static const std::array<bool, 65> exact = [] {
+    std::array<bool, 65> out{};
+    cv::Mat ramp(1, 256, CV_8UC1);
+    for (int g = 0; g < 256; ++g)
+      ramp.at<uint8_t>(0, g) = static_cast<uint8_t>(g);
+    std::vector<uint8_t> codes(256);
+    ReferenceImage::Level level;
+    level.code = codes;
+    for (int b = 2; b <= 64; ++b) {
+      cv::Mat scaled;
+      internal::scale_image(ramp, b, scaled);
+      make_codes(level, scaled.ptr<float>(0), b);
+      out[static_cast<size_t>(b)] = true;
+      for (int g = 0; g < 256; ++g)
+        out[static_cast<size_t>(b)] =
+            out[static_cast<size_t>(b)] && codes[static_cast<size_t>(g)] == g;
+    }
+    return out;
+  }();
+  return exact.at(static_cast<size_t>(bins));
 }
 
 // Central differences with the border replicated (clamped indices), into the level's arrays

@@ -159,8 +159,9 @@ class ReferenceImage {
   };
   /// Level l with every array it stores. Level 0's derivative arrays (gx ... gyy, 20 of its 21
   /// bytes per pixel) are computed on the first call that needs them (from any thread), unless
-  /// level 0 is the rotation level: MI values need only the codes, and a comparator whose
-  /// registrations end at a coarser level never computes them.
+  /// level 0 is the rotation level (or its codes are not the intensities, which no bin count in
+  /// [2, 64] gives): MI values need only the codes, and a comparator whose registrations end at a
+  /// coarser level never computes them.
   [[nodiscard]] const Level& level(int l) const;
   /// Level l's size and codes only: its derivative spans may still be empty (level 0, see
   /// level()). For MI values and the exhaustive search, which read nothing else.

@@ -328,6 +328,12 @@ TEST(ReferenceImage, FullResolutionDerivativesBuiltOnFirstUseLikeTheOthers) {
     EXPECT_EQ(a.gradient, b.gradient);
     EXPECT_EQ(a.hessian, b.hessian);
   }
+  // Every bin count keeps the codes of level 0 equal to the intensities, so every one defers.
+  const cv::Mat small = p.b(cv::Rect(0, 0, 64, 48)).clone();
+  for (int bins = 2; bins <= 64; ++bins) {
+    const ReferenceImage r(small, ReferenceOptions{bins, 2, ReferenceOptions::kNoLevel});
+    EXPECT_FALSE(r.full_resolution_derivatives_ready()) << "bins " << bins;
+  }
 }
 
 }  // namespace minav::navigation
