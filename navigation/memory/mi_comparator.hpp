@@ -36,7 +36,8 @@ struct MiComparatorOptions {
   bool omega_at_registration = true;
   /// Coarse registrations (switching, every frame) run on the images halved as often as they stay
   /// at least this wide (640 px -> 160 px): a heading needs no full-resolution sub-pixel
-  /// accuracy, and the per-frame cost drops about 16-fold. Fine ones always use full resolution.
+  /// accuracy, and the per-frame cost drops about 16-fold. Fine ones use the full-resolution images
+  /// (their Newton steps may end above level 0: fine_min_width_px).
   int coarse_min_width_px = 160;
   /// The heading of the ω law (offset and derivatives, eq. 22-25) is taken after compensating the
   /// zoom between the current image and the key image (an addition to the paper). A key image

@@ -152,10 +152,7 @@ bool codes_are_intensities(int bins) {
       cv::Mat scaled;
       internal::scale_image(ramp, b, scaled);
       make_codes(level, scaled.ptr<float>(0), b);
-      out[static_cast<size_t>(b)] = true;
-      for (int g = 0; g < 256; ++g)
-        out[static_cast<size_t>(b)] =
-            out[static_cast<size_t>(b)] && codes[static_cast<size_t>(g)] == g;
+      out[static_cast<size_t>(b)] = std::equal(codes.begin(), codes.end(), ramp.ptr<uint8_t>(0));
     }
     return out;
   }();
