@@ -59,6 +59,7 @@ struct GpuMaterial {
   // Which textures exist; a missing one is white_texture and the shader does not sample it.
   bool base_textured = false;
   bool emissive_textured = false;
+  bool double_sided = true;
 };
 
 struct Program {
@@ -193,6 +194,7 @@ struct Renderer::Impl {
       g.emissive_on = m.is_emissive();
       g.base_textured = !m.base_color_texture.empty();
       g.emissive_textured = !m.emissive_texture.empty();
+      g.double_sided = m.double_sided;
       for (int gray = 0; gray < 2; ++gray) {
         g.base_texture[gray] = m.base_color_texture.empty()
                                    ? white_texture[gray]
@@ -388,7 +390,12 @@ struct Renderer::Impl {
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
+    // The projection puts image row v at window y = v, a mirror: a triangle whose vertices go
+    // round counter-clockwise seen from its front turns clockwise on the screen.
+    gl.FrontFace(GL_CW);
+    gl.CullFace(GL_BACK);
     gl.Disable(GL_CULL_FACE);
+    bool culling = false;
 
     const Eigen::Matrix4f view_proj = projection * X_WC.inverse().matrix().cast<float>();
     const Eigen::Vector3f eye = X_WC.translation().cast<float>();
@@ -420,6 +427,13 @@ struct Renderer::Impl {
       v.base_texture = mat.base_textured;
       v.emissive_texture = mat.emissive_textured;
       v.gray = gray;
+      if (const bool cull = options.back_face_culling && !mat.double_sided; cull != culling) {
+        culling = cull;
+        if (cull)
+          gl.Enable(GL_CULL_FACE);
+        else
+          gl.Disable(GL_CULL_FACE);
+      }
       Program* wanted = &program(v);
       if (p != wanted) {
         p = wanted;

@@ -32,6 +32,9 @@ struct RenderOptions {
   bool nearest_minification = false;
   /// Background value where nothing is drawn (0..1).
   double background = 0.0;
+  /// Skips the back faces of single-sided materials (world::Material::double_sided), as glTF
+  /// specifies. Off draws every triangle from both sides.
+  bool back_face_culling = true;
 };
 
 /// Renders what a camera sees in a world: gray (CV_8UC1) or colour (CV_8UC3, BGR order like the

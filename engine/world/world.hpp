@@ -23,6 +23,9 @@ struct Material {
   cv::Mat base_color_texture;                    ///< CV_8UC3, RGB order, or empty.
   Eigen::Vector3f emissive{0.0f, 0.0f, 0.0f};    ///< Multiplies the emissive texture.
   cv::Mat emissive_texture;                      ///< CV_8UC3, RGB order, or empty.
+  /// Seen from both sides. A single-sided material shows only the front of its triangles, the
+  /// side from which their vertices go round counter-clockwise; the renderer skips the backs.
+  bool double_sided = true;
 
   [[nodiscard]] bool is_emissive() const { return emissive.maxCoeff() > 0.0f; }
 };

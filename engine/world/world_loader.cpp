@@ -2,6 +2,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <algorithm>
+#include <array>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <filesystem>
@@ -56,7 +57,11 @@ Eigen::Matrix4d up_axis_transform(UpAxis up) {
 class Loader {
  public:
   Loader(const std::string& path, const WorldOptions& options)
-      : path_(path), options_(options), dir_(fs::path(path).parent_path()) {}
+      : path_(path),
+        options_(options),
+        dir_(fs::path(path).parent_path()),
+        gltf_(lower(fs::path(path).extension().string()) == ".gltf" ||
+              lower(fs::path(path).extension().string()) == ".glb") {}
 
   World load() {
     if (!fs::exists(path_)) {
@@ -165,6 +170,11 @@ class Loader {
       if (am->GetTexture(aiTextureType_EMISSIVE, 0, &tex) == AI_SUCCESS) {
         m.emissive_texture = load_texture(tex);
       }
+      // glTF materials are single-sided unless marked doubleSided. Other formats have no such
+      // flag that assimp reports reliably: their triangles are drawn from both sides.
+      int two_sided = 0;
+      m.double_sided =
+          !gltf_ || (am->Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS && two_sided != 0);
       world_.materials.push_back(std::move(m));
     }
   }
@@ -172,6 +182,9 @@ class Loader {
   void visit(const aiNode* node, const Eigen::Matrix4d& parent) {
     const Eigen::Matrix4d transform = parent * to_eigen(node->mTransformation);
     const Eigen::Matrix3d normal_matrix = transform.topLeftCorner<3, 3>().inverse().transpose();
+    // A mirroring transform turns the fronts of triangles to their backs; reversing the order
+    // of their vertices turns them back (glTF 2.0, 3.7.4).
+    const bool mirrored = transform.topLeftCorner<3, 3>().determinant() < 0.0;
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
       const aiMesh* am = scene_->mMeshes[node->mMeshes[k]];
       if ((am->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0)
@@ -205,7 +218,8 @@ class Loader {
         const aiFace& face = am->mFaces[f];
         if (face.mNumIndices != 3)
           continue;
-        for (unsigned j = 0; j < 3; ++j)
+        for (const unsigned j :
+             mirrored ? std::array<unsigned, 3>{0, 2, 1} : std::array<unsigned, 3>{0, 1, 2})
           bucket.indices.push_back(base + face.mIndices[j]);
         if (excluded)
           continue;
@@ -290,6 +304,7 @@ class Loader {
   std::string path_;
   const WorldOptions& options_;
   fs::path dir_;
+  bool gltf_ = false;  // glTF 2.0 (.gltf, .glb): materials say whether they are double-sided
   const aiScene* scene_ = nullptr;
   World world_;
   std::vector<Mesh> buckets_;

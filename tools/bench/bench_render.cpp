@@ -1,5 +1,6 @@
 // Frames per second of the renderer: 640 x 480 gray with readback, one benchmark per world and
-// variant (default, trilinear, per-fragment lighting, nearest_minification). On a shared machine
+// variant (default, trilinear, per-fragment lighting, nearest_minification, two-sided: without
+// back-face culling). On a shared machine
 // read cpu_ms_per_frame (CPU of the whole process, all llvmpipe threads) rather than the CPU
 // column, which counts the calling thread only.
 // Run: build/bin/bench_render [--benchmark_filter=room] (LP_NUM_THREADS sets llvmpipe threads).
@@ -69,12 +70,13 @@ void render_world(benchmark::State& state, const Case& c, render::RenderOptions 
 int main(int argc, char** argv) {
   struct Variant {
     const char* name;
-    bool per_fragment, trilinear, nearest_min;
+    bool per_fragment, trilinear, nearest_min, two_sided;
   };
-  const Variant variants[] = {{"gray640x480", false, false, false},
-                              {"gray640x480_trilinear", false, true, false},
-                              {"gray640x480_per_fragment", true, false, false},
-                              {"gray640x480_nearest_min", false, false, true}};
+  const Variant variants[] = {{"gray640x480", false, false, false, false},
+                              {"gray640x480_trilinear", false, true, false, false},
+                              {"gray640x480_per_fragment", true, false, false, false},
+                              {"gray640x480_nearest_min", false, false, true, false},
+                              {"gray640x480_two_sided", false, false, false, true}};
   for (const Variant& v : variants) {
     for (const Case& c : kCases) {
       benchmark::RegisterBenchmark((std::string(v.name) + "/" + c.name).c_str(),
@@ -83,6 +85,7 @@ int main(int argc, char** argv) {
                                      o.per_fragment_lighting = v.per_fragment;
                                      o.trilinear_filtering = v.trilinear;
                                      o.nearest_minification = v.nearest_min;
+                                     o.back_face_culling = !v.two_sided;
                                      render_world(s, c, o);
                                    })
           ->Unit(benchmark::kMillisecond)

@@ -33,6 +33,7 @@ struct RenderArgs {
   bool color = false;
   bool per_fragment = false;
   bool trilinear = false;
+  bool two_sided = false;
   bool nearest_min = false;
   std::string backend = "osmesa";
   std::string up_axis = "y";
@@ -84,6 +85,7 @@ int run_render(const RenderArgs& a) {
   }
   ro.trilinear_filtering = a.trilinear;
   ro.nearest_minification = a.nearest_min;
+  ro.back_face_culling = !a.two_sided;
   const auto camera = render::PinholeCamera::from_hfov(a.width, a.height, a.hfov_deg);
   render::Renderer renderer(w, camera, ro);
   renderer.set_lighting_scale(a.lighting);
@@ -157,6 +159,8 @@ Command add_render_command(CLI::App& root) {
                 "Trilinear texture filtering (default: bilinear in the nearest mipmap level)");
   app->add_flag("--nearest-minification", args->nearest_min,
                 "Faster, blockier: minified texels nearest in the nearest mipmap level");
+  app->add_flag("--two-sided", args->two_sided,
+                "Draw every triangle from both sides, also those of single-sided glTF materials");
   return Command{app, [args] { return run_render(*args); }};
 }
 

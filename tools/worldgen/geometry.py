@@ -7,10 +7,13 @@ import numpy as np
 MAX_CELL_M = 0.5  # per-vertex lighting needs vertices at most this far apart
 
 
-def quad(g, origin, eu, ev, uv_scale=None, uv_unit=False, cell=MAX_CELL_M):
+def quad(g, origin, eu, ev, uv_scale=None, uv_unit=False, cell=MAX_CELL_M, flip=False):
     """Adds the parallelogram origin + s*eu + t*ev (s, t in [0, 1]) to Geometry g.
     UVs: uv_unit -> [0,1]^2 over the quad (v down from the top edge, image convention);
-    otherwise metric, one texture repeat per uv_scale metres."""
+    otherwise metric, one texture repeat per uv_scale metres.
+    Its front (counter-clockwise winding, the normal) is the side eu x ev points to, or the other
+    side with flip: renderers cull the back of single-sided materials (glTF), so the front must
+    be the side the quad is seen from. flip keeps the UVs, so the texture reads the same."""
     o, eu, ev = (np.asarray(x, float) for x in (origin, eu, ev))
     lu, lv = np.linalg.norm(eu), np.linalg.norm(ev)
     if lu < 1e-9 or lv < 1e-9:
@@ -19,6 +22,8 @@ def quad(g, origin, eu, ev, uv_scale=None, uv_unit=False, cell=MAX_CELL_M):
     nv = max(1, math.ceil(lv / cell))
     n = np.cross(eu, ev)
     n /= np.linalg.norm(n)
+    if flip:
+        n = -n
     s = np.linspace(0, 1, nu + 1)
     t = np.linspace(0, 1, nv + 1)
     S, T = np.meshgrid(s, t, indexing="ij")
@@ -35,7 +40,7 @@ def quad(g, origin, eu, ev, uv_scale=None, uv_unit=False, cell=MAX_CELL_M):
         for j in range(nv):
             a = i * (nv + 1) + j
             b = (i + 1) * (nv + 1) + j
-            idx += [a, b, b + 1, a, b + 1, a + 1]
+            idx += [a, b + 1, b, a, a + 1, b + 1] if flip else [a, b, b + 1, a, b + 1, a + 1]
     g.add(pos, np.tile(n, (len(pos), 1)), uv, idx)
 
 
@@ -53,9 +58,12 @@ def box(g, lo, hi, uv_scale=1.0, skip_bottom=True):
     quad(g, (x1, y0, z0), (0, dy, 0), (0, 0, dz), uv_scale)          # +x face
 
 
-def wall(g, a, b, height, openings=(), uv_scale=1.0, z0=0.0):
+def wall(g, a, b, height, openings=(), uv_scale=1.0, z0=0.0, facing="left"):
     """Vertical wall from floor point a to b, with rectangular openings given as
-    (s0, s1, z_bottom, z_top) along-wall distances from a."""
+    (s0, s1, z_bottom, z_top) along-wall distances from a. It faces the left of a -> b seen
+    from above (normal z x (b - a)): the walls of a room go round it counter-clockwise. With
+    facing="right" it faces the other side and its texture still runs from a to b. A wall seen
+    from both sides needs a double-sided material."""
     a, b = np.asarray(a, float), np.asarray(b, float)
     d = b - a
     length = np.linalg.norm(d)
@@ -72,13 +80,13 @@ def wall(g, a, b, height, openings=(), uv_scale=1.0, z0=0.0):
                 continue
             origin = np.array([a[0], a[1], 0.0]) + e * s0 + np.array([0, 0, za])
             _metric_wall_quad(g, origin, e * (s1 - s0), np.array([0, 0, zb - za]), s0, za,
-                              uv_scale)
+                              uv_scale, facing == "left")
 
 
-def _metric_wall_quad(g, origin, eu, ev, s_offset, z_offset, uv_scale):
+def _metric_wall_quad(g, origin, eu, ev, s_offset, z_offset, uv_scale, flip):
     # UVs continue across the pieces of a wall so the texture does not jump at openings.
     before = g.count
-    quad(g, origin, eu, ev, uv_scale)
+    quad(g, origin, eu, ev, uv_scale, flip=flip)
     uv = g.uvs[-1]
     uv[:, 0] += s_offset / uv_scale
     uv[:, 1] -= z_offset / uv_scale

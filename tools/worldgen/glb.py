@@ -51,8 +51,10 @@ class GlbBuilder:
         return len(self.images) - 1
 
     def material(self, name, texture=None, color=(1, 1, 1), emissive_texture=None,
-                 emissive=(0, 0, 0)):
-        """Registers a material (textures: numpy HxWx3 uint8). Returns its name."""
+                 emissive=(0, 0, 0), double_sided=False):
+        """Registers a material (textures: numpy HxWx3 uint8). Returns its name. Single-sided
+        materials are drawn from their front only (glTF's default); double_sided for surfaces
+        seen from both sides."""
         if name in self.material_index:
             return name
         m = {"name": name,
@@ -64,6 +66,8 @@ class GlbBuilder:
             m["emissiveTexture"] = {"index": self.add_image(emissive_texture)}
         if max(emissive) > 0:
             m["emissiveFactor"] = [float(c) for c in emissive]
+        if double_sided:
+            m["doubleSided"] = True
         self.material_index[name] = len(self.materials)
         self.materials.append(m)
         return name

@@ -161,16 +161,16 @@ class World:
         eps = 0.005
         if front == "+y":
             quad(self.g(bk), (x0 + 0.03, y1 + eps, 0.05), (x1 - x0 - 0.06, 0, 0), (0, 0, h - 0.1),
-                 uv_unit=True)
+                 uv_unit=True, flip=True)
         elif front == "-y":
             quad(self.g(bk), (x1 - 0.03, y0 - eps, 0.05), (-(x1 - x0 - 0.06), 0, 0),
-                 (0, 0, h - 0.1), uv_unit=True)
+                 (0, 0, h - 0.1), uv_unit=True, flip=True)
         elif front == "+x":
             quad(self.g(bk), (x1 + eps, y1 - 0.03, 0.05), (0, -(y1 - y0 - 0.06), 0),
-                 (0, 0, h - 0.1), uv_unit=True)
+                 (0, 0, h - 0.1), uv_unit=True, flip=True)
         else:
             quad(self.g(bk), (x0 - eps, y0 + 0.03, 0.05), (0, y1 - y0 - 0.06, 0), (0, 0, h - 0.1),
-                 uv_unit=True)
+                 uv_unit=True, flip=True)
         self.content.append(f"bookshelf x∈[{x0:g},{x1:g}] y∈[{y0:g},{y1:g}] h={h:g}")
 
     def crate(self, x0, y0, x1, y1, h):
@@ -348,8 +348,8 @@ def corridor_windows(out):
     # Left wall (y = +Y) with 14 large windows, 1.6 m wide, sill 0.6 m, top 2.3 m.
     pl = "wall_paint"
     openings = [(1.5 + 2 * i, 3.1 + 2 * i, 0.6, 2.3) for i in range(14)]
-    # The wall runs from x = L to 0 so that its texture faces the corridor the same way.
-    wall(w.g(pl), (0, Y), (L, Y), H, openings=openings, uv_scale=2.0)
+    # The wall runs from x = 0 to L, facing the corridor on its right.
+    wall(w.g(pl), (0, Y), (L, Y), H, openings=openings, uv_scale=2.0, facing="right")
     w.skirting((0, Y), (L, Y))
     fr = w.mat("window_frame", color=(0.85, 0.86, 0.88))
     for s0, s1, z0, z1 in openings:
@@ -423,8 +423,9 @@ def room_corridor(out):
     br = w.mat("wall_brick", lambda: tx.brick(), photo="brick.png")
     pl = w.mat("wall_plaster", lambda: tx.plaster(w.rng),
                what="painted plaster: low-frequency blotches and fine grain")
+    # Double-sided: the wall y=6 is seen from the corridor and, through the opening, from the room.
     cp = w.mat("wall_paint", lambda: tx.plaster(w.rng, color=(196, 204, 192), contrast=0.45),
-               what="painted wall (corridor)")
+               what="painted wall (corridor)", double_sided=True)
     wall(w.g(br), (0, 0), (6, 0), H, uv_scale=1.2)
     wall(w.g(pl), (6, 0), (6, 6), H, uv_scale=2.0)
     wall(w.g(pl), (0, 6), (0, 0), H, uv_scale=2.0)

@@ -298,6 +298,45 @@ TEST(Renderer, EmissiveScaleIsIndependentOfLighting) {
   EXPECT_EQ(cv::countNonZero(black), 0);
 }
 
+// A white square at x = 2 whose front faces -x, lit by the ambient term alone.
+world::World square_world(bool double_sided) {
+  world::World w;
+  world::Material m;
+  m.name = "square";
+  m.double_sided = double_sided;
+  w.materials = {m};
+  world::Mesh mesh;
+  mesh.positions = {{2, -0.5f, 0}, {2, 0.5f, 0}, {2, 0.5f, 1}, {2, -0.5f, 1}};
+  mesh.normals.assign(4, Eigen::Vector3f(-1, 0, 0));
+  mesh.uvs.assign(4, Eigen::Vector2f::Zero());
+  mesh.indices = {0, 2, 1, 0, 3, 2};  // counter-clockwise seen from -x
+  w.meshes = {mesh};
+  w.ambient = 1.0;
+  return w;
+}
+
+TEST(Renderer, SingleSidedMaterialsShowTheirFrontOnly) {
+  const auto camera = render::PinholeCamera::from_hfov(80, 60, 60.0);
+  const Eigen::Isometry3d front = camera_at(0.0, 0.0, 0.0);
+  const Eigen::Isometry3d back = camera_at(4.0, 0.0, 180.0);
+  auto centre = [](const cv::Mat& img) { return img.at<unsigned char>(30, 40); };
+
+  const world::World single = square_world(false);
+  render::Renderer culled(single, camera);
+  EXPECT_EQ(centre(culled.render_gray(front)), 255);
+  EXPECT_EQ(cv::countNonZero(culled.render_gray(back)), 0);
+
+  render::RenderOptions two_sided;
+  two_sided.back_face_culling = false;
+  render::Renderer unculled(single, camera, two_sided);
+  EXPECT_EQ(centre(unculled.render_gray(back)), 255);
+
+  const world::World both = square_world(true);
+  render::Renderer double_sided(both, camera);
+  EXPECT_EQ(centre(double_sided.render_gray(front)), 255);
+  EXPECT_EQ(centre(double_sided.render_gray(back)), 255);
+}
+
 TEST(Renderer, CameraMountConvention) {
   render::CameraMount m;
   const Eigen::Isometry3d X_RC = m.X_RC();

@@ -88,6 +88,38 @@ TEST(ShippedWorlds, LoadRenderAndHaveCollision) {
   }
 }
 
+// Every surface of a shipped world faces where it is seen from: drawing the single-sided
+// materials from their fronts only changes nothing but slivers where coplanar faces meet (which of
+// two equal depths wins). A wall, poster or shelf facing the wrong way would be missing: tens
+// of percent of the pixels.
+TEST(ShippedWorlds, SurfacesFaceWhereTheyAreSeenFrom) {
+  for (const ShippedWorld& sw : kWorlds) {
+    SCOPED_TRACE(sw.name);
+    const world::World w = world::load_world(shipped(sw.name));
+    int single_sided = 0;
+    for (const world::Material& m : w.materials)
+      single_sided += m.double_sided ? 0 : 1;
+    EXPECT_GT(single_sided, static_cast<int>(w.materials.size()) / 2);
+    const auto camera = render::PinholeCamera::from_hfov(320, 240, 60.0);
+    render::Renderer culled(w, camera);
+    render::RenderOptions two_sided_options;
+    two_sided_options.back_face_culling = false;
+    render::Renderer two_sided(w, camera, two_sided_options);
+    for (const auto& p : sw.poses) {
+      for (const double turn_deg : {-60.0, 0.0, 60.0}) {
+        const Eigen::Isometry3d X_WC =
+            render::planar_pose(p[0], p[1], (p[2] + turn_deg) * M_PI / 180.0) *
+            render::CameraMount{}.X_RC();
+        cv::Mat differ;
+        cv::compare(culled.render_gray(X_WC), two_sided.render_gray(X_WC), differ, cv::CMP_NE);
+        const double fraction = cv::countNonZero(differ) / static_cast<double>(differ.total());
+        EXPECT_LT(fraction, 0.01) << "at (" << p[0] << ", " << p[1] << ", " << p[2] + turn_deg
+                                  << " deg)";
+      }
+    }
+  }
+}
+
 TEST(WorldLoader, GltfIsConvertedFromYUp) {
   const world::World w = world::load_world(shipped("room"));
   // The whiteboard spot light looks down and towards -x in the world frame.
@@ -136,6 +168,66 @@ TEST(WorldLoader, ObjWithoutLightsGetsDefaultCeilingLighting) {
   EXPECT_EQ(world::load_world(path, by_z).collision.triangle_count(), 2u);
   by_z.collision_floor_z_m = -1.0;
   EXPECT_EQ(world::load_world(path, by_z).collision.triangle_count(), 6u);
+}
+
+// One triangle, counter-clockwise around its normal +z (glTF frame, y up), drawn by three nodes:
+// as it is, mirrored by a negative scale, and with a double-sided material.
+constexpr const char* kSidedGltf = R"({
+  "asset": {"version": "2.0"},
+  "buffers": [{"byteLength": 80, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAA="}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                  {"buffer": 0, "byteOffset": 36, "byteLength": 36},
+                  {"buffer": 0, "byteOffset": 72, "byteLength": 6}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                 "min": [0, 0, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+                {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+  "materials": [{"name": "one_side"}, {"name": "both_sides", "doubleSided": true}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": 0}]},
+             {"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": 1}]}],
+  "nodes": [{"mesh": 0}, {"mesh": 0, "scale": [-1, 1, 1], "translation": [3, 0, 0]},
+            {"mesh": 1, "translation": [0, 0, 2]}],
+  "scenes": [{"nodes": [0, 1, 2]}],
+  "scene": 0
+})";
+
+TEST(WorldLoader, GltfMaterialsAreSingleSidedUnlessDoubleSided) {
+  const auto dir = test::test_dir("sided_gltf");
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "sided.gltf").string();
+  std::ofstream(path) << kSidedGltf;
+  world::WorldOptions keep_triangles;
+  keep_triangles.max_render_edge_m = 0.0;
+  const world::World w = world::load_world(path, keep_triangles);
+  int checked = 0;
+  for (const world::Mesh& m : w.meshes) {
+    const world::Material& material = w.materials[static_cast<std::size_t>(m.material)];
+    if (material.name == "one_side") {
+      EXPECT_FALSE(material.double_sided);
+      EXPECT_EQ(m.indices.size(), 6u);  // the triangle and its mirror image
+    } else {
+      EXPECT_EQ(material.name, "both_sides");
+      EXPECT_TRUE(material.double_sided);
+    }
+    // Each triangle still goes round counter-clockwise seen from its normal's side, the
+    // mirrored one too.
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      const Eigen::Vector3f& a = m.positions[m.indices[t]];
+      const Eigen::Vector3f& b = m.positions[m.indices[t + 1]];
+      const Eigen::Vector3f& c = m.positions[m.indices[t + 2]];
+      EXPECT_GT((b - a).cross(c - a).dot(m.normals[m.indices[t]]), 0.0f)
+          << material.name << " triangle " << t / 3;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 3);
+
+  // OBJ has no such flag: its materials are seen from both sides.
+  const std::string obj =
+      test::write_obj(dir, "quad", {ObjQuad{"wall", "w", {0, 0, 0}, {1, 0, 0}, {0, 0, 1}}},
+                      {ObjMaterial{"w", {1, 1, 1}, ""}});
+  for (const world::Material& m : world::load_world(obj).materials)
+    EXPECT_TRUE(m.double_sided) << m.name;
 }
 
 TEST(WorldLoader, MissingFilesNameTheFile) {
