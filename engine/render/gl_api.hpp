@@ -3,6 +3,10 @@
 // backend's get-proc-address function. Private to engine/render: no public header includes it.
 #include <GL/glcorearb.h>
 
+#include <stdexcept>
+
+#include "engine/render/gl_context.hpp"
+
 namespace minav::render::internal {
 
 #define MINAV_GL_FUNCTIONS(X)                                  \
@@ -76,11 +80,24 @@ namespace minav::render::internal {
   X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)         \
   X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)
 
-/// Function table; every member is non-null after load().
+/// Function table; every member is non-null after load_gl_api().
 struct GlApi {
 #define MINAV_GL_MEMBER(type, name) type name = nullptr;
   MINAV_GL_FUNCTIONS(MINAV_GL_MEMBER)
 #undef MINAV_GL_MEMBER
 };
+
+/// Resolves every entry point through the context; throws std::runtime_error naming the first
+/// one missing.
+inline GlApi load_gl_api(GlContext& context) {
+  GlApi gl;
+#define MINAV_GL_LOAD(type, name)                                     \
+  gl.name = reinterpret_cast<type>(context.proc_address("gl" #name)); \
+  if (gl.name == nullptr)                                             \
+    throw std::runtime_error("OpenGL entry point gl" #name " missing");
+  MINAV_GL_FUNCTIONS(MINAV_GL_LOAD)
+#undef MINAV_GL_LOAD
+  return gl;
+}
 
 }  // namespace minav::render::internal

@@ -51,8 +51,9 @@ struct DrawItem {
 constexpr float kChunkCell_m = 2.0f;
 
 struct GpuMaterial {
-  GLuint base_texture[2] = {0, 0};  // colour, gray
+  GLuint base_texture[2] = {0, 0};  // colour (uploaded by the first colour frame), gray
   GLuint emissive_texture[2] = {0, 0};
+  cv::Mat base_source, emissive_source;  // the world's images (shared), for the colour upload
   Eigen::Vector3f base_color{1, 1, 1};
   Eigen::Vector3f emissive{0, 0, 0};
   bool emissive_on = false;
@@ -96,6 +97,8 @@ struct Renderer::Impl {
   std::vector<GpuWalker> walkers;
   bool walkers_visible = true;
   GLuint white_texture[2] = {0, 0};
+  bool color_uploaded = false;
+  bool compute_mipmaps = false;  // internal::computed_mipmaps_match() for this context
 
   // Light uniforms, packed once.
   int num_lights = 0;
@@ -110,15 +113,6 @@ struct Renderer::Impl {
   const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
   std::vector<DrawItem> draws;  // reused from frame to frame
   std::uint64_t frame = 0;
-
-  void load_functions() {
-#define MINAV_GL_LOAD(type, name)                                      \
-  gl.name = reinterpret_cast<type>(context->proc_address("gl" #name)); \
-  if (gl.name == nullptr)                                              \
-    throw std::runtime_error("OpenGL entry point gl" #name " missing");
-    MINAV_GL_FUNCTIONS(MINAV_GL_LOAD)
-#undef MINAV_GL_LOAD
-  }
 
   GLuint compile(GLenum type, const std::string& source) {
     const GLuint s = gl.CreateShader(type);
@@ -183,7 +177,7 @@ struct Renderer::Impl {
     const GLint min_filter = options.trilinear_filtering    ? GL_LINEAR_MIPMAP_LINEAR
                              : options.nearest_minification ? GL_NEAREST_MIPMAP_NEAREST
                                                             : GL_LINEAR_MIPMAP_NEAREST;
-    return internal::upload_texture(gl, rgb, gray, min_filter);
+    return internal::upload_texture(gl, rgb, gray, min_filter, compute_mipmaps);
   }
 
   void add_materials(const std::vector<world::Material>& in) {
@@ -195,16 +189,28 @@ struct Renderer::Impl {
       g.base_textured = !m.base_color_texture.empty();
       g.emissive_textured = !m.emissive_texture.empty();
       g.double_sided = m.double_sided;
-      for (int gray = 0; gray < 2; ++gray) {
-        g.base_texture[gray] = m.base_color_texture.empty()
-                                   ? white_texture[gray]
-                                   : upload_texture(m.base_color_texture, gray == 1);
-        g.emissive_texture[gray] = m.emissive_texture.empty()
-                                       ? white_texture[gray]
-                                       : upload_texture(m.emissive_texture, gray == 1);
-      }
+      g.base_source = m.base_color_texture;
+      g.emissive_source = m.emissive_texture;
+      g.base_texture[1] = m.base_color_texture.empty() ? white_texture[1]
+                                                       : upload_texture(m.base_color_texture, true);
+      g.emissive_texture[1] =
+          m.emissive_texture.empty() ? white_texture[1] : upload_texture(m.emissive_texture, true);
       materials.push_back(g);
     }
+  }
+
+  // The colour textures, uploaded for the first colour frame: gray runs never need them (about
+  // half of the textures' upload time and memory).
+  void upload_color_textures() {
+    if (color_uploaded)
+      return;
+    for (GpuMaterial& g : materials) {
+      g.base_texture[0] =
+          g.base_source.empty() ? white_texture[0] : upload_texture(g.base_source, false);
+      g.emissive_texture[0] =
+          g.emissive_source.empty() ? white_texture[0] : upload_texture(g.emissive_source, false);
+    }
+    color_uploaded = true;
   }
 
   // The lighting() of the shaders (shaders.cpp), evaluated once for static geometry.
@@ -380,6 +386,8 @@ struct Renderer::Impl {
 
   void draw(const Eigen::Isometry3d& X_WC, bool gray) {
     context->make_current();
+    if (!gray)
+      upload_color_textures();
     Target& target = gray ? gray_target : color_target;
     if (target.fbo == 0)
       target = make_target(gray);
@@ -503,11 +511,12 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
   r.options = options;
   r.context = internal::create_gl_context(options.backend);
   r.context->make_current();
-  r.load_functions();
+  r.gl = internal::load_gl_api(*r.context);
   r.description = r.context->backend_name() + ": " +
                   reinterpret_cast<const char*>(r.gl.GetString(GL_RENDERER)) + ", OpenGL " +
                   reinterpret_cast<const char*>(r.gl.GetString(GL_VERSION));
   r.projection = projection_matrix(camera, options.near_m, options.far_m);
+  r.compute_mipmaps = internal::computed_mipmaps_match(r.gl);
   const cv::Mat white(1, 1, CV_8UC3, cv::Scalar(255, 255, 255));
   r.white_texture[0] = r.upload_texture(white, false);
   r.white_texture[1] = r.upload_texture(white, true);
