@@ -2,12 +2,18 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <optional>
+#include <thread>
 
 #include "core/error.hpp"
 #include "engine/physics/physics_world.hpp"
@@ -108,8 +114,18 @@ Eigen::Isometry3d capsule_pose(const Eigen::Isometry3d& X_WF, double height_m) {
 struct SimulationScene::Impl {
   world::World world;
   std::vector<std::array<std::uint32_t, 3>> collision_triangles;
-  std::unique_ptr<render::Renderer> renderer;
+  render::PinholeCamera camera;
   Eigen::Isometry3d X_RC = Eigen::Isometry3d::Identity();
+
+  // Built on first use, on the thread that renders: the teach steps its physics meanwhile.
+  render::Renderer& renderer() {
+    if (!renderer_)
+      renderer_ = std::make_unique<render::Renderer>(world, camera);
+    return *renderer_;
+  }
+
+ private:
+  std::unique_ptr<render::Renderer> renderer_;
 };
 
 SimulationScene::SimulationScene(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
@@ -132,8 +148,7 @@ SimulationScene::SimulationScene(const Scenario& scenario) : impl_(std::make_uni
   mount.forward_m = camera.forward_m;
   mount.pitch_deg = camera.pitch_deg;
   s.X_RC = mount.X_RC();
-  s.renderer = std::make_unique<render::Renderer>(
-      s.world, render::PinholeCamera::from_hfov(camera.width, camera.height, camera.hfov_deg));
+  s.camera = render::PinholeCamera::from_hfov(camera.width, camera.height, camera.hfov_deg);
 }
 
 SimulationScene::~SimulationScene() = default;
@@ -143,16 +158,22 @@ namespace {
 // One phase's simulated world: the shared scene (mesh, renderer) set up for the phase's lighting
 // and walkers, and the phase's own Bullet world with the robot and the walkers' kinematic bodies.
 struct SimulatedWorld {
+  SimulationScene::Impl& scene;
   const world::World& world;
-  render::Renderer& renderer;
-  Eigen::Isometry3d X_RC;
   std::unique_ptr<PhysicsWorld> physics;
   std::vector<KinematicBodyId> walker_bodies;
+  render::Renderer* renderer = nullptr;  // set by prepare_renderer()
+  bool walkers_visible;
+  double lighting, emissive_scale;
   cv::Mat image;
 
   SimulatedWorld(const Scenario& scenario, SimulationScene::Impl& scene, bool walkers,
                  double lighting, double emissive_scale, std::mt19937_64& rng)
-      : world(scene.world), renderer(*scene.renderer), X_RC(scene.X_RC) {
+      : scene(scene),
+        world(scene.world),
+        walkers_visible(walkers),
+        lighting(lighting),
+        emissive_scale(emissive_scale) {
     PioneerParams params;
     params.time_step_s = scenario.physics.dt_s;
     physics = std::make_unique<PhysicsWorld>(params, rng);
@@ -167,10 +188,16 @@ struct SimulatedWorld {
             walker.spec.radius_m, walker.spec.height_m, capsule_pose(X_WF, walker.spec.height_m)));
       }
     }
-    renderer.set_walkers_visible(walkers);
-    renderer.set_lighting_scale(lighting);
-    renderer.set_emissive_scale(emissive_scale);
-    renderer.set_time(0.0);
+  }
+
+  // Builds the scene's renderer if no phase has yet (on the calling thread, which is then the
+  // one that renders) and sets it up for this phase.
+  void prepare_renderer() {
+    renderer = &scene.renderer();
+    renderer->set_walkers_visible(walkers_visible);
+    renderer->set_lighting_scale(lighting);
+    renderer->set_emissive_scale(emissive_scale);
+    renderer->set_time(0.0);
   }
 
   // Moves every walker to where it is at time t (reached at the end of the next step).
@@ -182,11 +209,59 @@ struct SimulatedWorld {
     }
   }
 
-  const cv::Mat& render(double t_s) {
-    renderer.set_time(t_s);
-    renderer.render_gray_into(isometry_of(physics->ground_truth()) * X_RC, image);
+  // The camera image at time t with the robot base at `robot`.
+  const cv::Mat& render(double t_s, const StampedPose& robot) {
+    renderer->set_time(t_s);
+    renderer->render_gray_into(isometry_of(robot) * scene.X_RC, image);
     return image;
   }
+};
+
+// A teach camera frame: when it is taken and where the robot base is.
+struct TeachFramePose {
+  double t_s = 0.0;
+  StampedPose robot;
+};
+
+// The teach's camera frames, from the thread that steps its physics (the driver follows ground
+// truth, so its path does not depend on the images) to the thread that renders them.
+class TeachFrameQueue {
+ public:
+  void push(const TeachFramePose& frame) {
+    {
+      const std::lock_guard lock(mutex_);
+      frames_.push_back(frame);
+    }
+    changed_.notify_one();
+  }
+  // No more frames will come.
+  void close() {
+    {
+      const std::lock_guard lock(mutex_);
+      closed_ = true;
+    }
+    changed_.notify_one();
+  }
+  // Waits for the next frame; false once the queue is closed and empty.
+  bool pop(TeachFramePose& frame) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return !frames_.empty() || closed_; });
+    if (frames_.empty())
+      return false;
+    frame = frames_.front();
+    frames_.pop_front();
+    return true;
+  }
+  // The renderer gave up (an error): the physics stops at its next step.
+  void cancel() { cancelled_.store(true, std::memory_order_relaxed); }
+  [[nodiscard]] bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<TeachFramePose> frames_;
+  bool closed_ = false;
+  std::atomic<bool> cancelled_{false};
 };
 
 // Collects trajectories, collisions and timing for one phase.
@@ -278,11 +353,9 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
   PhaseResult result;
   SimulatedWorld sim(scenario, scene.parts(), false, scenario.teach.lighting,
                      scenario.teach.emissive_scale, rng);
-  result.profile.setup_s = seconds_since(start);
 
   const Polyline path(scenario.teach.waypoints);
   const PurePursuitParams driver = PurePursuitParams::from(scenario.teach);
-  PurePursuitState driver_state;
   const Pose2Config start_pose = teach_start_pose(scenario.teach);
   sim.physics->spawn_robot(start_pose.x, start_pose.y, radians(start_pose.yaw_deg));
 
@@ -290,38 +363,68 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
   const double dt = scenario.physics.dt_s;
   const FrameClock camera_clock(dt, scenario.teach.camera_rate_hz);
   const std::int64_t step_budget = camera_clock.steps_for(scenario.teach.timeout_s);
+
+  // The physics drives the whole path on a thread of its own, handing over each camera frame's
+  // pose, while this thread builds the renderer (on the first phase) and renders the frames in
+  // order. The steps and their results are those of one thread doing both in turn.
+  TeachFrameQueue queue;
   std::string end_reason;
-  while (end_reason.empty()) {
-    PhysicsWorld& physics = *sim.physics;
-    const double t = physics.time_s();
-    recorder.record_pose(physics);
-    if (camera_clock.is_frame_step(physics.step_count())) {
+  std::exception_ptr physics_error;
+  std::thread physics_thread([&] {
+    try {
+      PurePursuitState driver_state;
+      int frames = 0;
+      PhysicsWorld& physics = *sim.physics;
+      while (end_reason.empty() && !queue.cancelled()) {
+        recorder.record_pose(physics);
+        if (camera_clock.is_frame_step(physics.step_count())) {
+          queue.push({physics.time_s(), physics.ground_truth()});
+          ++frames;
+        }
+        const DriveCommand command =
+            pure_pursuit_step(driver, path, driver_state, physics.ground_truth_2d(), dt);
+        if (driver_state.finished) {
+          end_reason = "finished";
+          break;
+        }
+        {
+          ScopedTimer timer(result.profile.physics_s);
+          physics.set_command(command.v_mps, command.omega_radps);
+          physics.step();
+        }
+        end_reason = recorder.end_after_step(physics, frames - 1, step_budget);
+      }
+    } catch (...) {
+      physics_error = std::current_exception();
+    }
+    queue.close();
+  });
+  try {
+    sim.prepare_renderer();
+    result.profile.setup_s = seconds_since(start);
+    TeachFramePose frame;
+    while (queue.pop(frame)) {
       const cv::Mat* image = nullptr;
       {
         ScopedTimer timer(result.profile.render_s);
-        image = &sim.render(t);
+        image = &sim.render(frame.t_s, frame.robot);
       }
       {
         ScopedTimer timer(result.profile.client_s);
-        sink.on_teach_frame(result.frames, t, *image, physics.ground_truth());
+        sink.on_teach_frame(result.frames, frame.t_s, *image, frame.robot);
       }
       ++result.frames;
       if (progress)
-        progress(RunPhase::kTeach, result.frames, t, seconds_since(start));
+        progress(RunPhase::kTeach, result.frames, frame.t_s, seconds_since(start));
     }
-    const DriveCommand command =
-        pure_pursuit_step(driver, path, driver_state, physics.ground_truth_2d(), dt);
-    if (driver_state.finished) {
-      end_reason = "finished";
-      break;
-    }
-    {
-      ScopedTimer timer(result.profile.physics_s);
-      physics.set_command(command.v_mps, command.omega_radps);
-      physics.step();
-    }
-    end_reason = recorder.end_after_step(physics, result.frames - 1, step_budget);
+  } catch (...) {
+    queue.cancel();
+    physics_thread.join();
+    throw;
   }
+  physics_thread.join();
+  if (physics_error)
+    std::rethrow_exception(physics_error);
   recorder.finish(*sim.physics, end_reason, result.frames - 1, start);
   return result;
 }
@@ -341,6 +444,7 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
   PhaseResult result;
   SimulatedWorld sim(scenario, scene.parts(), true, scenario.repeat.lighting,
                      scenario.repeat.emissive_scale, rng);
+  sim.prepare_renderer();
   result.profile.setup_s = seconds_since(start);
 
   const Pose2Config& start_pose = scenario.repeat.start;
@@ -366,7 +470,7 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
       const cv::Mat* image = nullptr;
       {
         ScopedTimer timer(result.profile.render_s);
-        image = &sim.render(t);
+        image = &sim.render(t, physics.ground_truth());
       }
       ControllerOutput output;
       {

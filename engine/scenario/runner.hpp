@@ -67,12 +67,13 @@ inline constexpr double kTrajectoryPeriodS = 0.05;
 
 /// What the phases of one run share: the world loaded with assimp (with the repeat's walkers), its
 /// collision triangles and the off-screen renderer (textures, baked lighting, compiled shaders:
-/// about half a second at 640 x 480). The teach phase renders it with the walkers hidden, so its
-/// images are those of the world without them. Built from the scenario the phases run.
+/// about half a second at 640 x 480), which the first phase builds while its physics starts. The
+/// teach phase renders it with the walkers hidden, so its images are those of the world without
+/// them. Built from the scenario the phases run.
 class SimulationScene {
  public:
-  /// Throws minav::InputError when the world or a texture cannot be read, std::runtime_error
-  /// when no OpenGL context can be created.
+  /// Throws minav::InputError when the world or a texture cannot be read. The first phase
+  /// throws std::runtime_error when no OpenGL context can be created.
   explicit SimulationScene(const Scenario& scenario);
   ~SimulationScene();
   SimulationScene(const SimulationScene&) = delete;
