@@ -1,7 +1,6 @@
 #include "engine/render/renderer.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -21,6 +20,7 @@
 namespace minav::render {
 
 using internal::GlApi;
+using internal::Program;
 using internal::ShaderVariant;
 
 namespace {
@@ -61,14 +61,6 @@ struct GpuMaterial {
   bool base_textured = false;
   bool emissive_textured = false;
   bool double_sided = true;
-};
-
-struct Program {
-  GLuint id = 0;
-  GLint view_proj = -1, model = -1, eye = -1, num_lights = -1, light_pos = -1, light_color = -1,
-        light_dir = -1, light_params = -1, ambient = -1, lighting_scale = -1, base_color = -1,
-        emissive = -1, base_texture = -1, emissive_texture = -1;
-  std::uint64_t frame = 0;  // The frame whose per-frame uniforms it holds.
 };
 
 struct Target {
@@ -114,63 +106,13 @@ struct Renderer::Impl {
   std::vector<DrawItem> draws;  // reused from frame to frame
   std::uint64_t frame = 0;
 
-  GLuint compile(GLenum type, const std::string& source) {
-    const GLuint s = gl.CreateShader(type);
-    const char* text = source.c_str();
-    gl.ShaderSource(s, 1, &text, nullptr);
-    gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      std::array<char, 4096> log{};
-      gl.GetShaderInfoLog(s, static_cast<GLsizei>(log.size()), nullptr, log.data());
-      throw std::runtime_error(std::string("GLSL compile error: ") + log.data());
-    }
-    return s;
-  }
-
   Program& program(const ShaderVariant& v) {
     const int key = (v.per_fragment_lighting ? 1 : 0) | (v.emissive ? 2 : 0) | (v.gray ? 4 : 0) |
                     (v.baked_lighting ? 8 : 0) | (v.base_texture ? 16 : 0) |
                     (v.emissive_texture ? 32 : 0);
     if (auto it = programs.find(key); it != programs.end())
       return it->second;
-    Program p;
-    p.id = gl.CreateProgram();
-    const GLuint vs = compile(GL_VERTEX_SHADER, internal::vertex_shader_source(v));
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, internal::fragment_shader_source(v));
-    gl.AttachShader(p.id, vs);
-    gl.AttachShader(p.id, fs);
-    gl.LinkProgram(p.id);
-    gl.DeleteShader(vs);
-    gl.DeleteShader(fs);
-    GLint ok = 0;
-    gl.GetProgramiv(p.id, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      std::array<char, 4096> log{};
-      gl.GetProgramInfoLog(p.id, static_cast<GLsizei>(log.size()), nullptr, log.data());
-      throw std::runtime_error(std::string("GLSL link error: ") + log.data());
-    }
-    auto loc = [&](const char* name) { return gl.GetUniformLocation(p.id, name); };
-    p.view_proj = loc("u_view_proj");
-    p.model = loc("u_model");
-    p.eye = loc("u_eye");
-    p.num_lights = loc("u_num_lights");
-    p.light_pos = loc("u_light_pos");
-    p.light_color = loc("u_light_color");
-    p.light_dir = loc("u_light_dir");
-    p.light_params = loc("u_light_params");
-    p.ambient = loc("u_ambient");
-    p.lighting_scale = loc("u_lighting_scale");
-    p.base_color = loc("u_base_color");
-    p.emissive = loc("u_emissive");
-    p.base_texture = loc("u_base_texture");
-    p.emissive_texture = loc("u_emissive_texture");
-    gl.UseProgram(p.id);
-    gl.Uniform1i(p.base_texture, 0);
-    if (p.emissive_texture >= 0)
-      gl.Uniform1i(p.emissive_texture, 1);
-    return programs.emplace(key, p).first->second;
+    return programs.emplace(key, internal::link_program(gl, v)).first->second;
   }
 
   GLuint upload_texture(const cv::Mat& rgb, bool gray) const {

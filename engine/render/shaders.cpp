@@ -1,5 +1,8 @@
 #include "engine/render/shaders.hpp"
 
+#include <array>
+#include <stdexcept>
+
 namespace minav::render::internal {
 namespace {
 
@@ -162,6 +165,21 @@ void main() {
 }
 )";
 
+GLuint compile(const GlApi& gl, GLenum type, const std::string& source) {
+  const GLuint s = gl.CreateShader(type);
+  const char* text = source.c_str();
+  gl.ShaderSource(s, 1, &text, nullptr);
+  gl.CompileShader(s);
+  GLint ok = 0;
+  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::array<char, 4096> log{};
+    gl.GetShaderInfoLog(s, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    throw std::runtime_error(std::string("GLSL compile error: ") + log.data());
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string vertex_shader_source(const ShaderVariant& v) {
@@ -176,6 +194,45 @@ std::string fragment_shader_source(const ShaderVariant& v) {
   if (v.per_fragment_lighting)
     s += kLighting;
   return s + kFragmentBody;
+}
+
+Program link_program(const GlApi& gl, const ShaderVariant& v) {
+  Program p;
+  p.id = gl.CreateProgram();
+  const GLuint vs = compile(gl, GL_VERTEX_SHADER, vertex_shader_source(v));
+  const GLuint fs = compile(gl, GL_FRAGMENT_SHADER, fragment_shader_source(v));
+  gl.AttachShader(p.id, vs);
+  gl.AttachShader(p.id, fs);
+  gl.LinkProgram(p.id);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  GLint ok = 0;
+  gl.GetProgramiv(p.id, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    std::array<char, 4096> log{};
+    gl.GetProgramInfoLog(p.id, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    throw std::runtime_error(std::string("GLSL link error: ") + log.data());
+  }
+  auto loc = [&](const char* name) { return gl.GetUniformLocation(p.id, name); };
+  p.view_proj = loc("u_view_proj");
+  p.model = loc("u_model");
+  p.eye = loc("u_eye");
+  p.num_lights = loc("u_num_lights");
+  p.light_pos = loc("u_light_pos");
+  p.light_color = loc("u_light_color");
+  p.light_dir = loc("u_light_dir");
+  p.light_params = loc("u_light_params");
+  p.ambient = loc("u_ambient");
+  p.lighting_scale = loc("u_lighting_scale");
+  p.base_color = loc("u_base_color");
+  p.emissive = loc("u_emissive");
+  p.base_texture = loc("u_base_texture");
+  p.emissive_texture = loc("u_emissive_texture");
+  gl.UseProgram(p.id);
+  gl.Uniform1i(p.base_texture, 0);
+  if (p.emissive_texture >= 0)
+    gl.Uniform1i(p.emissive_texture, 1);
+  return p;
 }
 
 }  // namespace minav::render::internal

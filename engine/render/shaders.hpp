@@ -1,6 +1,9 @@
 #pragma once
-// GLSL 3.30 sources of the renderer, assembled with #defines per variant.
+// GLSL 3.30 sources of the renderer, assembled with #defines per variant, and their programs.
+#include <cstdint>
 #include <string>
+
+#include "engine/render/gl_api.hpp"
 
 namespace minav::render::internal {
 
@@ -22,5 +25,18 @@ struct ShaderVariant {
 
 [[nodiscard]] std::string vertex_shader_source(const ShaderVariant& v);
 [[nodiscard]] std::string fragment_shader_source(const ShaderVariant& v);
+
+/// A linked program and its uniform locations (-1: not used by the variant).
+struct Program {
+  GLuint id = 0;
+  GLint view_proj = -1, model = -1, eye = -1, num_lights = -1, light_pos = -1, light_color = -1,
+        light_dir = -1, light_params = -1, ambient = -1, lighting_scale = -1, base_color = -1,
+        emissive = -1, base_texture = -1, emissive_texture = -1;
+  std::uint64_t frame = 0;  ///< The frame whose per-frame uniforms it holds (set by the renderer).
+};
+
+/// Compiles and links a variant in the current context, its samplers on texture units 0 (base)
+/// and 1 (emissive); throws std::runtime_error with the compiler's log on failure.
+[[nodiscard]] Program link_program(const GlApi& gl, const ShaderVariant& v);
 
 }  // namespace minav::render::internal
