@@ -90,7 +90,6 @@ struct Renderer::Impl {
   bool walkers_visible = true;
   GLuint white_texture[2] = {0, 0};
   bool color_uploaded = false;
-  bool compute_mipmaps = false;  // internal::computed_mipmaps_match() for this context
 
   // Light uniforms, packed once.
   int num_lights = 0;
@@ -119,7 +118,7 @@ struct Renderer::Impl {
     const GLint min_filter = options.trilinear_filtering    ? GL_LINEAR_MIPMAP_LINEAR
                              : options.nearest_minification ? GL_NEAREST_MIPMAP_NEAREST
                                                             : GL_LINEAR_MIPMAP_NEAREST;
-    return internal::upload_texture(gl, rgb, gray, min_filter, compute_mipmaps);
+    return internal::upload_texture(gl, rgb, gray, min_filter);
   }
 
   void add_materials(const std::vector<world::Material>& in) {
@@ -458,7 +457,6 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
                   reinterpret_cast<const char*>(r.gl.GetString(GL_RENDERER)) + ", OpenGL " +
                   reinterpret_cast<const char*>(r.gl.GetString(GL_VERSION));
   r.projection = projection_matrix(camera, options.near_m, options.far_m);
-  r.compute_mipmaps = internal::computed_mipmaps_match(r.gl);
   const cv::Mat white(1, 1, CV_8UC3, cv::Scalar(255, 255, 255));
   r.white_texture[0] = r.upload_texture(white, false);
   r.white_texture[1] = r.upload_texture(white, true);

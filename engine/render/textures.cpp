@@ -1,6 +1,7 @@
 #include "engine/render/textures.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -15,25 +16,25 @@ int lerp8(int a, int b, int w256) {
   return a + (((b - a) * w256 + 128) >> 8);
 }
 
-// How one axis of a level of n texels reduces to the next (max(1, n / 2) texels) where the
-// bilinear sample that glGenerateMipmap's blit takes at each texel's centre falls exactly
-// halfway between two texels or on one: destination texel i mixes texels first + step * i and
-// the next one with the weight w (in 1/256). False for the other sizes, whose weights depend on
-// the implementation's coordinate arithmetic.
-struct AxisReduction {
-  int first = 0, step = 0, w256 = 0;
+// Where each texel of the next level (max(1, n / 2) texels) samples an axis of a level of n
+// texels: at its centre, mapped onto the level above, between texels i0 and i1 with the weight
+// w of i1 (in 1/256, rounded), clamped to the edge. Where the level halves, stays 1 or goes from
+// 3 to 1, the samples fall halfway between two texels or on one.
+struct Tap {
+  int i0 = 0, i1 = 0, w256 = 0;
 };
-bool axis_reduction(int n, AxisReduction& r) {
-  if (n % 2 == 0) {
-    r = {0, 2, 128};  // texel pairs, sampled halfway
-  } else if (n == 1) {
-    r = {0, 0, 0};  // the texel itself
-  } else if (n == 3) {
-    r = {1, 0, 0};  // one texel: the centre one
-  } else {
-    return false;
+std::vector<Tap> axis_taps(int n) {
+  const int m = std::max(1, n / 2);
+  std::vector<Tap> taps(static_cast<std::size_t>(m));
+  for (int i = 0; i < m; ++i) {
+    const double s = (i + 0.5) * n / m - 0.5;
+    const double i0 = std::floor(s);
+    const int first = static_cast<int>(i0);
+    taps[static_cast<std::size_t>(i)] = {std::clamp(first, 0, n - 1),
+                                         std::clamp(first + 1, 0, n - 1),
+                                         static_cast<int>(std::lround((s - i0) * 256.0))};
   }
-  return true;
+  return taps;
 }
 
 // Copies the 8-bit mipmap levels into a new R16 texture, each texel v stored as 257 v (the same
@@ -60,58 +61,33 @@ GLuint upload_r16(const GlApi& gl, const std::vector<cv::Mat>& levels) {
 
 }  // namespace
 
-bool computed_mipmaps(const cv::Mat& level0, std::vector<cv::Mat>& levels) {
+std::vector<cv::Mat> computed_mipmaps(const cv::Mat& level0) {
   CV_Assert(level0.type() == CV_8UC1 && level0.isContinuous());
-  levels.assign(1, level0);
+  std::vector<cv::Mat> levels{level0};
+  cv::Mat across;  // a level filtered along x only
   while (levels.back().cols > 1 || levels.back().rows > 1) {
     const cv::Mat& src = levels.back();
-    AxisReduction rx, ry;
-    if (!axis_reduction(src.cols, rx) || !axis_reduction(src.rows, ry)) {
-      levels.clear();
-      return false;
+    const std::vector<Tap> tx = axis_taps(src.cols);
+    const std::vector<Tap> ty = axis_taps(src.rows);
+    // Along x first, then along y, each rounded to 8 bits.
+    across.create(src.rows, static_cast<int>(tx.size()), CV_8UC1);
+    for (int y = 0; y < src.rows; ++y) {
+      const std::uint8_t* in = src.ptr<std::uint8_t>(y);
+      std::uint8_t* out = across.ptr<std::uint8_t>(y);
+      for (std::size_t x = 0; x < tx.size(); ++x)
+        out[x] = static_cast<std::uint8_t>(lerp8(in[tx[x].i0], in[tx[x].i1], tx[x].w256));
     }
-    cv::Mat dst(std::max(1, src.rows / 2), std::max(1, src.cols / 2), CV_8UC1);
-    // Along x first, then along y, each rounded to 8 bits like the blit's filter.
-    for (int y = 0; y < dst.rows; ++y) {
-      const int y0 = ry.first + ry.step * y;
-      const std::uint8_t* r0 = src.ptr<std::uint8_t>(y0);
-      const std::uint8_t* r1 = src.ptr<std::uint8_t>(std::min(y0 + 1, src.rows - 1));
-      std::uint8_t* out = dst.ptr<std::uint8_t>(y);
-      for (int x = 0; x < dst.cols; ++x) {
-        const int x0 = rx.first + rx.step * x;
-        const int x1 = std::min(x0 + 1, src.cols - 1);
-        const int top = lerp8(r0[x0], r0[x1], rx.w256);
-        const int bottom = lerp8(r1[x0], r1[x1], rx.w256);
-        out[x] = static_cast<std::uint8_t>(lerp8(top, bottom, ry.w256));
-      }
+    cv::Mat dst(static_cast<int>(ty.size()), across.cols, CV_8UC1);
+    for (std::size_t y = 0; y < ty.size(); ++y) {
+      const std::uint8_t* r0 = across.ptr<std::uint8_t>(ty[y].i0);
+      const std::uint8_t* r1 = across.ptr<std::uint8_t>(ty[y].i1);
+      std::uint8_t* out = dst.ptr<std::uint8_t>(static_cast<int>(y));
+      for (int x = 0; x < dst.cols; ++x)
+        out[x] = static_cast<std::uint8_t>(lerp8(r0[x], r1[x], ty[y].w256));
     }
     levels.push_back(dst);
   }
-  return true;
-}
-
-bool computed_mipmaps_match(const GlApi& gl) {
-  // Noise whose levels go through every reduction computed_mipmaps() covers.
-  std::uint32_t state = 12345;
-  for (const cv::Size size : {cv::Size(96, 64), cv::Size(2, 12)}) {
-    cv::Mat noise(size, CV_8UC1);
-    for (std::size_t i = 0; i < noise.total(); ++i) {
-      state = state * 1664525u + 1013904223u;
-      noise.data[i] = static_cast<std::uint8_t>(state >> 24);
-    }
-    std::vector<cv::Mat> computed;
-    if (!computed_mipmaps(noise, computed))
-      return false;
-    const std::vector<cv::Mat> generated = generated_mipmaps(gl, noise);
-    if (computed.size() != generated.size())
-      return false;
-    for (std::size_t l = 0; l < computed.size(); ++l) {
-      if (computed[l].size() != generated[l].size() ||
-          cv::norm(computed[l], generated[l], cv::NORM_INF) != 0.0)
-        return false;
-    }
-  }
-  return true;
+  return levels;
 }
 
 std::vector<cv::Mat> generated_mipmaps(const GlApi& gl, const cv::Mat& level0) {
@@ -143,8 +119,7 @@ std::vector<cv::Mat> generated_mipmaps(const GlApi& gl, const cv::Mat& level0) {
 
 // R16 for gray (upload_r16) and RGBA8 for colour are llvmpipe's fast sampling formats, unlike
 // RGB8 and, for one channel, R8.
-GLuint upload_texture(const GlApi& gl, const cv::Mat& rgb, bool gray, GLint min_filter,
-                      bool compute_mipmaps) {
+GLuint upload_texture(const GlApi& gl, const cv::Mat& rgb, bool gray, GLint min_filter) {
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   // Image row 0 is the top; OpenGL's t = 0 is the bottom row (assimp flips glTF's v to match).
   cv::Mat flipped;
@@ -154,11 +129,9 @@ GLuint upload_texture(const GlApi& gl, const cv::Mat& rgb, bool gray, GLint min_
   cv::Mat data;
   if (gray) {
     cv::cvtColor(flipped, data, cv::COLOR_RGB2GRAY);
-    // The levels glGenerateMipmap builds, computed here where they are the same bytes (about
-    // 10 ms less per texture on llvmpipe).
-    std::vector<cv::Mat> levels;
-    if (!compute_mipmaps || !computed_mipmaps(data, levels))
-      levels = generated_mipmaps(gl, data);
+    // Computed, not glGenerateMipmap: no blit shaders to compile (about 0.15 s on llvmpipe), no
+    // per-level draws, and the same levels whatever the OpenGL implementation.
+    const std::vector<cv::Mat> levels = computed_mipmaps(data);
     t = upload_r16(gl, levels);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_G, GL_RED);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_B, GL_RED);

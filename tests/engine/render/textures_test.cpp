@@ -15,24 +15,48 @@ namespace {
 
 using namespace minav;
 
-void expect_same_levels(const std::vector<cv::Mat>& computed, const std::vector<cv::Mat>& gl,
-                        const std::string& what) {
-  ASSERT_EQ(computed.size(), gl.size()) << what;
-  for (std::size_t l = 0; l < gl.size(); ++l) {
-    ASSERT_EQ(computed[l].size(), gl[l].size()) << what << " level " << l;
-    EXPECT_EQ(cv::norm(computed[l], gl[l], cv::NORM_INF), 0.0) << what << " level " << l;
+// Whether every level of the size halves, stays 1 or goes from 3 to 1.
+bool exact_size(int n) {
+  while (n > 1) {
+    if (n % 2 == 0)
+      n /= 2;
+    else if (n == 3)
+      n = 1;
+    else
+      return false;
   }
+  return true;
 }
 
-// The computed mipmaps are the bytes glGenerateMipmap gives, for every gray texture of the
-// shipped worlds whose size they cover and for noise; the other sizes are left to OpenGL.
+// Levels of the same sizes, at most max_difference apart; returns the fraction of texels that
+// differ.
+double compare_levels(const std::vector<cv::Mat>& computed, const std::vector<cv::Mat>& gl,
+                      double max_difference, const std::string& what) {
+  EXPECT_EQ(computed.size(), gl.size()) << what;
+  std::size_t differ = 0, total = 0;
+  for (std::size_t l = 0; l < std::min(computed.size(), gl.size()); ++l) {
+    EXPECT_EQ(computed[l].size(), gl[l].size()) << what << " level " << l;
+    if (computed[l].size() != gl[l].size())
+      return 1.0;
+    EXPECT_LE(cv::norm(computed[l], gl[l], cv::NORM_INF), max_difference) << what << " level " << l;
+    cv::Mat ne;
+    cv::compare(computed[l], gl[l], ne, cv::CMP_NE);
+    differ += static_cast<std::size_t>(cv::countNonZero(ne));
+    total += gl[l].total();
+  }
+  return static_cast<double>(differ) / static_cast<double>(total);
+}
+
+// The computed mipmaps are glGenerateMipmap's bytes where every level halves, stays 1 or goes
+// from 3 to 1, and within one gray level of them otherwise, for every gray texture of the shipped
+// worlds and for noise.
 TEST(Textures, ComputedMipmapsAreThoseOfGenerateMipmap) {
   const auto context = render::internal::create_gl_context(render::GlBackend::kOsmesa);
   context->make_current();
   const render::internal::GlApi gl = render::internal::load_gl_api(*context);
-  EXPECT_TRUE(render::internal::computed_mipmaps_match(gl));
 
-  int computed = 0, left_to_opengl = 0;
+  int exact = 0, other = 0;
+  double worst_fraction = 0.0;
   for (const char* name : {"room", "corridor", "room_corridor", "corridor_windows"}) {
     const world::World w =
         world::load_world(std::string(MINAV_SOURCE_DIR) + "/worlds/" + name + "/" + name + ".glb");
@@ -42,34 +66,42 @@ TEST(Textures, ComputedMipmapsAreThoseOfGenerateMipmap) {
           continue;
         cv::Mat gray;
         cv::cvtColor(*rgb, gray, cv::COLOR_RGB2GRAY);
-        std::vector<cv::Mat> levels;
-        if (!render::internal::computed_mipmaps(gray, levels)) {
-          ++left_to_opengl;
-          continue;
+        const std::string what = std::string(name) + " " + m.name;
+        const double fraction =
+            compare_levels(render::internal::computed_mipmaps(gray),
+                           render::internal::generated_mipmaps(gl, gray), 1.0, what);
+        if (exact_size(gray.cols) && exact_size(gray.rows)) {
+          EXPECT_EQ(fraction, 0.0) << what;
+          ++exact;
+        } else {
+          worst_fraction = std::max(worst_fraction, fraction);
+          ++other;
         }
-        expect_same_levels(levels, render::internal::generated_mipmaps(gl, gray),
-                           std::string(name) + " " + m.name);
-        ++computed;
       }
     }
   }
-  std::printf("%d textures computed, %d left to OpenGL\n", computed, left_to_opengl);
-  EXPECT_GT(computed, 2 * left_to_opengl);
+  std::printf("%d textures of exact sizes, %d others: at most %.6f of their texels differ\n", exact,
+              other, worst_fraction);
+  EXPECT_GT(exact, 40);
+  EXPECT_GT(other, 10);
+  EXPECT_LT(worst_fraction, 0.001);
 
   std::mt19937 rng(3);
-  for (const cv::Size size : {cv::Size(768, 384), cv::Size(96, 24), cv::Size(3, 1), cv::Size(1, 6),
-                              cv::Size(12, 3), cv::Size(1, 1)}) {
+  for (const cv::Size size :
+       {cv::Size(768, 384), cv::Size(96, 24), cv::Size(3, 1), cv::Size(1, 6), cv::Size(12, 3),
+        cv::Size(1, 1), cv::Size(341, 1), cv::Size(1, 77), cv::Size(5, 7), cv::Size(288, 384)}) {
     cv::Mat noise(size, CV_8UC1);
     for (int i = 0; i < static_cast<int>(noise.total()); ++i)
       noise.data[i] = static_cast<unsigned char>(rng() & 0xff);
-    std::vector<cv::Mat> levels;
-    ASSERT_TRUE(render::internal::computed_mipmaps(noise, levels)) << size;
-    expect_same_levels(levels, render::internal::generated_mipmaps(gl, noise),
-                       "noise " + std::to_string(size.width) + "x" + std::to_string(size.height));
+    const std::string what =
+        "noise " + std::to_string(size.width) + "x" + std::to_string(size.height);
+    const double fraction =
+        compare_levels(render::internal::computed_mipmaps(noise),
+                       render::internal::generated_mipmaps(gl, noise), 1.0, what);
+    if (exact_size(size.width) && exact_size(size.height)) {
+      EXPECT_EQ(fraction, 0.0) << what;
+    }
   }
-  std::vector<cv::Mat> levels;
-  EXPECT_FALSE(render::internal::computed_mipmaps(cv::Mat(5, 8, CV_8UC1, cv::Scalar(7)), levels));
-  EXPECT_TRUE(levels.empty());
 }
 
 }  // namespace
