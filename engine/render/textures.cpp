@@ -90,33 +90,6 @@ std::vector<cv::Mat> computed_mipmaps(const cv::Mat& level0) {
   return levels;
 }
 
-std::vector<cv::Mat> generated_mipmaps(const GlApi& gl, const cv::Mat& level0) {
-  CV_Assert(level0.type() == CV_8UC1 && level0.isContinuous());
-  GLuint t = 0;
-  gl.GenTextures(1, &t);
-  gl.BindTexture(GL_TEXTURE_2D, t);
-  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, level0.cols, level0.rows, 0, GL_RED, GL_UNSIGNED_BYTE,
-                level0.data);
-  gl.GenerateMipmap(GL_TEXTURE_2D);
-  std::vector<cv::Mat> levels;
-  for (GLint level = 0;; ++level) {
-    GLint w = 0, h = 0;
-    gl.GetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &w);
-    gl.GetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT, &h);
-    if (w == 0 || h == 0)
-      break;
-    cv::Mat l8(h, w, CV_8UC1);
-    gl.GetTexImage(GL_TEXTURE_2D, level, GL_RED, GL_UNSIGNED_BYTE, l8.data);
-    levels.push_back(l8);
-    if (w == 1 && h == 1)
-      break;
-  }
-  gl.DeleteTextures(1, &t);
-  return levels;
-}
-
 // R16 for gray (upload_r16) and RGBA8 for colour are llvmpipe's fast sampling formats, unlike
 // RGB8 and, for one channel, R8.
 GLuint upload_texture(const GlApi& gl, const cv::Mat& rgb, bool gray, GLint min_filter) {

@@ -23,8 +23,4 @@ GLuint upload_texture(const GlApi& gl, const cv::Mat& rgb, bool gray, GLint min_
 /// shipped worlds' textures.
 [[nodiscard]] std::vector<cv::Mat> computed_mipmaps(const cv::Mat& level0);
 
-/// The mipmap levels that glGenerateMipmap builds for an 8-bit single-channel image, read back
-/// (needs a current context).
-[[nodiscard]] std::vector<cv::Mat> generated_mipmaps(const GlApi& gl, const cv::Mat& level0);
-
 }  // namespace minav::render::internal

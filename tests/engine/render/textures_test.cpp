@@ -15,6 +15,34 @@ namespace {
 
 using namespace minav;
 
+// The mipmap levels that glGenerateMipmap builds, read back.
+std::vector<cv::Mat> generated_mipmaps(const render::internal::GlApi& gl, const cv::Mat& level0) {
+  CV_Assert(level0.type() == CV_8UC1 && level0.isContinuous());
+  GLuint t = 0;
+  gl.GenTextures(1, &t);
+  gl.BindTexture(GL_TEXTURE_2D, t);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, level0.cols, level0.rows, 0, GL_RED, GL_UNSIGNED_BYTE,
+                level0.data);
+  gl.GenerateMipmap(GL_TEXTURE_2D);
+  std::vector<cv::Mat> levels;
+  for (GLint level = 0;; ++level) {
+    GLint w = 0, h = 0;
+    gl.GetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &w);
+    gl.GetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT, &h);
+    if (w == 0 || h == 0)
+      break;
+    cv::Mat l8(h, w, CV_8UC1);
+    gl.GetTexImage(GL_TEXTURE_2D, level, GL_RED, GL_UNSIGNED_BYTE, l8.data);
+    levels.push_back(l8);
+    if (w == 1 && h == 1)
+      break;
+  }
+  gl.DeleteTextures(1, &t);
+  return levels;
+}
+
 // Whether every level of the size halves, stays 1 or goes from 3 to 1.
 bool exact_size(int n) {
   while (n > 1) {
@@ -67,9 +95,8 @@ TEST(Textures, ComputedMipmapsAreThoseOfGenerateMipmap) {
         cv::Mat gray;
         cv::cvtColor(*rgb, gray, cv::COLOR_RGB2GRAY);
         const std::string what = std::string(name) + " " + m.name;
-        const double fraction =
-            compare_levels(render::internal::computed_mipmaps(gray),
-                           render::internal::generated_mipmaps(gl, gray), 1.0, what);
+        const double fraction = compare_levels(render::internal::computed_mipmaps(gray),
+                                               generated_mipmaps(gl, gray), 1.0, what);
         if (exact_size(gray.cols) && exact_size(gray.rows)) {
           EXPECT_EQ(fraction, 0.0) << what;
           ++exact;
@@ -95,9 +122,8 @@ TEST(Textures, ComputedMipmapsAreThoseOfGenerateMipmap) {
       noise.data[i] = static_cast<unsigned char>(rng() & 0xff);
     const std::string what =
         "noise " + std::to_string(size.width) + "x" + std::to_string(size.height);
-    const double fraction =
-        compare_levels(render::internal::computed_mipmaps(noise),
-                       render::internal::generated_mipmaps(gl, noise), 1.0, what);
+    const double fraction = compare_levels(render::internal::computed_mipmaps(noise),
+                                           generated_mipmaps(gl, noise), 1.0, what);
     if (exact_size(size.width) && exact_size(size.height)) {
       EXPECT_EQ(fraction, 0.0) << what;
     }
