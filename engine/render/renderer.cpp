@@ -53,13 +53,12 @@ constexpr float kChunkCell_m = 2.0f;
 struct GpuMaterial {
   GLuint base_texture[2] = {0, 0};  // colour (uploaded by the first colour frame), gray
   GLuint emissive_texture[2] = {0, 0};
-  cv::Mat base_source, emissive_source;  // the world's images (shared), for the colour upload
+  // The world's images (shared), for the colour upload. An empty one is white_texture, and the
+  // shader does not sample it.
+  cv::Mat base_source, emissive_source;
   Eigen::Vector3f base_color{1, 1, 1};
   Eigen::Vector3f emissive{0, 0, 0};
   bool emissive_on = false;
-  // Which textures exist; a missing one is white_texture and the shader does not sample it.
-  bool base_textured = false;
-  bool emissive_textured = false;
   bool double_sided = true;
 };
 
@@ -127,8 +126,6 @@ struct Renderer::Impl {
       g.base_color = m.base_color;
       g.emissive = m.emissive;
       g.emissive_on = m.is_emissive();
-      g.base_textured = !m.base_color_texture.empty();
-      g.emissive_textured = !m.emissive_texture.empty();
       g.double_sided = m.double_sided;
       g.base_source = m.base_color_texture;
       g.emissive_source = m.emissive_texture;
@@ -373,8 +370,8 @@ struct Renderer::Impl {
       v.per_fragment_lighting = options.per_fragment_lighting;
       v.baked_lighting = d.mesh->baked;
       v.emissive = mat.emissive_on;
-      v.base_texture = mat.base_textured;
-      v.emissive_texture = mat.emissive_textured;
+      v.base_texture = !mat.base_source.empty();
+      v.emissive_texture = !mat.emissive_source.empty();
       v.gray = gray;
       if (const bool cull = options.back_face_culling && !mat.double_sided; cull != culling) {
         culling = cull;

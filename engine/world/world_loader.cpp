@@ -35,6 +35,12 @@ bool name_matches(const std::vector<std::string>& patterns, const std::string& n
   });
 }
 
+// glTF 2.0 (.gltf, .glb): its materials say whether they are double-sided.
+bool is_gltf(const std::string& path) {
+  const std::string extension = lower(fs::path(path).extension().string());
+  return extension == ".gltf" || extension == ".glb";
+}
+
 Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d e;
   for (int r = 0; r < 4; ++r) {
@@ -57,11 +63,7 @@ Eigen::Matrix4d up_axis_transform(UpAxis up) {
 class Loader {
  public:
   Loader(const std::string& path, const WorldOptions& options)
-      : path_(path),
-        options_(options),
-        dir_(fs::path(path).parent_path()),
-        gltf_(lower(fs::path(path).extension().string()) == ".gltf" ||
-              lower(fs::path(path).extension().string()) == ".glb") {}
+      : path_(path), options_(options), dir_(fs::path(path).parent_path()), gltf_(is_gltf(path)) {}
 
   World load() {
     if (!fs::exists(path_)) {
@@ -304,7 +306,7 @@ class Loader {
   std::string path_;
   const WorldOptions& options_;
   fs::path dir_;
-  bool gltf_ = false;  // glTF 2.0 (.gltf, .glb): materials say whether they are double-sided
+  bool gltf_ = false;
   const aiScene* scene_ = nullptr;
   World world_;
   std::vector<Mesh> buckets_;
