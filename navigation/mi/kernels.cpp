@@ -109,7 +109,7 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
     *second_count = 0.0;
   if (x_lo > x_hi || y_lo > y_hi) {
     // No sample: an empty table.
-    std::fill_n(scratch.table_d.begin(), static_cast<size_t>(256) * bins * 4 * M, 0.0);
+    std::fill_n(scratch.table_d.begin(), static_cast<size_t>(ref.code_count) * bins * 4 * M, 0.0);
     return;
   }
   const int cols = x_hi - x_lo + 1;
@@ -118,8 +118,9 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
   const int xi_hi = std::min(x_hi, w - 1 - ix - (ax == 0.0f ? 0 : 1));
   const float vmax = static_cast<float>(bins - 1);
   Aggregator<M> agg{scratch.table.data(), scratch.table_d.data(), bins,
-                    static_cast<size_t>(256) * bins * 4 * M};
+                    static_cast<size_t>(ref.code_count) * bins * 4 * M};
   scratch.ensure_rows(w);
+  const uint8_t* rank = ref.code_rank.data();
   // Column border weights (constant over the call); their sum times the row weight is the
   // row's sample count.
   float* colw = scratch.column_weight.data();
@@ -165,7 +166,7 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
       // Codes of the group (zero past the row: those lanes carry weight 0 and are not scattered).
       v8i c = {0, 0, 0, 0, 0, 0, 0, 0};
       for (int j = 0; j < 8 && k + j < cols; ++j)
-        c[j] = code[k + j];
+        c[j] = rank[code[k + j]];
       const v8i cell = (c * bins + b) * (4 * M);
       std::memcpy(cells + k, &cell, sizeof cell);
     }
@@ -185,7 +186,7 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
       // Codes of the group (zero past the row: those lanes carry weight 0 and are not scattered).
       v4i c = {0, 0, 0, 0};
       for (int j = 0; j < 4 && k + j < cols; ++j)
-        c[j] = code[k + j];
+        c[j] = rank[code[k + j]];
       const v4i cell = (c * bins + b) * (4 * M);
       std::memcpy(cells + k, &cell, sizeof cell);
     }
@@ -254,34 +255,60 @@ void translation_kernel(const ReferenceImage::Level& ref, int bins, const Padded
 
 // Spreads the (code, current bin) table over the padded joint histogram and its derivative
 // histograms (eq. 13-17): h += w_a T0, dh_k += phi'_a T_k, d2h_kl += phi''_a T_kl + phi'_a T_Hkl.
+// A table cell's reference weights (four taps a) go to four neighbouring histogram rows, so the
+// sums run on vectors of four doubles in `columns` (laid out [column][value k][row], the rows
+// contiguous) that are then copied to `total` ([row][column][k]). Each histogram entry gets the
+// same products in the same order (cells by code, then by current bin) as one entry at a time.
 template <int M>
-void expand_translation(int bins, const double* td, double* total, double second_scale = 1.0) {
+void expand_translation(const ReferenceImage::Level& ref, int bins, const double* td,
+                        HistogramScratch& scratch, double second_scale = 1.0) {
+  using v4d = double __attribute__((vector_size(32)));
   constexpr int S = M == 1 ? 1 : (M == 3 ? 3 : 6);
   const int n = padded(bins);
+  const size_t column_size = static_cast<size_t>(S) * n;
+  scratch.columns.assign(column_size * n, 0.0);
+  double* columns = scratch.columns.data();
   const CodeTable& ct = code_table(bins);
-  for (int c = 0; c < 256; ++c) {
+  const v4d ss = v4d{} + second_scale;
+  for (int r = 0; r < ref.code_count; ++r) {
+    const int c = ref.code_list[static_cast<size_t>(r)];
+    v4d wa, da, d2a;
+    std::memcpy(&wa, ct.w[c], sizeof wa);
+    std::memcpy(&da, ct.d[c], sizeof da);
+    std::memcpy(&d2a, ct.d2[c], sizeof d2a);
     for (int b0 = 0; b0 < bins; ++b0) {
-      const double* cell = td + (static_cast<size_t>(c) * bins + static_cast<size_t>(b0)) * (4 * M);
+      const double* cell = td + (static_cast<size_t>(r) * bins + static_cast<size_t>(b0)) * (4 * M);
       if (cell[0] == 0.0 && cell[1] == 0.0 && cell[2] == 0.0 && cell[3] == 0.0)
         continue;
-      for (int a = 0; a < 4; ++a) {
-        const double wa = ct.w[c][a], da = ct.d[c][a], d2a = ct.d2[c][a];
-        double* out = total + (static_cast<size_t>(ct.a0[c] + a) * n + static_cast<size_t>(b0)) * S;
-        for (int b = 0; b < 4; ++b) {
-          const auto t = [&](int m) { return cell[m * 4 + b]; };
-          double* o = out + b * S;
-          o[0] += wa * t(0);
-          if constexpr (M > 1) {
-            o[1] += da * t(1);
-            o[2] += da * t(2);
-          }
-          if constexpr (M > 3) {
-            o[3] += second_scale * (d2a * t(3) + da * t(6));
-            o[4] += second_scale * (d2a * t(4) + da * t(7));
-            o[5] += second_scale * (d2a * t(5) + da * t(8));
-          }
+      for (int b = 0; b < 4; ++b) {
+        double* out = columns + static_cast<size_t>(b0 + b) * column_size + ct.a0[c];
+        const auto t = [&](int m) { return v4d{} + cell[m * 4 + b]; };
+        const auto add = [&](int k, v4d v) {
+          v4d o;
+          std::memcpy(&o, out + static_cast<size_t>(k) * n, sizeof o);
+          o += v;
+          std::memcpy(out + static_cast<size_t>(k) * n, &o, sizeof o);
+        };
+        add(0, wa * t(0));
+        if constexpr (M > 1) {
+          add(1, da * t(1));
+          add(2, da * t(2));
+        }
+        if constexpr (M > 3) {
+          add(3, ss * (d2a * t(3) + da * t(6)));
+          add(4, ss * (d2a * t(4) + da * t(7)));
+          add(5, ss * (d2a * t(5) + da * t(8)));
         }
       }
+    }
+  }
+  double* total = scratch.total.data();
+  for (int j = 0; j < n; ++j) {
+    for (int k = 0; k < S; ++k) {
+      const double* in =
+          columns + static_cast<size_t>(j) * column_size + static_cast<size_t>(k) * n;
+      for (int a = 0; a < n; ++a)
+        total[(static_cast<size_t>(a) * n + j) * S + k] = in[a];
     }
   }
 }
@@ -422,24 +449,24 @@ void evaluate_translation(const ReferenceImage::Level& ref, int bins, const Padd
     case Order::kValue:
       scratch.ensure(bins, stride, 1);
       translation_kernel<1>(ref, bins, cur, tx, ty, row_step, scratch, count);
-      expand_translation<1>(bins, scratch.table_d.data(), scratch.total.data());
+      expand_translation<1>(ref, bins, scratch.table_d.data(), scratch);
       break;
     case Order::kGradient:
       scratch.ensure(bins, stride, 3);
       translation_kernel<3>(ref, bins, cur, tx, ty, row_step, scratch, count);
-      expand_translation<3>(bins, scratch.table_d.data(), scratch.total.data());
+      expand_translation<3>(ref, bins, scratch.table_d.data(), scratch);
       break;
     case Order::kHessian:
       scratch.ensure(bins, stride, 9);
       translation_kernel<9>(ref, bins, cur, tx, ty, row_step, scratch, count);
-      expand_translation<9>(bins, scratch.table_d.data(), scratch.total.data());
+      expand_translation<9>(ref, bins, scratch.table_d.data(), scratch);
       break;
     case Order::kHessianHalfRows: {
       scratch.ensure(bins, stride, 9);
       double second = 0.0;
       translation_kernel<9>(ref, bins, cur, tx, ty, row_step, scratch, count, 2, &second);
       // The second-order histograms of half the rows, scaled to all samples.
-      expand_translation<9>(bins, scratch.table_d.data(), scratch.total.data(),
+      expand_translation<9>(ref, bins, scratch.table_d.data(), scratch,
                             second > 0.0 ? count / second : 0.0);
       break;
     }
@@ -461,7 +488,8 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
   const int h = ref.height;
   scratch.ensure(bins, S, M);
   Aggregator<M> agg{scratch.table.data(), scratch.table_d.data(), bins,
-                    static_cast<size_t>(256) * bins * 4 * M};
+                    static_cast<size_t>(ref.code_count) * bins * 4 * M};
+  const uint8_t* rank = ref.code_rank.data();
   // An 8-bit current image (level 0) takes its bins and weights from a 256-entry table.
   int lut_b[256];
   float lut_w[256][4];
@@ -486,7 +514,7 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
     if (cur8 != nullptr) {
       const uint8_t* c8 = cur8 + row;
       for (int x = 0; x < w; ++x) {
-        float* c = table + (static_cast<int>(code[x]) * bins + lut_b[c8[x]]) * (4 * M);
+        float* c = table + (static_cast<int>(rank[code[x]]) * bins + lut_b[c8[x]]) * (4 * M);
         const v4f wb = load4(lut_w[c8[x]]);
         const v4f wj = splat4(rj[x]) * wb;
         add4(c, wb);
@@ -502,7 +530,7 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
         v4i c = {0, 0, 0, 0};
         for (int k = 0; k < 4 && x + k < w; ++k) {
           v[k] = v0[x + k];
-          c[k] = code[x + k];
+          c[k] = rank[code[x + k]];
         }
         v = clamp_lanes(v, 0.0f, vmax);
         v4i b = __builtin_convertvector(v, v4i);
@@ -531,9 +559,10 @@ void evaluate_rotation(const ReferenceImage::Level& ref, int bins, const float* 
   const CodeTable& ct = code_table(bins);
   const double* td = scratch.table_d.data();
   double* total = scratch.total.data();
-  for (int c = 0; c < 256; ++c) {
+  for (int r = 0; r < ref.code_count; ++r) {
+    const int c = ref.code_list[static_cast<size_t>(r)];
     for (int b0 = 0; b0 < bins; ++b0) {
-      const double* cell = td + (static_cast<size_t>(c) * bins + static_cast<size_t>(b0)) * (4 * M);
+      const double* cell = td + (static_cast<size_t>(r) * bins + static_cast<size_t>(b0)) * (4 * M);
       if (cell[0] == 0.0 && cell[1] == 0.0 && cell[2] == 0.0 && cell[3] == 0.0)
         continue;
       for (int a = 0; a < 4; ++a) {

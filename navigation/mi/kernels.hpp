@@ -13,9 +13,10 @@ namespace minav::navigation::internal {
 
 /// Histogram buffers reused across evaluations (sized once for a number of bins).
 struct HistogramScratch {
-  std::vector<float> table;          ///< (reference code, current bin) table, float partial sums.
+  std::vector<float> table;          ///< (reference code rank, current bin) table, float sums.
   std::vector<double> table_d;       ///< The same table, double totals.
   std::vector<double> total;         ///< Padded joint histogram and derivatives (cells x stride).
+  std::vector<double> columns;       ///< The same, laid out row x stride x column (expansion).
   std::vector<float> column_weight;  ///< Border weight per column.
   std::vector<float> row_tmp;        ///< Vertically interpolated row (width + 3).
   std::vector<int> row_cells;        ///< Table offsets of its pixels.

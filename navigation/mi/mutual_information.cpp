@@ -125,6 +125,16 @@ void make_codes(ReferenceImage::Level& level, const float* v, int bins) {
     c = c > 255.0f ? 255.0f : c;
     code[i] = static_cast<uint8_t>(static_cast<int>(c));
   }
+  std::array<bool, 256> present{};
+  for (size_t i = 0; i < size; ++i)
+    present[code[i]] = true;
+  level.code_count = 0;
+  for (int c = 0; c < 256; ++c) {
+    if (present[static_cast<size_t>(c)]) {
+      level.code_rank[static_cast<size_t>(c)] = static_cast<uint8_t>(level.code_count);
+      level.code_list[static_cast<size_t>(level.code_count++)] = static_cast<uint8_t>(c);
+    }
+  }
 }
 
 // The five derivative arrays of a level, carved from `arena`.

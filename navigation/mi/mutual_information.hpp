@@ -19,6 +19,7 @@
 //   hessian < 0 (the caller must check the sign of hessian).
 
 #include <Eigen/Core>
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -149,6 +150,12 @@ class ReferenceImage {
     /// of 256 levels, c = v 255 / (bins - 1) (exact at level 0 for an 8-bit image); the
     /// histograms use it.
     std::span<uint8_t> code;
+    /// The distinct codes of the level in increasing order (code_count of them), and each code's
+    /// position in that list (code_rank[c], meaningful for the codes present): the histogram
+    /// kernels keep one table row per code present instead of one per possible code.
+    std::array<uint8_t, 256> code_list{};
+    std::array<uint8_t, 256> code_rank{};
+    int code_count = 0;
     std::span<float> gx, gy;         ///< dv/du, dv/dv (central differences, pixels).
     std::span<float> gxx, gxy, gyy;  ///< Second derivatives of v.
     std::vector<float> xn, yn;       ///< Normalized coordinates per column / row (intrinsics).

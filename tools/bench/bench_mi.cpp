@@ -2,6 +2,9 @@
 // Pairs: tests/data photographs, known shift, gain 0.6, offset +30, 20 % occluding patch.
 #include <benchmark/benchmark.h>
 
+#include <opencv2/imgproc.hpp>
+
+#include "navigation/mi/kernels.hpp"
 #include "navigation/mi/mutual_information.hpp"
 #include "navigation/registration/registration.hpp"
 #include "tests/navigation/photo_pairs.hpp"
@@ -71,6 +74,40 @@ void BM_MutualInformation(benchmark::State& state) {
     benchmark::DoNotOptimize(mutual_information(p.a, p.b));
 }
 BENCHMARK(BM_MutualInformation)->Unit(benchmark::kMillisecond);
+
+// One histogram evaluation of the translation kernels (8 bins) at a fractional shift: pyramid
+// level range(0) (0: 640 x 480), order range(1) (0 value, 1 gradient, 2 Hessian, 3 Hessian from
+// half the rows). The registrations' inner step; the "Mpx_per_s" counter is its pixel rate.
+void BM_TranslationHistograms(benchmark::State& state) {
+  namespace in = minav::navigation::internal;
+  const auto& p = pair(0);
+  const int level = static_cast<int>(state.range(0));
+  const auto order = static_cast<in::Order>(state.range(1));
+  constexpr int kBins = 8;
+  const ReferenceImage ref(p.b, ReferenceOptions{kBins, level + 1});
+  cv::Mat scaled;
+  in::scale_image(p.a, kBins, scaled);
+  for (int l = 0; l < level; ++l)
+    cv::pyrDown(cv::Mat(scaled), scaled);
+  in::PaddedImage cur;
+  in::pad_image(scaled, cur);
+  in::HistogramScratch scratch;
+  in::Evaluation e;
+  const double s = std::ldexp(1.0, -level);
+  const ReferenceImage::Level& lvl =
+      order == in::Order::kValue ? ref.level_codes(level) : ref.level(level);
+  for (auto _ : state) {
+    in::evaluate_translation(lvl, kBins, cur, p.dx * s + 0.3, p.dy * s - 0.2, order, 1, scratch, e);
+    benchmark::DoNotOptimize(e);
+  }
+  state.counters["Mpx_per_s"] = benchmark::Counter(
+      static_cast<double>(lvl.width) * lvl.height * static_cast<double>(state.iterations()) * 1e-6,
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TranslationHistograms)
+    ->ArgsProduct({{0}, {0}})
+    ->ArgsProduct({{1, 2, 3}, {0, 1, 2, 3}})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
