@@ -105,6 +105,7 @@ std::string metrics_json_text(const RunMetrics& m) {
   j["repeat_frames"] = m.repeat_frames;
   j["sim_time_s"] = total.sim_time_s;
   j["wall_time_s"] = total.wall_time_s;
+  j["cpu_time_s"] = m.run_cpu_time_s;
   j["real_time_factor"] = Json{{"teach", number_or_null(m.teach.real_time_factor())},
                                {"mapping", number_or_null(m.mapping.real_time_factor())},
                                {"repeat", number_or_null(m.repeat.real_time_factor())},

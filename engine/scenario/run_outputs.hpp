@@ -60,6 +60,9 @@ struct RunMetrics {
   /// Wall time of the whole run, from reading the scenario to writing the outputs (the plots
   /// excepted); 0: the sum of the phases.
   double run_wall_time_s = 0.0;
+  /// CPU time of the process over the same span, all threads (user + system): steadier than the
+  /// wall time on a shared machine. 0: not measured.
+  double run_cpu_time_s = 0.0;
   int collisions = 0;
   int lost_frames = 0;
   PassConfig thresholds;  ///< The pass block used.

@@ -1,6 +1,7 @@
 // minav run SCENARIO.yaml: teach the path in the simulator, select the key images, repeat the
 // path in closed loop with the navigation stack, score the lateral drift, write the run folder
 // and its plots. Exit code 0 when the run passed its thresholds, 1 when it failed them.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -88,12 +89,21 @@ std::vector<engine::KeyImageRecord> key_image_records(const navigation::KeyImage
   return records;
 }
 
+// CPU time of the process so far, every thread, user and system (seconds).
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void append(std::vector<engine::RunEvent>& to, const std::vector<engine::RunEvent>& from) {
   to.insert(to.end(), from.begin(), from.end());
 }
 
 int run_scenario(const RunOptions& options) {
   const auto run_start = std::chrono::steady_clock::now();
+  const double cpu_start_s = process_cpu_s();
   // Everything that can be wrong with the input is checked before anything is written.
   std::vector<engine::ScenarioOverride> overrides;
   for (const std::string& text : options.sets)
@@ -196,6 +206,7 @@ int run_scenario(const RunOptions& options) {
   metrics.repeat_profile = repeat.profile;
   metrics.run_wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+  metrics.run_cpu_time_s = process_cpu_s() - cpu_start_s;
   engine::write_metrics_json(out.metrics(), metrics);
 
   if (!options.no_plots)

@@ -43,6 +43,7 @@ TEST(MetricsJson, HasTheDocumentedFieldsInOrder) {
   m.teach = {80.0, 4.0};
   m.mapping = {0.0, 2.0};
   m.repeat = {120.0, 6.0};
+  m.run_cpu_time_s = 21.5;
   m.collisions = 1;
   m.lost_frames = 3;
   m.thresholds.max_lateral_drift_m = 0.07;
@@ -50,11 +51,25 @@ TEST(MetricsJson, HasTheDocumentedFieldsInOrder) {
   std::vector<std::string> keys;
   for (const auto& [key, value] : j.items())
     keys.push_back(key);
-  const std::vector<std::string> expected{
-      "scenario",     "passed",        "reached_end", "lateral_drift_m", "key_images",
-      "teach_frames", "repeat_frames", "sim_time_s",  "wall_time_s",     "real_time_factor",
-      "phases",       "profile_s",     "collisions",  "lost_frames",     "thresholds",
-      "end_reason",   "failures",      "seed"};
+  const std::vector<std::string> expected{"scenario",
+                                          "passed",
+                                          "reached_end",
+                                          "lateral_drift_m",
+                                          "key_images",
+                                          "teach_frames",
+                                          "repeat_frames",
+                                          "sim_time_s",
+                                          "wall_time_s",
+                                          "cpu_time_s",
+                                          "real_time_factor",
+                                          "phases",
+                                          "profile_s",
+                                          "collisions",
+                                          "lost_frames",
+                                          "thresholds",
+                                          "end_reason",
+                                          "failures",
+                                          "seed"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["scenario"], "room");
   EXPECT_EQ(j["passed"], false);
@@ -63,6 +78,7 @@ TEST(MetricsJson, HasTheDocumentedFieldsInOrder) {
   EXPECT_EQ(j["lateral_drift_m"]["final"], 0.02);
   EXPECT_EQ(j["sim_time_s"], 200.0);
   EXPECT_EQ(j["wall_time_s"], 12.0);
+  EXPECT_EQ(j["cpu_time_s"], 21.5);
   EXPECT_EQ(j["real_time_factor"]["teach"], 20.0);
   EXPECT_TRUE(j["real_time_factor"]["mapping"].is_null());
   EXPECT_EQ(j["real_time_factor"]["repeat"], 20.0);
