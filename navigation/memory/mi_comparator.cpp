@@ -211,23 +211,28 @@ Translation MiComparator::initial_guess(std::size_t k, RegistrationMode mode, La
     return key.last.value_or(Translation{});
   // key_{k-1} = current moved by t_{k-1}; key_{k-1} = key_k moved by r_k; so key_k = current
   // moved by t_{k-1} - r_k (translations compose by addition).
-  if (!key.relative) {
-    // Only a starting point: the reduced images are precise enough and 16 times cheaper.
-    if (coarse_level_ > 0) {
-      const double scale = std::ldexp(1.0, coarse_level_);
-      const RegistrationResult r = register_translation(
-          reduce(key.prepared->image, coarse_level_), *keys_[k - 1].prepared->reduced,
-          options_.fine, Translation{}, &lane.workspace);
-      key.relative = Translation{r.tx * scale, r.ty * scale};
-    } else {
-      const RegistrationResult r =
-          register_translation(key.prepared->image, keys_[k - 1].prepared->reference, fine_full_,
-                               Translation{}, &lane.workspace);
-      key.relative = Translation{r.tx, r.ty};
-    }
-  }
+  ensure_relative(k, lane);
   const Translation& previous = *keys_[k - 1].last;
   return Translation{previous.tx - key.relative->tx, previous.ty - key.relative->ty};
+}
+
+void MiComparator::ensure_relative(std::size_t k, Lane& lane) {
+  Key& key = keys_.at(k);
+  if (k == 0 || key.relative)
+    return;
+  // Only a starting point: the reduced images are precise enough and 16 times cheaper.
+  if (coarse_level_ > 0) {
+    const double scale = std::ldexp(1.0, coarse_level_);
+    const RegistrationResult r = register_translation(
+        reduce(key.prepared->image, coarse_level_), *keys_[k - 1].prepared->reduced, options_.fine,
+        Translation{}, &lane.workspace);
+    key.relative = Translation{r.tx * scale, r.ty * scale};
+  } else {
+    const RegistrationResult r =
+        register_translation(key.prepared->image, keys_[k - 1].prepared->reference, fine_full_,
+                             Translation{}, &lane.workspace);
+    key.relative = Translation{r.tx, r.ty};
+  }
 }
 
 Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
@@ -491,8 +496,21 @@ std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> MiComparator::omega
                         !(a == *b + 1 && waits_for(a, *b));
   OmegaDerivatives first;
   OmegaDerivatives second;
+  // The key after I_NN becomes I_NN at the next switch, and its first registration then starts
+  // from its registration to this I_NN: the worker, whose side (I_N) is the shorter one, does
+  // that ahead (once per key image). On a switch frame this side would otherwise wait for the
+  // new I_NN's zoom scan.
+  const std::size_t after = std::max(a, *b) + 1;
+  const bool ahead = parallel && options_.omega_at_registration && after < keys_.size() &&
+                     after == std::min(a, *b) + 2;
   run_pair(
-      parallel, [&] { first = omega_on(a, lanes_[1]); }, [&] { second = omega_on(*b, lanes_[0]); });
+      parallel,
+      [&] {
+        first = omega_on(a, lanes_[1]);
+        if (ahead)
+          ensure_relative(after, lanes_[1]);
+      },
+      [&] { second = omega_on(*b, lanes_[0]); });
   return {first, second};
 }
 

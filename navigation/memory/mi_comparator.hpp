@@ -193,6 +193,9 @@ class MiComparator final : public ImageComparator {
                            RegistrationMode mode) const;
   [[nodiscard]] bool recent(const Key& key) const;
   Translation initial_guess(std::size_t k, RegistrationMode mode, Lane& lane);
+  // Registers key k (k > 0) to key k - 1 (Key::relative) unless it is done: it depends on the two
+  // key images only, so any thread may do it ahead of the frame that needs it.
+  void ensure_relative(std::size_t k, Lane& lane);
   Comparison compare_on(std::size_t reference, RegistrationMode mode, Lane& lane);
   OmegaDerivatives omega_on(std::size_t reference, Lane& lane);
   // Tracks the key image's zoom on this frame (zoom_compensation), once per frame; returns the

@@ -3,17 +3,49 @@
 #include <stdexcept>
 #include <utility>
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 namespace minav::navigation::internal {
 
-TaskThread::TaskThread() : thread_([this] { run(); }) {}
+namespace {
+
+// A short pause in a polling loop (lets the other hardware thread of a core run).
+inline void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  _mm_pause();
+#endif
+}
+
+}  // namespace
+
+TaskThread::TaskThread(std::chrono::microseconds spin) : spin_(spin), thread_([this] { run(); }) {}
 
 TaskThread::~TaskThread() {
   {
     const std::lock_guard lock(mutex_);
     closing_ = true;
   }
+  posted_flag_.store(true, std::memory_order_release);  // ends a poll
   changed_.notify_all();
   thread_.join();
+}
+
+template <class Predicate>
+bool TaskThread::poll(Predicate until) const {
+  if (spin_.count() <= 0)
+    return until();
+  const auto deadline = std::chrono::steady_clock::now() + spin_;
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (until())
+        return true;
+      relax();
+    }
+    if (std::chrono::steady_clock::now() >= deadline)
+      return until();
+  }
 }
 
 void TaskThread::start(std::function<void()> task) {
@@ -24,11 +56,14 @@ void TaskThread::start(std::function<void()> task) {
     task_ = std::move(task);
     failure_ = nullptr;
     busy_ = true;
+    busy_flag_.store(true, std::memory_order_relaxed);
+    posted_flag_.store(true, std::memory_order_release);
   }
   changed_.notify_all();
 }
 
 void TaskThread::wait() {
+  (void)poll([this] { return !busy_flag_.load(std::memory_order_acquire); });
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return !busy_; });
   if (failure_)
@@ -36,13 +71,15 @@ void TaskThread::wait() {
 }
 
 void TaskThread::run() {
-  std::unique_lock lock(mutex_);
   for (;;) {
+    (void)poll([this] { return posted_flag_.load(std::memory_order_acquire); });
+    std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return closing_ || (busy_ && task_); });
     if (closing_ && !(busy_ && task_))
       return;
     std::function<void()> task = std::move(task_);
     task_ = nullptr;
+    posted_flag_.store(false, std::memory_order_relaxed);
     lock.unlock();
     std::exception_ptr failure;
     try {
@@ -53,6 +90,8 @@ void TaskThread::run() {
     lock.lock();
     failure_ = failure;
     busy_ = false;
+    busy_flag_.store(false, std::memory_order_release);
+    lock.unlock();
     changed_.notify_all();
   }
 }

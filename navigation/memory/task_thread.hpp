@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -11,9 +13,14 @@ namespace minav::navigation::internal {
 /// One worker thread that runs one task at a time: start() hands it a task, wait() blocks until
 /// the task is done and rethrows what it threw. Kept for the lifetime of its owner, so a task per
 /// camera frame costs a hand-over, not a thread start (and the thread's buffers stay warm).
+///
+/// Hand-overs come in bursts (the two registrations of a frame, then its two ω derivatives), and
+/// waking a sleeping thread costs tens of microseconds on a virtual machine. So the worker polls
+/// for its next task for up to `spin` after each one before it sleeps, and wait() polls for up to
+/// `spin` before it sleeps; a zero `spin` always sleeps.
 class TaskThread {
  public:
-  TaskThread();
+  explicit TaskThread(std::chrono::microseconds spin = kDefaultSpin);
   ~TaskThread();
   TaskThread(const TaskThread&) = delete;
   TaskThread& operator=(const TaskThread&) = delete;
@@ -23,15 +30,24 @@ class TaskThread {
   /// Waits for the task started last; rethrows its exception, if any.
   void wait();
 
+  static constexpr std::chrono::microseconds kDefaultSpin{200};
+
  private:
   void run();
+  // Polls `until` (with acquire loads) for at most spin_; whether it came true.
+  template <class Predicate>
+  bool poll(Predicate until) const;
 
+  const std::chrono::microseconds spin_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::function<void()> task_;
   bool busy_ = false;
   bool closing_ = false;
   std::exception_ptr failure_;
+  // Mirrors of busy_ and "a task is waiting" for the polling (the mutex still guards the state).
+  std::atomic<bool> busy_flag_{false};
+  std::atomic<bool> posted_flag_{false};
   std::thread thread_;
 };
 
