@@ -171,8 +171,20 @@ void MiComparator::set_current(const cv::Mat& image) {
   check_image(image, "current image");
   image.copyTo(current_);
   ++frame_;
-  current_self_mi_ = self_mutual_information(current_, options_.bins);
-  reduced_ready_ = false;  // reduced on first need: fine comparisons (mapping) never need them
+  // Both on first need: fine comparisons (mapping) never need the reduced images, and coarse
+  // ones on reduced images never need the full-resolution MI(I, I).
+  self_mi_ready_ = false;
+  reduced_ready_ = false;
+}
+
+void MiComparator::ensure_current(RegistrationMode mode) {
+  if (mode == RegistrationMode::kCoarse)
+    ensure_reduced();
+  // Coarse comparisons normalize by the reduced image's MI(I, I) when they run on it.
+  if (!self_mi_ready_ && !(mode == RegistrationMode::kCoarse && coarse_level_ > 0)) {
+    current_self_mi_ = self_mutual_information(current_, options_.bins);
+    self_mi_ready_ = true;
+  }
 }
 
 void MiComparator::ensure_reduced() {
@@ -239,8 +251,7 @@ Comparison MiComparator::compare(std::size_t reference, RegistrationMode mode) {
   if (current_.empty())
     throw std::logic_error("MiComparator: compare before set_current");
   (void)keys_.at(reference);
-  if (mode == RegistrationMode::kCoarse)
-    ensure_reduced();
+  ensure_current(mode);
   return compare_on(reference, mode, lanes_[0]);
 }
 
@@ -392,7 +403,7 @@ OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
   if (current_.empty())
     throw std::logic_error("MiComparator: derivatives before set_current");
   (void)keys_.at(reference);
-  ensure_reduced();
+  ensure_current(RegistrationMode::kCoarse);
   return omega_on(reference, lanes_[0]);
 }
 
@@ -457,8 +468,7 @@ std::pair<Comparison, std::optional<Comparison>> MiComparator::compare_pair(
   if (current_.empty())
     throw std::logic_error("MiComparator: compare before set_current");
   (void)keys_.at(a);
-  if (mode == RegistrationMode::kCoarse)
-    ensure_reduced();
+  ensure_current(mode);
   if (!b)
     return {compare_on(a, mode, lanes_[0]), std::nullopt};
   (void)keys_.at(*b);
@@ -479,7 +489,7 @@ std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> MiComparator::omega
   if (current_.empty())
     throw std::logic_error("MiComparator: derivatives before set_current");
   (void)keys_.at(a);
-  ensure_reduced();
+  ensure_current(RegistrationMode::kCoarse);
   if (!b)
     return {omega_on(a, lanes_[0]), std::nullopt};
   (void)keys_.at(*b);
@@ -517,8 +527,7 @@ std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> MiComparator::omega
 std::vector<Comparison> MiComparator::compare_all(RegistrationMode mode) {
   if (current_.empty())
     throw std::logic_error("MiComparator: compare before set_current");
-  if (mode == RegistrationMode::kCoarse)
-    ensure_reduced();
+  ensure_current(mode);
   std::vector<Comparison> out(keys_.size());
   // Fine: each start is the key image's own (initial_guess), so the odd key images go to the
   // worker and the even ones stay here. Coarse starts may chain: in order, here.
@@ -549,6 +558,7 @@ std::pair<Comparison, Comparison> MiComparator::compare_frames(const cv::Mat& fi
   check_image(second, "current image");
   (void)keys_.at(reference);
   set_current(first);
+  ensure_current(mode);
   Key& key = keys_[reference];
   // Both from the start the first frame has: the previous registration if recent, else zero.
   const RegistrationOptions& opts = recent(key) ? options_.track : fine_full_;
@@ -572,6 +582,7 @@ std::pair<Comparison, Comparison> MiComparator::compare_frames(const cv::Mat& fi
   // The second frame becomes the current one, registered to the key image.
   std::swap(current_, second_);
   current_self_mi_ = later_self_mi;
+  self_mi_ready_ = true;
   ++frame_;
   reduced_ready_ = false;
   key.last = Translation{later.tx, later.ty};

@@ -163,8 +163,11 @@ class MiComparator final : public ImageComparator {
                                                                  std::size_t reference,
                                                                  RegistrationMode mode) override;
 
-  /// MI(I_a, I_a) of the current frame, in nats.
-  [[nodiscard]] double current_self_mi() const { return current_self_mi_; }
+  /// MI(I_a, I_a) of the current frame at full resolution, in nats.
+  [[nodiscard]] double current_self_mi() {
+    ensure_current(RegistrationMode::kFine);
+    return current_self_mi_;
+  }
 
  private:
   struct Key {
@@ -189,6 +192,10 @@ class MiComparator final : public ImageComparator {
   // Computes the current image's reduced copies (coarse and ω levels) once per frame; called
   // before any comparison that may use them is dispatched, so the threads only read them.
   void ensure_reduced();
+  // What comparisons in `mode` read of the current frame besides the image (ensure_reduced(),
+  // and MI(I, I) at full resolution unless they run on the reduced images), made before they
+  // are dispatched to the threads.
+  void ensure_current(RegistrationMode mode);
   Comparison to_comparison(const RegistrationResult& r, double self_mi,
                            RegistrationMode mode) const;
   [[nodiscard]] bool recent(const Key& key) const;
@@ -229,6 +236,7 @@ class MiComparator final : public ImageComparator {
   RegistrationOptions zoom_neighbour_;
   CameraIntrinsics coarse_camera_;
   int omega_level_ = 0;  // effective ω level
+  bool self_mi_ready_ = false;
   double current_self_mi_ = 0.0;
   long frame_ = -1;
 };
