@@ -43,6 +43,9 @@ bool TaskThread::poll(Predicate until) const {
         return true;
       relax();
     }
+    // Lets a thread that waits for this core run (the renderer's, on a machine with fewer cores
+    // than busy threads); returns at once when there is none.
+    std::this_thread::yield();
     if (std::chrono::steady_clock::now() >= deadline)
       return until();
   }

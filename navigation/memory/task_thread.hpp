@@ -17,7 +17,8 @@ namespace minav::navigation::internal {
 /// Hand-overs come in bursts (the two registrations of a frame, then its two ω derivatives), and
 /// waking a sleeping thread costs tens of microseconds on a virtual machine. So the worker polls
 /// for its next task for up to `spin` after each one before it sleeps, and wait() polls for up to
-/// `spin` before it sleeps; a zero `spin` always sleeps.
+/// `spin` before it sleeps, yielding the core every microsecond or so to any thread that wants
+/// it; a zero `spin` always sleeps.
 class TaskThread {
  public:
   explicit TaskThread(std::chrono::microseconds spin = kDefaultSpin);
