@@ -62,10 +62,13 @@ PolylineProjection Polyline::project(const Point2& q) const {
                  std::numeric_limits<double>::infinity());
 }
 
-PolylineProjection Polyline::project(const Point2& q, double min_arc_m, double max_arc_m) const {
+PolylineProjection Polyline::project(const Point2& q, double min_arc_m, double max_arc_m,
+                                     const Point2* heading) const {
+  constexpr double kTie_m = 1e-9;
   const int n = static_cast<int>(tangent_.size());
   PolylineProjection best;
   double best_distance = std::numeric_limits<double>::infinity();
+  double best_along = 0.0;  // the best segment's direction . heading
   for (int i = 0; i < n; ++i) {
     const auto si = static_cast<std::size_t>(i);
     // Segment i covers [arc_[i], arc_[i+1]]; the first and last extend to -inf and +inf.
@@ -82,9 +85,16 @@ PolylineProjection Polyline::project(const Point2& q, double min_arc_m, double m
       u = std::min(u, length);
     const Point2 foot{points_[si].x + u * tangent_[si].x, points_[si].y + u * tangent_[si].y};
     const double distance = norm(sub(q, foot));
-    if (distance >= best_distance)
+    const double along =
+        heading != nullptr ? tangent_[si].x * heading->x + tangent_[si].y * heading->y : 0.0;
+    if (heading != nullptr && std::abs(distance - best_distance) <= kTie_m) {
+      if (!(best_along < 0.0 && along > 0.0))
+        continue;  // a tie keeps the smaller arc unless that one runs against the heading
+    } else if (distance >= best_distance) {
       continue;  // strict: ties keep the smaller arc
+    }
     best_distance = distance;
+    best_along = along;
     best.foot = foot;
     best.arc_m = arc_[si] + u;
     best.segment = i;

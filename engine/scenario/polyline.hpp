@@ -34,9 +34,12 @@ class Polyline {
 
   /// The closest point among the segments that overlap the arc interval [min_arc_m, max_arc_m]
   /// (all segments when the interval covers the whole path). A foot at an interior vertex gets
-  /// its sign from the bisector of the two segments' directions. Ties go to the smaller arc.
-  [[nodiscard]] PolylineProjection project(const Point2& q, double min_arc_m,
-                                           double max_arc_m) const;
+  /// its sign from the bisector of the two segments' directions. Ties go to the smaller arc,
+  /// except that with a `heading` (any length) a segment running along it wins a tie (within
+  /// 1e-9 m) against one running against it: on a path that comes back along itself (a round
+  /// trip), the leg being driven.
+  [[nodiscard]] PolylineProjection project(const Point2& q, double min_arc_m, double max_arc_m,
+                                           const Point2* heading = nullptr) const;
   /// project() over the whole path.
   [[nodiscard]] PolylineProjection project(const Point2& q) const;
 

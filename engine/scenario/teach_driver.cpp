@@ -59,13 +59,17 @@ DriveCommand pure_pursuit_step(const PurePursuitParams& params, const Polyline& 
   const Point2 here{pose.x_m, pose.y_m};
   // Match near the progress so far; never go back.
   const double window = params.lookahead_m + params.speed_mps * dt_s + 0.5;
+  const Point2 heading{std::cos(pose.yaw_rad), std::sin(pose.yaw_rad)};
   const PolylineProjection proj =
-      path.project(here, state.progress_m - window, state.progress_m + window);
+      path.project(here, state.progress_m - window, state.progress_m + window, &heading);
   state.progress_m = std::max(state.progress_m, proj.arc_m);
 
+  // The end point counts only once the progress is within the matching window of the end: a
+  // path that returns to its start (a round trip, a circuit) is not finished at the start.
   const Point2 end = path.points().back();
   const double to_goal = std::hypot(end.x - pose.x_m, end.y - pose.y_m);
-  if (to_goal <= params.goal_tolerance_m || state.progress_m >= path.length_m()) {
+  const bool near_end = state.progress_m >= path.length_m() - window;
+  if ((near_end && to_goal <= params.goal_tolerance_m) || state.progress_m >= path.length_m()) {
     state.finished = true;
     state.v_mps = 0.0;
     return {};
@@ -84,6 +88,13 @@ DriveCommand pure_pursuit_step(const PurePursuitParams& params, const Polyline& 
   const double s = std::sin(pose.yaw_rad);
   const double x_r = c * dx + s * dy;
   const double y_r = -s * dx + c * dy;
+  // A target behind the robot (a turn of more than 90 degrees, e.g. a round trip's turnaround):
+  // the pursuit arc would run away from the path (straight on for a target right behind), so
+  // the robot stops and turns on the spot towards it, as a person with a joystick would.
+  if (x_r <= 0.0) {
+    state.v_mps = 0.0;
+    return {0.0, std::copysign(params.max_angular_speed_radps, y_r)};
+  }
   const double d2 = std::max(x_r * x_r + y_r * y_r, 1e-12);
   const double curvature = 2.0 * y_r / d2;
 

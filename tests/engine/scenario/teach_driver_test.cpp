@@ -134,6 +134,62 @@ TEST(TeachDriver, ConvergesFromAnOffsetStart) {
   }
 }
 
+// A path that ends where it starts (a round trip, a closed circuit) is driven to its end: the
+// robot starts within the goal tolerance of the end point, which must not end the drive.
+TEST(TeachDriver, DrivesAPathThatEndsWhereItStarts) {
+  const PurePursuitParams params;
+  for (const std::vector<Point2>& path :
+       {std::vector<Point2>{{0, 0}, {3, 0}, {3, 2}, {0, 2}, {0, 0}},
+        std::vector<Point2>{{0, 0}, {2, 0}, {2, 0.5}, {0, 0.5}, {0, 0.01}}}) {
+    const Drive d = drive(params, path, start_of(path));
+    ASSERT_TRUE(d.finished);
+    const double length = Polyline(path).length_m();
+    double travelled = 0.0;
+    for (std::size_t i = 1; i < d.poses.size(); ++i) {
+      travelled +=
+          std::hypot(d.poses[i].x_m - d.poses[i - 1].x_m, d.poses[i].y_m - d.poses[i - 1].y_m);
+    }
+    EXPECT_GT(travelled, length - 0.2) << "path of " << length << " m";
+    EXPECT_LT(max_deviation(d, path), 0.06);
+    const Pose2D& last = d.poses.back();
+    EXPECT_LT(std::hypot(last.x_m - path.back().x, last.y_m - path.back().y),
+              params.goal_tolerance_m + 0.002);
+  }
+}
+
+// A turn of more than 90 degrees puts the pursued point behind the robot: it turns on the spot
+// and comes back along the path instead of driving on (pure pursuit of a point right behind
+// goes straight ahead).
+TEST(TeachDriver, TurnsOnTheSpotWhenThePathTurnsBack) {
+  const PurePursuitParams params;
+  // A hairpin of two 90 degree corners 0.3 m apart is driven through; a turn of 180 or 153
+  // degrees needs the turn on the spot.
+  struct Case {
+    std::vector<Point2> path;
+    bool on_the_spot;
+  };
+  for (const Case& c : {Case{{{0, 0}, {3, 0}, {0, 0}}, true},
+                        Case{{{0, 0}, {3, 0}, {3, 0.3}, {0.5, 0.3}}, false},
+                        Case{{{0, 0}, {3, 0}, {1, 1}}, true}}) {
+    const std::vector<Point2>& path = c.path;
+    const Drive d = drive(params, path, start_of(path));
+    ASSERT_TRUE(d.finished) << "path ending at (" << path.back().x << ", " << path.back().y << ")";
+    EXPECT_LT(max_deviation(d, path), 0.2);
+    bool turned_on_the_spot = false;
+    for (const DriveCommand& command : d.commands) {
+      EXPECT_LE(std::abs(command.omega_radps), params.max_angular_speed_radps + 1e-12);
+      if (command.v_mps == 0.0 &&
+          std::abs(command.omega_radps) == params.max_angular_speed_radps) {
+        turned_on_the_spot = true;
+      }
+    }
+    EXPECT_EQ(turned_on_the_spot, c.on_the_spot)
+        << "path ending at (" << path.back().x << ", " << path.back().y << ")";
+    for (const Pose2D& p : d.poses)
+      EXPECT_LT(p.x_m, 3.0 + 0.05) << "ran past the turnaround";
+  }
+}
+
 TEST(TeachDriver, IsDeterministicAndStateIsCopyable) {
   const PurePursuitParams params;
   const std::vector<Point2> path{{0, 0}, {2, 0}, {2, 1}};
