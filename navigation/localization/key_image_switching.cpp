@@ -46,6 +46,10 @@ void SwitchingParameters::validate() const {
     throw InputError("switching.end_mi_drop_fraction: expected a value in (0, 1), got " +
                      std::to_string(end_mi_drop_fraction));
   }
+  if (!(end_mi_fall_fraction >= 0.0 && end_mi_fall_fraction < 1.0)) {
+    throw InputError("switching.end_mi_fall_fraction: expected a value in [0, 1), got " +
+                     std::to_string(end_mi_fall_fraction));
+  }
 }
 
 KeyImageSwitcher::KeyImageSwitcher(const SwitchingParameters& parameters, std::size_t key_count,
@@ -95,8 +99,10 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
     // End of the memory: I_N is the last image of the learning sequence. Stop once past it.
     const bool dropped = track_peak(to_next, parameters_.end_mi_drop_fraction,
                                     parameters_.end_min_rise_fraction, parameters_.end_reached_nmi);
+    const bool fallen = parameters_.end_mi_fall_fraction > 0.0 && std::isfinite(to_next.mi) &&
+                        to_next.mi < (1.0 - parameters_.end_mi_fall_fraction) * next_peak_mi_;
     const bool lost_sight = !(to_next.nmi >= eps);
-    end_count_ = (dropped || lost_sight) ? end_count_ + 1 : 0;
+    end_count_ = (dropped || fallen || lost_sight) ? end_count_ + 1 : 0;
     return end_count_ >= parameters_.hold_frames ? SwitchDecision::kEnd : SwitchDecision::kKeep;
   }
   if (!to_next_next)

@@ -38,6 +38,13 @@ struct SwitchingParameters {
   /// the views matched, the robot was at the place (the last key image of a path is often a few
   /// centimetres after the one before, and its M̂I starts near its maximum).
   double end_reached_nmi = 0.9;
+  /// With I_N the last key image, the robot has also arrived when M̂I(I_a, I_N) has fallen this
+  /// fraction below its maximum (for hold_frames consecutive frames), risen or not: the last key
+  /// image became the target at its place, so M̂I only falls from there (a circuit that closes
+  /// in a curve, where the selection leaves its last key images a few centimetres apart; without
+  /// this rule such a run drove 3 m past the end before M̂I fell below ε). The jitter the rise
+  /// rule guards against is a few percent. 0 disables it.
+  double end_mi_fall_fraction = 0.2;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;

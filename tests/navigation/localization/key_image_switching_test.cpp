@@ -141,6 +141,28 @@ TEST(KeyImageSwitching, AMatchedViewCountsAsArrivalWithoutARise) {
   EXPECT_EQ(s.update(with(0.4527, 0.875), std::nullopt), SwitchDecision::kEnd);
 }
 
+TEST(KeyImageSwitching, AFallWithoutARiseIsArrival) {
+  // As measured at the end of a circuit closing in a curve (320 x 240): the last key image became
+  // the target 5 cm from the one before, at its place, with M̂I at its maximum; then M̂I only
+  // fell. A fall of 20 % below the maximum, held for two frames, is the arrival.
+  KeyImageSwitcher s(SwitchingParameters{}, 3, 1);
+  for (double mi : {0.580, 0.560, 0.530, 0.500, 0.470}) {
+    EXPECT_EQ(s.update(with(mi, 1.5 * mi), std::nullopt), SwitchDecision::kKeep) << mi;
+  }
+  EXPECT_EQ(s.update(with(0.460, 0.69), std::nullopt), SwitchDecision::kKeep);  // 20.7 % below
+  EXPECT_EQ(s.update(with(0.450, 0.68), std::nullopt), SwitchDecision::kEnd);
+  // Disabled, the same values do not end the memory.
+  SwitchingParameters off;
+  off.end_mi_fall_fraction = 0.0;
+  KeyImageSwitcher t(off, 3, 1);
+  for (double mi : {0.580, 0.560, 0.530, 0.500, 0.470, 0.460, 0.450, 0.40}) {
+    EXPECT_EQ(t.update(with(mi, 1.5 * mi), std::nullopt), SwitchDecision::kKeep) << mi;
+  }
+  SwitchingParameters bad;
+  bad.end_mi_fall_fraction = 1.0;
+  EXPECT_THROW(bad.validate(), InputError);
+}
+
 TEST(KeyImageSwitching, StopsWhenTheLastKeyImageIsOutOfSight) {
   KeyImageSwitcher s(SwitchingParameters{}, 2, 0);
   EXPECT_EQ(s.update(with(0.2, 0.1), std::nullopt), SwitchDecision::kKeep);
