@@ -41,7 +41,8 @@ struct PurePursuitState {
 /// last waypoint, once the progress is near the end (a path may end where it starts), or once
 /// past it. |omega| never exceeds max_angular_speed_radps (the speed is lowered instead). When
 /// the pursued point is behind the robot (a turn of more than 90 degrees) the robot turns on the
-/// spot at max_angular_speed_radps until it is in front. `dt_s` is the time until the next step (the acceleration limit).
+/// spot at max_angular_speed_radps until it is in front. `dt_s` is the time until the next step
+/// (the acceleration limit).
 [[nodiscard]] DriveCommand pure_pursuit_step(const PurePursuitParams& params, const Polyline& path,
                                              PurePursuitState& state, const Pose2D& pose,
                                              double dt_s);

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -56,16 +58,20 @@ Drive drive(const PurePursuitParams& params, const std::vector<Point2>& waypoint
   return d;
 }
 
+// The largest distance of a pose to the polyline itself (its segments, not their extensions
+// past the ends: a closed path's first segment, extended backwards, runs past its last).
 double max_deviation(const Drive& d, const std::vector<Point2>& waypoints) {
-  const Polyline path(waypoints);
   double worst = 0.0;
   for (const Pose2D& p : d.poses) {
-    // Distance to the polyline itself (not its extensions): clamp the arc to [0, length].
-    const auto proj = path.project({p.x_m, p.y_m});
-    double dist = std::abs(proj.lateral_m);
-    if (proj.arc_m < 0.0 || proj.arc_m > path.length_m()) {
-      const Point2 end = proj.arc_m < 0.0 ? waypoints.front() : waypoints.back();
-      dist = std::hypot(p.x_m - end.x, p.y_m - end.y);
+    double dist = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
+      const Point2& a = waypoints[i];
+      const Point2& b = waypoints[i + 1];
+      const double lx = b.x - a.x;
+      const double ly = b.y - a.y;
+      const double u =
+          std::clamp(((p.x_m - a.x) * lx + (p.y_m - a.y) * ly) / (lx * lx + ly * ly), 0.0, 1.0);
+      dist = std::min(dist, std::hypot(p.x_m - (a.x + u * lx), p.y_m - (a.y + u * ly)));
     }
     worst = std::max(worst, dist);
   }
@@ -168,9 +174,9 @@ TEST(TeachDriver, TurnsOnTheSpotWhenThePathTurnsBack) {
     std::vector<Point2> path;
     bool on_the_spot;
   };
-  for (const Case& c : {Case{{{0, 0}, {3, 0}, {0, 0}}, true},
-                        Case{{{0, 0}, {3, 0}, {3, 0.3}, {0.5, 0.3}}, false},
-                        Case{{{0, 0}, {3, 0}, {1, 1}}, true}}) {
+  for (const Case& c :
+       {Case{{{0, 0}, {3, 0}, {0, 0}}, true}, Case{{{0, 0}, {3, 0}, {3, 0.3}, {0.5, 0.3}}, false},
+        Case{{{0, 0}, {3, 0}, {1, 1}}, true}}) {
     const std::vector<Point2>& path = c.path;
     const Drive d = drive(params, path, start_of(path));
     ASSERT_TRUE(d.finished) << "path ending at (" << path.back().x << ", " << path.back().y << ")";
@@ -178,8 +184,7 @@ TEST(TeachDriver, TurnsOnTheSpotWhenThePathTurnsBack) {
     bool turned_on_the_spot = false;
     for (const DriveCommand& command : d.commands) {
       EXPECT_LE(std::abs(command.omega_radps), params.max_angular_speed_radps + 1e-12);
-      if (command.v_mps == 0.0 &&
-          std::abs(command.omega_radps) == params.max_angular_speed_radps) {
+      if (command.v_mps == 0.0 && std::abs(command.omega_radps) == params.max_angular_speed_radps) {
         turned_on_the_spot = true;
       }
     }
