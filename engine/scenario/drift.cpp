@@ -47,6 +47,10 @@ DriftResult score_lateral_drift(const std::vector<Point2>& taught,
     PolylineProjection p;
     if (k == 0) {
       p = path.project(repeat[k]);
+      const PolylineProjection at_start =
+          path.project(repeat[k], -std::numeric_limits<double>::infinity(), options.window_m);
+      if (std::abs(at_start.lateral_m) <= std::abs(p.lateral_m) + options.start_preference_m)
+        p = at_start;
     } else {
       const double step = std::hypot(repeat[k].x - repeat[k - 1].x, repeat[k].y - repeat[k - 1].y);
       travelled += step;

@@ -15,6 +15,10 @@ struct DriftOptions {
   /// first position is projected onto the whole path. This keeps the match from jumping to a
   /// later (or earlier) part of a path that comes back near itself.
   double window_m = 1.0;
+  /// ... unless the segments within window_m of the start are at most this much farther: a repeat
+  /// starts at the beginning of a path that ends where it starts (whose last segment, extended
+  /// past the end, can pass nearer the start than the first one).
+  double start_preference_m = 0.1;
   /// "Reached the end": a repeat position whose matched arc length is within this distance of
   /// the taught length comes within this distance of the taught end point.
   double end_tolerance_m = 0.3;

@@ -5,12 +5,14 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "engine/scenario/polyline.hpp"
 
 namespace {
 
 using minav::engine::DriftOptions;
 using minav::engine::DriftResult;
 using minav::engine::Point2;
+using minav::engine::Polyline;
 using minav::engine::score_lateral_drift;
 
 std::vector<double> times_of(std::size_t n) {
@@ -87,6 +89,26 @@ TEST(LateralDrift, MatchingByArcLengthDoesNotJumpToAPathComingBack) {
   const DriftResult alone = score(taught, {{2.05, 0.3}});
   EXPECT_NEAR(alone.samples[0].lateral_m, 0.1, 1e-12);
   EXPECT_NEAR(alone.samples[0].along_m, 4.0 + 0.4 + 1.95, 1e-12);
+}
+
+TEST(LateralDrift, APathEndingWhereItStartsIsScoredFromItsStart) {
+  // A closed circuit whose last segment comes in at a slant: extended past the end it passes
+  // 2.6 cm from a repeat start 5 cm right of the taught start. The repeat is still matched from
+  // the start of the path.
+  const std::vector<Point2> taught{{0, 0}, {3, 0}, {3, 3}, {-0.5, 3}, {-0.5, 0.2}, {-0.05, 0}};
+  std::vector<Point2> repeat;
+  for (int i = 0; i <= 20; ++i)
+    repeat.push_back({0.1 * i, -0.05});
+  const DriftResult r = score(taught, repeat);
+  EXPECT_NEAR(r.samples.front().along_m, 0.0, 1e-12);
+  for (const auto& sample : r.samples)
+    EXPECT_NEAR(sample.lateral_m, -0.05, 1e-12);
+  EXPECT_FALSE(r.reached_end);
+  // Without the preference the first position is matched past the end.
+  DriftOptions off;
+  off.start_preference_m = 0.0;
+  const DriftResult wrong = score_lateral_drift(taught, repeat, times_of(repeat.size()), off);
+  EXPECT_GT(wrong.samples.front().along_m, Polyline(taught).length_m());
 }
 
 TEST(LateralDrift, PastTheEndIsLateralToTheExtendedLastSegment) {
