@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -461,6 +462,17 @@ struct Validator {
     require(name_ok, "name", "'" + s.name + "' is not a valid name (expected [A-Za-z0-9_-]+)");
     require(s.teach.waypoints.size() >= 2, "teach.waypoints", "expected at least 2 waypoints");
     distinct_points(s.teach.waypoints, "teach.waypoints");
+    double length = 0.0;
+    for (std::size_t i = 1; i < s.teach.waypoints.size(); ++i) {
+      length += std::hypot(s.teach.waypoints[i].x - s.teach.waypoints[i - 1].x,
+                           s.teach.waypoints[i].y - s.teach.waypoints[i - 1].y);
+    }
+    char length_text[32];
+    std::snprintf(length_text, sizeof length_text, "%.3f", length);
+    require(length > s.teach.goal_tolerance_m, "teach.waypoints",
+            std::string("the path is ") + length_text +
+                " m long (expected longer than teach.goal_tolerance_m = " +
+                format_number(s.teach.goal_tolerance_m) + " m: the driver would stop at once)");
     require(s.teach.min_lookahead_m <= s.teach.lookahead_m, "teach.min_lookahead_m",
             "expected <= teach.lookahead_m (" + format_number(s.teach.lookahead_m) + ")");
     require(s.teach.corner_speed_mps <= s.teach.speed_mps, "teach.corner_speed_mps",

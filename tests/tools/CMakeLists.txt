@@ -29,6 +29,20 @@ minav_validate_test(bad_set 2 ARGS scenarios/room.yaml --set repeat.speed_mps=fa
 minav_validate_test(missing_world 2 ARGS tests/tools/data/missing_world.yaml --check-files
   STDERR "scenario 'missing_world': world file .*tests/tools/data/nowhere.glb does not exist")
 minav_validate_test(fields 0 ARGS --fields STDOUT "\\| `repeat.lost_timeout_s` \\| number")
+minav_validate_test(short_path 2 ARGS scenarios/room.yaml
+  --set "teach.waypoints=[[1, 1.5], [1.01, 1.5]]"
+  STDERR "--set teach.waypoints: teach.waypoints: the path is 0.010 m long \\(expected longer than teach.goal_tolerance_m")
+
+# A teach that records a single camera frame is refused (exit 2) with the scenario fields to change;
+# what it wrote (teach.tum, the resolved scenario) stays.
+add_test(NAME cli.run.refuses_one_teach_frame
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DSUBCOMMAND=run
+    "-DARGS=scenarios/room.yaml|--set|camera.width=160|--set|camera.height=120|--set|teach.waypoints=[[1, 1.5], [1.05, 1.5]]|--set|teach.camera_rate_hz=0.2|--no-plots|--quiet|--out|${CMAKE_CURRENT_BINARY_DIR}/one_teach_frame"
+    -DEXPECT_CODE=2
+    "-DEXPECT_STDERR=scenarios/room.yaml: teach: 1 camera frame before the driver reached the end; the mapping needs at least 2"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run.refuses_one_teach_frame PROPERTIES LABELS unit)
 
 # minav run refuses bad input with exit 2 before it writes anything.
 set(_run_out ${CMAKE_CURRENT_BINARY_DIR}/refused_run)
