@@ -19,6 +19,10 @@ void NavigatorParameters::validate() const {
     throw InputError("navigator.switch_iterations: expected at least 1, got " +
                      std::to_string(switch_iterations));
   }
+  if (!(closed_memory_nmi >= 0.0 && closed_memory_nmi < 1.0)) {
+    throw InputError("navigator.closed_memory_nmi: expected a value in [0, 1), got " +
+                     std::to_string(closed_memory_nmi));
+  }
 }
 
 const char* to_string(NavigatorState state) {
@@ -107,6 +111,14 @@ Navigator& Navigator::operator=(Navigator&&) noexcept = default;
 
 NavigationCommand Navigator::localize(NavigationCommand command) {
   InitialLocalization found = localize_initially(*comparator_);
+  // At the end of a closed memory: the end is also the start, and the repeat goes round.
+  if (found.next + 1 == key_count_ && key_count_ > 2 && parameters_.closed_memory_nmi > 0.0) {
+    const Comparison closing = comparator_->compare_references(key_count_ - 1, 0);
+    if (closing.nmi >= parameters_.closed_memory_nmi) {
+      found.previous = 0;
+      found.next = 1;
+    }
+  }
   switcher_.emplace(parameters_.switching, key_count_, found.previous);
   state_ = NavigatorState::kLocalizing;
   command.state = state_;

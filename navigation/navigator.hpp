@@ -29,6 +29,12 @@ struct NavigatorParameters {
   int switch_iterations = 4;
   /// MiComparatorOptions::zoom_in_switching (the map constructor only).
   bool zoom_in_switching = false;
+  /// A memory that ends where it starts (a circuit): when the initial localization puts the
+  /// current image between the last two key images, the run would end at once. If the last key
+  /// image registers to the first with at least this normalized M̂I (the selection's threshold:
+  /// they are one key-image step apart), the memory is closed and the robot starts from its
+  /// beginning, (I_P, I_N) = (0, 1). 0 disables.
+  double closed_memory_nmi = 0.45;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;

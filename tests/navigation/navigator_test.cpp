@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -104,6 +105,42 @@ TEST(Navigator, FollowsThePathThroughATurnAndStopsAtTheEnd) {
   EXPECT_EQ(after.state, NavigatorState::kFinished);
   EXPECT_EQ(after.v_mps, 0.0);
   EXPECT_EQ(after.omega_radps, 0.0);
+}
+
+// A circuit: the views go round and the last frame is the place of the first, 5 degrees off its
+// heading. A robot put there, at the last frame's heading, matches the last key image best; the
+// memory closes on itself, so it starts from the beginning instead of finishing at once.
+TEST(Navigator, StartsAClosedMemoryFromItsBeginning) {
+  for (const double closed_memory_nmi : {0.45, 0.0}) {
+    auto fake = std::make_unique<FakeComparator>();
+    KeyImageSelector selector(MappingParameters{}, FakeComparator::camera(), *fake);
+    for (double s = 0.0; s < kPathLength_m - 1e-9; s += 0.02)
+      selector.add_frame(fake->image_of({s, path_heading(s)}));
+    selector.add_frame(fake->image_of({0.0, -5.0 * kDeg}));  // round: back at the start
+    const KeyImageMap map = selector.finish();
+    const std::size_t count = map.key_images.size();
+    FakeComparator* views = fake.get();
+    NavigatorParameters parameters;
+    parameters.closed_memory_nmi = closed_memory_nmi;
+    Navigator navigator(std::move(fake), FakeComparator::camera(), parameters);
+    const NavigationCommand c = navigator.step(views->image_of({0.0, -5.0 * kDeg}), 0.0);
+    ASSERT_EQ(c.state, NavigatorState::kLocalizing);
+    const auto best = static_cast<std::size_t>(
+        std::max_element(c.localization_mi.begin(), c.localization_mi.end()) -
+        c.localization_mi.begin());
+    EXPECT_EQ(best, count - 1) << "the last key image is the best match";
+    if (closed_memory_nmi > 0.0) {
+      EXPECT_EQ(c.previous, 0);
+      EXPECT_EQ(c.next, 1);
+      const NavigationCommand next = navigator.step(views->image_of({0.0, -5.0 * kDeg}), 0.2);
+      EXPECT_EQ(next.state, NavigatorState::kNavigating);
+    } else {
+      EXPECT_EQ(c.previous, static_cast<int>(count) - 2);
+    }
+  }
+  NavigatorParameters bad;
+  bad.closed_memory_nmi = 1.0;
+  EXPECT_THROW(bad.validate(), InputError);
 }
 
 TEST(Navigator, YawedLeftOfTheKeyImageTurnsRight) {

@@ -64,6 +64,7 @@ navigation::NavigatorParameters navigator_parameters(const engine::Scenario& sce
   parameters.control.turn_omega_threshold_radps = nav.turn_omega_radps;
   parameters.switch_iterations = nav.switch_iterations;
   parameters.zoom_in_switching = nav.zoom_in_switching;
+  parameters.closed_memory_nmi = nav.mapping.min_normalized_mi;
   parameters.validate();
   return parameters;
 }
