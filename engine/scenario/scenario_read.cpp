@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "engine/scenario/polyline.hpp"
 #include "engine/scenario/scenario_io.hpp"
 #include "engine/scenario/scenario_schema.hpp"
 
@@ -462,11 +463,7 @@ struct Validator {
     require(name_ok, "name", "'" + s.name + "' is not a valid name (expected [A-Za-z0-9_-]+)");
     require(s.teach.waypoints.size() >= 2, "teach.waypoints", "expected at least 2 waypoints");
     distinct_points(s.teach.waypoints, "teach.waypoints");
-    double length = 0.0;
-    for (std::size_t i = 1; i < s.teach.waypoints.size(); ++i) {
-      length += std::hypot(s.teach.waypoints[i].x - s.teach.waypoints[i - 1].x,
-                           s.teach.waypoints[i].y - s.teach.waypoints[i - 1].y);
-    }
+    const double length = Polyline(s.teach.waypoints).length_m();
     char length_text[32];
     std::snprintf(length_text, sizeof length_text, "%.3f", length);
     require(length > s.teach.goal_tolerance_m, "teach.waypoints",
