@@ -546,8 +546,11 @@ Scenario load_scenario(const std::filesystem::path& file,
 void check_scenario_files(const Scenario& scenario) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(scenario.world, ec)) {
-    throw InputError(where_what("scenario '" + scenario.name + "'",
-                                "world file " + scenario.world.string() + " does not exist"));
+    const bool exists = std::filesystem::exists(scenario.world, ec);
+    throw InputError(
+        where_what("scenario '" + scenario.name + "'",
+                   "world file " + scenario.world.string() +
+                       (exists ? " is not a file (expected a mesh file)" : " does not exist")));
   }
 }
 

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -80,6 +81,23 @@ TEST(RenderCommand, BadPoseExitsTwo) {
                              "/worlds/room/room.glb --pose 1,2 --out /nonexistent_dir/x.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.stderr_text.find("--pose"), std::string::npos) << r.stderr_text;
+}
+
+// Values a camera cannot have are refused before anything is rendered: a pose that is not finite,
+// a camera below the floor or looking past straight down, negative noise, a NaN gain.
+TEST(RenderCommand, OutOfRangeCameraValuesExitTwoNamingTheOption) {
+  const std::string world = std::string(MINAV_SOURCE_DIR) + "/worlds/room/room.glb";
+  for (const auto& [args, option] :
+       {std::pair<std::string, std::string>{"--pose 1,1,nan", "--pose"},
+        {"--pose 1,1,0 --camera-height -1", "--camera-height"},
+        {"--pose 1,1,0 --camera-pitch-deg 95", "--camera-pitch-deg"},
+        {"--pose 1,1,0 --noise-sigma -3", "--noise-sigma"},
+        {"--pose 1,1,0 --gain nan", "--gain"},
+        {"--pose 1,1,0 --vignetting 5", "--vignetting"}}) {
+    const Result r = run_minav("render " + world + " " + args + " --out /nonexistent_dir/x.png");
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.stderr_text.find(option), std::string::npos) << args << ": " << r.stderr_text;
+  }
 }
 
 // llvmpipe splits the frame into tiles among LP_NUM_THREADS threads (0: none, the calling

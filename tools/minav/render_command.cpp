@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 #include "engine/render/camera.hpp"
@@ -55,12 +56,13 @@ std::array<double, 3> parse_pose(const std::string& text) {
       if (used != item.size())
         throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw InputError("--pose: expected x,y,yaw_deg (three numbers), got '" + text + "'");
+      throw InputError("--pose: expected x,y,yaw_deg (three finite numbers), got '" + text + "'");
     }
     ++n;
   }
-  if (n != 3 || std::getline(ss, item, ',')) {
-    throw InputError("--pose: expected x,y,yaw_deg (three numbers), got '" + text + "'");
+  if (n != 3 || std::getline(ss, item, ',') ||
+      !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]))) {
+    throw InputError("--pose: expected x,y,yaw_deg (three finite numbers), got '" + text + "'");
   }
   return v;
 }
@@ -69,6 +71,17 @@ int run_render(const RenderArgs& a) {
   const auto pose = parse_pose(a.pose);
   if (!(a.lighting >= 0.0) || !(a.emissive >= 0.0)) {
     throw InputError("--lighting and --emissive must be >= 0");
+  }
+  // The range checks of the options let NaN through.
+  for (const auto& [name, value] : {std::pair{"--camera-height", a.camera_height_m},
+                                    {"--camera-forward", a.camera_forward_m},
+                                    {"--camera-pitch-deg", a.camera_pitch_deg},
+                                    {"--noise-sigma", a.effects.noise_sigma},
+                                    {"--gain", a.effects.gain},
+                                    {"--exposure", a.effects.exposure},
+                                    {"--vignetting", a.effects.vignetting}}) {
+    if (!std::isfinite(value))
+      throw InputError(std::string(name) + ": expected a number, got " + std::to_string(value));
   }
   world::WorldOptions options;
   if (a.up_axis == "z") {
@@ -140,18 +153,26 @@ Command add_render_command(CLI::App& root) {
   app->add_option("--width", args->width, "Image width, pixels");
   app->add_option("--height", args->height, "Image height, pixels");
   app->add_option("--hfov-deg", args->hfov_deg, "Horizontal field of view, degrees");
-  app->add_option("--camera-height", args->camera_height_m, "Camera height above the floor, m");
-  app->add_option("--camera-forward", args->camera_forward_m,
-                  "Camera ahead of the robot origin, m");
+  // The ranges of the scenario's camera fields (README, "Writing a scenario").
+  app->add_option("--camera-height", args->camera_height_m, "Camera height above the floor, m")
+      ->check(CLI::Range(1e-9, 3.0));
+  app->add_option("--camera-forward", args->camera_forward_m, "Camera ahead of the robot origin, m")
+      ->check(CLI::Range(-1.0, 1.0));
   app->add_option("--camera-pitch-deg", args->camera_pitch_deg,
-                  "Camera pitch, degrees (+ looks down)");
+                  "Camera pitch, degrees (+ looks down)")
+      ->check(CLI::Range(-89.0, 89.0));
   app->add_option("--backend", args->backend, "OpenGL backend: osmesa or egl");
   app->add_option("--up-axis", args->up_axis, "Up axis of the file: y (glTF, OBJ) or z");
   app->add_flag("--color", args->color, "Write a colour image instead of gray");
-  app->add_option("--noise-sigma", args->effects.noise_sigma, "Sensor noise, gray levels (off: 0)");
-  app->add_option("--gain", args->effects.gain, "Camera gain (off: 1)");
-  app->add_option("--exposure", args->effects.exposure, "Exposure factor (off: 1)");
-  app->add_option("--vignetting", args->effects.vignetting, "Vignetting strength (off: 0)");
+  app->add_option("--noise-sigma", args->effects.noise_sigma, "Sensor noise, gray levels (off: 0)")
+      ->check(CLI::Range(0.0, 255.0));
+  app->add_option("--gain", args->effects.gain, "Camera gain (off: 1)")
+      ->check(CLI::Range(1e-9, 100.0));
+  app->add_option("--exposure", args->effects.exposure, "Exposure factor (off: 1)")
+      ->check(CLI::Range(1e-9, 100.0));
+  app->add_option("--vignetting", args->effects.vignetting,
+                  "Vignetting strength: brightness 1 - v r^2, r = 1 at a corner (off: 0)")
+      ->check(CLI::Range(0.0, 1.0));
   app->add_option("--seed", args->seed, "Seed of the camera-effect noise");
   app->add_flag("--per-fragment-lighting", args->per_fragment,
                 "Light per fragment, not per vertex");
