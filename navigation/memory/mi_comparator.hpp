@@ -163,12 +163,6 @@ class MiComparator final : public ImageComparator {
                                                                  std::size_t reference,
                                                                  RegistrationMode mode) override;
 
-  /// MI(I_a, I_a) of the current frame at full resolution, in nats.
-  [[nodiscard]] double current_self_mi() {
-    ensure_current(RegistrationMode::kFine);
-    return current_self_mi_;
-  }
-
  private:
   struct Key {
     std::shared_ptr<const PreparedKeyImage> prepared;

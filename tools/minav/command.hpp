@@ -1,7 +1,11 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <functional>
+#include <string>
+
+#include "core/error.hpp"
 
 namespace minav::cli {
 
@@ -16,6 +20,15 @@ struct Command {
   CLI::App* app = nullptr;
   std::function<int()> run;
 };
+
+/// Throws minav::InputError naming `flag` when `value` is NaN or infinite (CLI11's range checks
+/// let NaN through).
+inline void require_finite(const char* flag, double value) {
+  if (!std::isfinite(value)) {
+    throw InputError(
+        where_what(flag, "value " + std::to_string(value) + " is not a finite number"));
+  }
+}
 
 // Each subcommand lives in its own file and registers itself on the root app.
 Command add_drive_command(CLI::App& root);

@@ -30,13 +30,6 @@ struct DriveOptions {
   std::string out;
 };
 
-void require_finite(const char* flag, double value) {
-  if (!std::isfinite(value)) {
-    throw InputError(
-        where_what(flag, "value " + std::to_string(value) + " is not a finite number"));
-  }
-}
-
 void check(const DriveOptions& o) {
   require_finite("--v", o.v_mps);
   require_finite("--w", o.w_radps);

@@ -5,7 +5,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <utility>
 
 #include "core/error.hpp"
 #include "engine/render/camera.hpp"
@@ -72,17 +71,13 @@ int run_render(const RenderArgs& a) {
   if (!(a.lighting >= 0.0) || !(a.emissive >= 0.0)) {
     throw InputError("--lighting and --emissive must be >= 0");
   }
-  // The range checks of the options let NaN through.
-  for (const auto& [name, value] : {std::pair{"--camera-height", a.camera_height_m},
-                                    {"--camera-forward", a.camera_forward_m},
-                                    {"--camera-pitch-deg", a.camera_pitch_deg},
-                                    {"--noise-sigma", a.effects.noise_sigma},
-                                    {"--gain", a.effects.gain},
-                                    {"--exposure", a.effects.exposure},
-                                    {"--vignetting", a.effects.vignetting}}) {
-    if (!std::isfinite(value))
-      throw InputError(std::string(name) + ": expected a number, got " + std::to_string(value));
-  }
+  require_finite("--camera-height", a.camera_height_m);
+  require_finite("--camera-forward", a.camera_forward_m);
+  require_finite("--camera-pitch-deg", a.camera_pitch_deg);
+  require_finite("--noise-sigma", a.effects.noise_sigma);
+  require_finite("--gain", a.effects.gain);
+  require_finite("--exposure", a.effects.exposure);
+  require_finite("--vignetting", a.effects.vignetting);
   world::WorldOptions options;
   if (a.up_axis == "z") {
     options.up_axis = world::UpAxis::kZ;

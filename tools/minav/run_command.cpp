@@ -139,14 +139,14 @@ int run_scenario(const RunOptions& options) {
   engine::PhaseResult repeat;
   double teach_waits_s = mapping.wait_time_s();
   std::vector<std::string> run_failures;
-  if (teach.end_reason == "finished" && teach.frames < 2) {
-    throw InputError(where_what(
-        options.scenario,
-        "teach: " + std::to_string(teach.frames) +
-            " camera frame before the driver reached the end; the mapping needs at least 2 "
-            "(expected a longer teach.waypoints path or a higher teach.camera_rate_hz)"));
-  }
   if (teach.end_reason == "finished") {
+    if (teach.frames < 2) {
+      throw InputError(where_what(
+          options.scenario,
+          "teach: " + std::to_string(teach.frames) +
+              " camera frame before the driver reached the end; the mapping needs at least 2 "
+              "(expected a longer teach.waypoints path or a higher teach.camera_rate_hz)"));
+    }
     const auto mapping_start = std::chrono::steady_clock::now();
     teach_waits_s = mapping.wait_time_s();
     const navigation::KeyImageMap map = mapping.finish();
