@@ -337,6 +337,13 @@ class PhaseRecorder {
   bool was_colliding_ = false;
 };
 
+// A controller output waiting for the camera frame at which its command takes effect.
+struct DueOutput {
+  int frame = 0;     // the frame at which it takes effect
+  double t_s = 0.0;  // capture time of the frame it was computed from
+  ControllerOutput output;
+};
+
 }  // namespace
 
 PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt19937_64& rng,
@@ -454,8 +461,33 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
   const double dt = scenario.physics.dt_s;
   const FrameClock camera_clock(dt, scenario.repeat.camera_rate_hz);
   const std::int64_t step_budget = camera_clock.steps_for(scenario.repeat.timeout_s);
+  // The command computed from frame k takes effect when frame k + delay is captured.
+  const int delay = scenario.repeat.command_delay_frames;
+  std::deque<DueOutput> due;   // outputs in frame order, each waiting for its frame
   double lost_since_s = -1.0;  // < 0: not lost
   std::string end_reason;
+  // Applies the output due at `frame`, if any; returns why the phase ends ("" to go on).
+  const auto apply_due = [&](PhysicsWorld& physics, int frame) -> std::string {
+    if (due.empty() || due.front().frame != frame)
+      return "";
+    const DueOutput d = due.front();
+    due.pop_front();
+    if (d.output.lost) {
+      ++result.lost_frames;
+      if (lost_since_s < 0.0)
+        lost_since_s = d.t_s;
+    } else {
+      lost_since_s = -1.0;
+    }
+    if (d.output.finished) {
+      physics.set_command(0.0, 0.0);
+      return "finished";
+    }
+    if (lost_since_s >= 0.0 && d.t_s - lost_since_s >= scenario.repeat.lost_timeout_s)
+      return "lost";
+    physics.set_command(d.output.command.v_mps, d.output.command.omega_radps);
+    return "";
+  };
   while (end_reason.empty()) {
     PhysicsWorld& physics = *sim.physics;
     const double t = physics.time_s();
@@ -467,6 +499,10 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
       }
     }
     if (camera_clock.is_frame_step(physics.step_count())) {
+      const int frame = result.frames;
+      // An earlier frame's verdict may end the phase before this frame is looked at.
+      if (delay > 0 && !(end_reason = apply_due(physics, frame)).empty())
+        break;
       const cv::Mat* image = nullptr;
       {
         ScopedTimer timer(result.profile.render_s);
@@ -475,28 +511,14 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
       ControllerOutput output;
       {
         ScopedTimer timer(result.profile.client_s);
-        output = controller.on_frame(result.frames, t, *image);
+        output = controller.on_frame(frame, t, *image);
       }
       ++result.frames;
       if (progress)
         progress(RunPhase::kRepeat, result.frames, t, seconds_since(start));
-      if (output.lost) {
-        ++result.lost_frames;
-        if (lost_since_s < 0.0)
-          lost_since_s = t;
-      } else {
-        lost_since_s = -1.0;
-      }
-      if (output.finished) {
-        physics.set_command(0.0, 0.0);
-        end_reason = "finished";
+      due.push_back({frame + delay, t, output});
+      if (delay == 0 && !(end_reason = apply_due(physics, frame)).empty())
         break;
-      }
-      if (lost_since_s >= 0.0 && t - lost_since_s >= scenario.repeat.lost_timeout_s) {
-        end_reason = "lost";
-        break;
-      }
-      physics.set_command(output.command.v_mps, output.command.omega_radps);
     }
     {
       ScopedTimer timer(result.profile.physics_s);

@@ -102,8 +102,9 @@ class SimulationScene {
     std::optional<std::chrono::steady_clock::time_point> started = std::nullopt);
 
 /// The repeat phase: the robot starts at repeat.start with the walkers moving, under the repeat
-/// lighting; every camera frame (repeat.camera_rate_hz) goes to `controller`, whose command is
-/// held until the next frame. Ends when the controller finishes, on timeout, on a collision, or
+/// lighting; every camera frame (repeat.camera_rate_hz) goes to `controller`, whose command
+/// takes effect repeat.command_delay_frames frames later (0: at once) and is held until the next
+/// command does. Ends when the controller finishes, on timeout, on a collision, or
 /// when the controller has been lost for repeat.lost_timeout_s.
 [[nodiscard]] PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
                                      std::mt19937_64& rng, const ProgressCallback& progress = {});

@@ -72,6 +72,7 @@ struct RepeatConfig {
   double emissive_scale = 1.0;        ///< Scale of emissive materials (brighter windows: > 1).
   double timeout_s = 900.0;           ///< The run ends (failed) after this simulated time.
   double lost_timeout_s = 10.0;       ///< The run ends (failed) when lost this long.
+  int command_delay_frames = 0;       ///< Frames from a frame's capture to its command acting.
   std::vector<WalkerConfig> walkers;  ///< People walking during the repeat.
   bool operator==(const RepeatConfig&) const = default;
 };

@@ -174,6 +174,11 @@ struct Schema<RepeatConfig> {
             doc("the run ends, failed, after this simulated time [s]").above(0));
     v.field("lost_timeout_s", r.lost_timeout_s,
             doc("the run ends, failed, after being lost this long [s]").above(0));
+    v.field("command_delay_frames", r.command_delay_frames,
+            doc("camera frames from a frame's capture to its command reaching the wheels (0: at "
+                "once; 1: the navigator computes for one camera period)")
+                .at_least(0)
+                .at_most(10));
     v.field("walkers", r.walkers, doc("people walking during the repeat (list)"));
   }
 };

@@ -65,7 +65,7 @@ TEST(ScenarioLoad, UnknownKeyNamesLineColumnSectionAndKnownKeys) {
   EXPECT_EQ(error_of(text),
             "scenarios/room.yaml:6:3: unknown key 'sped_mps' in repeat (expected one of: start, "
             "speed_mps, turn_speed_mps, camera_rate_hz, lighting, emissive_scale, timeout_s, "
-            "lost_timeout_s, walkers)");
+            "lost_timeout_s, command_delay_frames, walkers)");
 }
 
 TEST(ScenarioLoad, UnknownKeyAtTopLevelAndInListItems) {

@@ -1,0 +1,141 @@
+// The repeat loop with scripted controllers: when a command takes effect
+// (repeat.command_delay_frames) and how the phase ends.
+#include "engine/scenario/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/scenario/scenario_io.hpp"
+
+namespace {
+
+using namespace minav::engine;
+
+// The room at a small camera: the loop, not the images, is under test.
+Scenario room_scenario(int delay_frames) {
+  const std::string text = std::string("name: loop\nworld: ") + MINAV_SOURCE_DIR +
+                           "/worlds/room/room.glb\n"
+                           "camera: {width: 64, height: 48}\n"
+                           "teach: {waypoints: [[1.0, 3.0], [4.0, 3.0]]}\n"
+                           "repeat:\n"
+                           "  start: {x: 1.0, y: 3.0, yaw_deg: 0}\n"
+                           "  camera_rate_hz: 5\n"
+                           "  timeout_s: 30\n"
+                           "  lost_timeout_s: 1.0\n"
+                           "  command_delay_frames: " +
+                           std::to_string(delay_frames) + "\n";
+  return parse_scenario(text, "loop.yaml", MINAV_SOURCE_DIR);
+}
+
+// What the script says for a frame: forward, a turn from frame 3, lost on frames 5 and 6, the
+// goal at frame `finish` (none when negative).
+ControllerOutput script(int frame, int finish) {
+  ControllerOutput out;
+  out.command = {0.2, frame >= 3 ? 0.8 : 0.0};
+  out.lost = frame == 5 || frame == 6;
+  out.finished = frame == finish;
+  return out;
+}
+
+class ScriptedController : public RepeatController {
+ public:
+  explicit ScriptedController(int finish, int shift = 0) : finish_(finish), shift_(shift) {}
+  ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray) override {
+    frames.push_back(frame);
+    times.push_back(t_s);
+    EXPECT_EQ(gray.cols, 64);
+    EXPECT_EQ(gray.rows, 48);
+    // Shifted: frame k answers what frame k - shift would have, and stands still before.
+    if (frame < shift_)
+      return ControllerOutput{};
+    return script(frame - shift_, finish_);
+  }
+  std::vector<int> frames;
+  std::vector<double> times;
+
+ private:
+  int finish_;
+  int shift_;
+};
+
+PhaseResult repeat_with(const Scenario& scenario, RepeatController& controller) {
+  std::mt19937_64 rng(scenario.seed);
+  return run_repeat(scenario, controller, rng);
+}
+
+TEST(RepeatLoop, ADelayedCommandTakesEffectFramesLater) {
+  // A one-frame delay drives the robot exactly as a controller without delay that answers each
+  // frame with the previous frame's command: the same poses at the same times, bit for bit.
+  ScriptedController delayed(/*finish=*/9);
+  const PhaseResult a = repeat_with(room_scenario(1), delayed);
+  ScriptedController shifted(/*finish=*/9, /*shift=*/1);
+  const PhaseResult b = repeat_with(room_scenario(0), shifted);
+
+  EXPECT_EQ(a.end_reason, "finished");
+  EXPECT_EQ(b.end_reason, "finished");
+  ASSERT_EQ(a.ground_truth.size(), b.ground_truth.size());
+  ASSERT_GT(a.ground_truth.size(), 10u);
+  for (std::size_t i = 0; i < a.ground_truth.size(); ++i) {
+    EXPECT_EQ(a.ground_truth[i].t_s, b.ground_truth[i].t_s) << i;
+    EXPECT_EQ(a.ground_truth[i].position_m, b.ground_truth[i].position_m) << i;
+    EXPECT_EQ(a.ground_truth[i].orientation.coeffs(), b.ground_truth[i].orientation.coeffs()) << i;
+  }
+  // The goal seen on frame 9 stops the robot when frame 10 is captured; the delayed controller
+  // saw frames 0-9, in order, at the camera's times.
+  EXPECT_NEAR(a.timing.sim_time_s, 2.0, 1e-9);
+  EXPECT_EQ(delayed.frames, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
+  EXPECT_EQ(a.frames, 10);
+  for (std::size_t k = 0; k < delayed.times.size(); ++k)
+    EXPECT_NEAR(delayed.times[k], 0.2 * static_cast<double>(k), 1e-9);
+  EXPECT_EQ(a.lost_frames, 2);
+}
+
+TEST(RepeatLoop, WithoutDelayTheCommandActsFromItsFrame) {
+  // The robot stands still until frame 0's command; with a delay it waits one camera period.
+  ScriptedController now(/*finish=*/4);
+  const PhaseResult a = repeat_with(room_scenario(0), now);
+  ScriptedController later(/*finish=*/4);
+  const PhaseResult b = repeat_with(room_scenario(1), later);
+  const auto x_at = [](const PhaseResult& r, double t) {
+    for (const StampedPose& p : r.ground_truth) {
+      if (p.t_s >= t - 1e-9)
+        return p.position_m.x();
+    }
+    return r.ground_truth.back().position_m.x();
+  };
+  const double x0 = x_at(a, 0.0);
+  EXPECT_GT(x_at(a, 0.15) - x0, 1e-3);            // moving before frame 1
+  EXPECT_LT(std::abs(x_at(b, 0.15) - x0), 1e-4);  // parked until frame 1
+  EXPECT_GT(x_at(b, 0.35) - x0, 1e-3);
+  EXPECT_NEAR(a.timing.sim_time_s, 0.8, 1e-9);  // the goal on frame 4 ends at once
+  EXPECT_NEAR(b.timing.sim_time_s, 1.0, 1e-9);  // ... or when frame 5 is captured
+}
+
+TEST(RepeatLoop, LostForTooLongEndsTheRunWithTheDelay) {
+  // Lost on frames 5 and 6 only: with lost_timeout_s = 1.0 the run goes on. A controller lost
+  // from frame 5 on ends it once it has been lost for a second of capture time, plus the delay.
+  class LostController : public RepeatController {
+   public:
+    ControllerOutput on_frame(int frame, double, const cv::Mat&) override {
+      ControllerOutput out;
+      out.command = {0.1, 0.0};
+      out.lost = frame >= 5;
+      return out;
+    }
+  };
+  LostController zero, one;
+  const PhaseResult a = repeat_with(room_scenario(0), zero);
+  const PhaseResult b = repeat_with(room_scenario(1), one);
+  EXPECT_EQ(a.end_reason, "lost");
+  EXPECT_EQ(b.end_reason, "lost");
+  EXPECT_NEAR(a.timing.sim_time_s, 2.0, 1e-9);  // frame 10 (t = 2.0) is 1 s after frame 5
+  EXPECT_NEAR(b.timing.sim_time_s, 2.2, 1e-9);  // its verdict acts on frame 11
+  EXPECT_EQ(a.lost_frames, 6);
+  EXPECT_EQ(b.lost_frames, 6);
+}
+
+}  // namespace
