@@ -71,8 +71,12 @@ navigation::NavigatorParameters navigator_parameters(const engine::Scenario& sce
 
 namespace {
 
-// Frames waiting for the mapping thread at most (640 x 480: 300 kB each).
-constexpr std::size_t kQueuedFrames = 8;
+// Frames waiting for the mapping thread at most (640 x 480: 300 kB each). The selection works in
+// bursts (a new key image is prepared on one thread while the other waits), and a renderer
+// blocked on a full queue leaves a core idle meanwhile: on room_corridor, 32 frames took the
+// teach and the mapping 0.28 s less than 8 (a mean over eight alternating runs); 64 did no
+// better than 32.
+constexpr std::size_t kQueuedFrames = 32;
 
 }  // namespace
 
