@@ -500,8 +500,8 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
     }
     if (camera_clock.is_frame_step(physics.step_count())) {
       const int frame = result.frames;
-      // An earlier frame's verdict may end the phase before this frame is looked at.
-      if (delay > 0 && !(end_reason = apply_due(physics, frame)).empty())
+      // With a delay, an earlier frame's verdict may end the phase before this one is looked at.
+      if (!(end_reason = apply_due(physics, frame)).empty())
         break;
       const cv::Mat* image = nullptr;
       {
@@ -517,7 +517,8 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
       if (progress)
         progress(RunPhase::kRepeat, result.frames, t, seconds_since(start));
       due.push_back({frame + delay, t, output});
-      if (delay == 0 && !(end_reason = apply_due(physics, frame)).empty())
+      // Without one, this frame's verdict acts at once.
+      if (!(end_reason = apply_due(physics, frame)).empty())
         break;
     }
     {
