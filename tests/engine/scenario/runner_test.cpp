@@ -68,30 +68,36 @@ PhaseResult repeat_with(const Scenario& scenario, RepeatController& controller) 
 }
 
 TEST(RepeatLoop, ADelayedCommandTakesEffectFramesLater) {
-  // A one-frame delay drives the robot exactly as a controller without delay that answers each
-  // frame with the previous frame's command: the same poses at the same times, bit for bit.
-  ScriptedController delayed(/*finish=*/9);
-  const PhaseResult a = repeat_with(room_scenario(1), delayed);
-  ScriptedController shifted(/*finish=*/9, /*shift=*/1);
-  const PhaseResult b = repeat_with(room_scenario(0), shifted);
+  // A delay of N frames drives the robot exactly as a controller without delay that answers each
+  // frame with the command of N frames before: the same poses at the same times, bit for bit.
+  for (const int delay : {1, 2}) {
+    SCOPED_TRACE("delay " + std::to_string(delay));
+    ScriptedController delayed(/*finish=*/9);
+    const PhaseResult a = repeat_with(room_scenario(delay), delayed);
+    ScriptedController shifted(/*finish=*/9, /*shift=*/delay);
+    const PhaseResult b = repeat_with(room_scenario(0), shifted);
 
-  EXPECT_EQ(a.end_reason, "finished");
-  EXPECT_EQ(b.end_reason, "finished");
-  ASSERT_EQ(a.ground_truth.size(), b.ground_truth.size());
-  ASSERT_GT(a.ground_truth.size(), 10u);
-  for (std::size_t i = 0; i < a.ground_truth.size(); ++i) {
-    EXPECT_EQ(a.ground_truth[i].t_s, b.ground_truth[i].t_s) << i;
-    EXPECT_EQ(a.ground_truth[i].position_m, b.ground_truth[i].position_m) << i;
-    EXPECT_EQ(a.ground_truth[i].orientation.coeffs(), b.ground_truth[i].orientation.coeffs()) << i;
+    EXPECT_EQ(a.end_reason, "finished");
+    EXPECT_EQ(b.end_reason, "finished");
+    ASSERT_EQ(a.ground_truth.size(), b.ground_truth.size());
+    ASSERT_GT(a.ground_truth.size(), 10u);
+    for (std::size_t i = 0; i < a.ground_truth.size(); ++i) {
+      EXPECT_EQ(a.ground_truth[i].t_s, b.ground_truth[i].t_s) << i;
+      EXPECT_EQ(a.ground_truth[i].position_m, b.ground_truth[i].position_m) << i;
+      EXPECT_EQ(a.ground_truth[i].orientation.coeffs(), b.ground_truth[i].orientation.coeffs())
+          << i;
+    }
+    // The goal seen on frame 9 stops the robot when frame 9 + delay is captured; the delayed
+    // controller saw the frames before that one, in order, at the camera's times.
+    EXPECT_NEAR(a.timing.sim_time_s, 0.2 * (9 + delay), 1e-9);
+    ASSERT_EQ(delayed.frames.size(), static_cast<std::size_t>(9 + delay));
+    for (std::size_t k = 0; k < delayed.frames.size(); ++k) {
+      EXPECT_EQ(delayed.frames[k], static_cast<int>(k));
+      EXPECT_NEAR(delayed.times[k], 0.2 * static_cast<double>(k), 1e-9);
+    }
+    EXPECT_EQ(a.frames, 9 + delay);
+    EXPECT_EQ(a.lost_frames, 2);
   }
-  // The goal seen on frame 9 stops the robot when frame 10 is captured; the delayed controller
-  // saw frames 0-9, in order, at the camera's times.
-  EXPECT_NEAR(a.timing.sim_time_s, 2.0, 1e-9);
-  EXPECT_EQ(delayed.frames, (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
-  EXPECT_EQ(a.frames, 10);
-  for (std::size_t k = 0; k < delayed.times.size(); ++k)
-    EXPECT_NEAR(delayed.times[k], 0.2 * static_cast<double>(k), 1e-9);
-  EXPECT_EQ(a.lost_frames, 2);
 }
 
 TEST(RepeatLoop, WithoutDelayTheCommandActsFromItsFrame) {
