@@ -24,6 +24,16 @@ constexpr double kMaxStepPx = 2.0;
 // Convergence tolerance at the coarse levels, in pixels of the level.
 constexpr double kCoarseTolerancePx = 0.05;
 
+// A converged registration needs images that share information: a reference with MI(B, B) of at
+// least kMinReferenceMiNats, and M̂I of at least kMinInformativeMiFraction of MI(B, B). With a
+// uniform image the gradient is zero everywhere and the first step already meets the tolerance;
+// M̂I there is a residue of the soft border (at most 5e-5 nats in magnitude), and MI(B, B) of a
+// uniform reference is zero. Real pairs stay far above: in room_corridor's repeat MI(I, I) of the
+// camera images was 0.057 to 0.8 nats at the coarse level, the least M̂I 0.032 nats on the path
+// and 0.006 nats against key images across the world (the initial localization).
+constexpr double kMinReferenceMiNats = 1e-3;
+constexpr double kMinInformativeMiFraction = 1e-3;
+
 // Shortest retry after a rejected step, in pixels of the level: a shorter one ends the level.
 // Derivatives are taken on the reference (inverse compositional), so near the maximum the zero of
 // the gradient and the maximum of the sampled MI that accepts the steps differ by a few hundredths
@@ -268,6 +278,9 @@ RegistrationResult register_translation(const cv::Mat& current, const ReferenceI
                                    Order::kValue, 1, ws.scratch, e);
     result.mi = e.mi;
   }
+  if (!(reference.self_mi() >= kMinReferenceMiNats &&
+        result.mi >= kMinInformativeMiFraction * reference.self_mi()))
+    result.converged = false;
   result.tx = tx;
   result.ty = ty;
   return result;

@@ -25,9 +25,10 @@
 // capped at 2 px of the level. Coarse levels stop at 0.05 px of their resolution; converged means
 // the last level stopped on `tolerance_px` (full-resolution pixels: the Newton step is that short,
 // or steps shortened below twice that length, and below 0.05 px of the level, still lowered MI)
-// before max_iterations. The current
-// image is sampled by cubic convolution, with a 3 px soft border so MI is continuous in the
-// translation.
+// before max_iterations, at a point where the images share information: MI(reference,
+// reference) at least 1e-3 nats and M̂I at least 0.1 % of it. A uniform image has no MI maximum to
+// find (the steps vanish at once), so a registration with one never converges. The current image is
+// sampled by cubic convolution, with a 3 px soft border so MI is continuous in the translation.
 
 #include <opencv2/core/mat.hpp>
 #include <vector>
@@ -72,11 +73,13 @@ struct Translation {
 
 /// Result of one registration.
 struct RegistrationResult {
-  double tx = 0.0;         ///< Pixels, content of `current` moved right to match the reference.
-  double ty = 0.0;         ///< Pixels, down.
-  double mi = 0.0;         ///< MI at (tx, ty) at full resolution, the M^I of eq. (9), nats.
-  int iterations = 0;      ///< Newton iterations over all levels (search not counted).
-  bool converged = false;  ///< Last level stopped on tolerance_px before max_iterations.
+  double tx = 0.0;     ///< Pixels, content of `current` moved right to match the reference.
+  double ty = 0.0;     ///< Pixels, down.
+  double mi = 0.0;     ///< MI at (tx, ty) at full resolution, the M^I of eq. (9), nats.
+  int iterations = 0;  ///< Newton iterations over all levels (search not counted).
+  /// Last level stopped on tolerance_px before max_iterations, with MI(B, B) >= 1e-3 nats and M̂I
+  /// at least 0.1 % of it (false with a uniform image: no maximum to find).
+  bool converged = false;
 };
 
 /// Reusable scratch buffers (current-image pyramid, warped samples). Keep one per thread and pass

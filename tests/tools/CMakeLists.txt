@@ -70,8 +70,17 @@ endforeach()
 # minav register: success on an image pair, exit 2 naming the file on unreadable or mismatched input.
 set(_reg_data ${PROJECT_SOURCE_DIR}/tests/data)
 add_test(NAME cli_register_ok COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav>
-  -DA=${_reg_data}/photo_coffee.png -DB=${_reg_data}/photo_coffee.png -DEXPECT=0
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/register_cli.cmake)
+  -DA=${_reg_data}/photo_coffee.png -DB=${_reg_data}/photo_coffee.png -DEXPECT=0 -DSELF=ON
+  -DEXPECT_CONVERGED=true -P ${CMAKE_CURRENT_SOURCE_DIR}/register_cli.cmake)
+# A uniform image: exit 0 (valid input), but no maximum to find, so not converged.
+foreach(_pair "uniform_gray_coffee_size;photo_coffee" "photo_coffee;uniform_gray_coffee_size")
+  list(GET _pair 0 _a)
+  list(GET _pair 1 _b)
+  add_test(NAME cli_register_uniform_${_a}_to_${_b} COMMAND ${CMAKE_COMMAND}
+    -DMINAV=$<TARGET_FILE:minav> -DA=${_reg_data}/${_a}.png -DB=${_reg_data}/${_b}.png -DEXPECT=0
+    -DEXPECT_CONVERGED=false -P ${CMAKE_CURRENT_SOURCE_DIR}/register_cli.cmake)
+  set_tests_properties(cli_register_uniform_${_a}_to_${_b} PROPERTIES LABELS unit)
+endforeach()
 add_test(NAME cli_register_unreadable COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav>
   -DA=${_reg_data}/photo_coffee.png -DB=${_reg_data}/missing.png -DEXPECT=2
   -P ${CMAKE_CURRENT_SOURCE_DIR}/register_cli.cmake)

@@ -1,5 +1,6 @@
 # Runs `minav register` and checks its exit code (and, for success, the JSON keys).
-# -DMINAV=<exe> -DA=<image> -DB=<image> -DEXPECT=<exit code>
+# -DMINAV=<exe> -DA=<image> -DB=<image> -DEXPECT=<exit code> [-DEXPECT_CONVERGED=true|false]
+# [-DSELF=ON: A is B, the translation must be zero]
 execute_process(COMMAND ${MINAV} register ${A} ${B} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 ERROR_VARIABLE err)
 if(NOT rc EQUAL EXPECT)
@@ -12,9 +13,18 @@ if(EXPECT EQUAL 0)
       message(FATAL_ERROR "missing key ${key} in: ${out}")
     endif()
   endforeach()
-  string(JSON tx GET "${out}" tx)
-  if(tx GREATER 0.05 OR tx LESS -0.05)
-    message(FATAL_ERROR "an image registered to itself gave tx = ${tx}")
+  if(SELF)
+    string(JSON tx GET "${out}" tx)
+    if(tx GREATER 0.05 OR tx LESS -0.05)
+      message(FATAL_ERROR "an image registered to itself gave tx = ${tx}")
+    endif()
+  endif()
+  if(DEFINED EXPECT_CONVERGED)
+    string(JSON converged GET "${out}" converged)
+    # string(JSON) reads a JSON boolean as ON or OFF.
+    if((converged AND NOT EXPECT_CONVERGED) OR (NOT converged AND EXPECT_CONVERGED))
+      message(FATAL_ERROR "converged is ${converged}, expected ${EXPECT_CONVERGED}: ${out}")
+    endif()
   endif()
 else()
   string(FIND "${err}" "${B}" where)

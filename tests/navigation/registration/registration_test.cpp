@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +30,23 @@ TEST(Registration, SignConvention) {
   EXPECT_NEAR(r.ty, -3.0, 0.05);
   EXPECT_TRUE(r.converged);
   EXPECT_GT(r.mi, 0.5);
+}
+
+TEST(Registration, AUniformImageNeverConverges) {
+  // No texture, no MI maximum: the steps vanish at once, which must not read as convergence.
+  const test::PhotoPair p = make_pair(0, 7.0, -3.0, false);
+  const cv::Mat uniform(p.a.size(), CV_8UC1, cv::Scalar(128));
+  const RegistrationResult textured = register_translation(p.a, p.b);
+  EXPECT_TRUE(textured.converged);
+  const RegistrationResult to_uniform = register_translation(p.a, uniform);
+  const RegistrationResult from_uniform = register_translation(uniform, p.b);
+  const RegistrationResult both = register_translation(uniform, uniform);
+  EXPECT_FALSE(to_uniform.converged) << "mi " << to_uniform.mi;
+  EXPECT_FALSE(from_uniform.converged) << "mi " << from_uniform.mi;
+  EXPECT_FALSE(both.converged) << "mi " << both.mi;
+  // Coarse mode (no search, a few iterations) likewise.
+  EXPECT_FALSE(register_translation(uniform, p.b, RegistrationOptions::coarse()).converged);
+  EXPECT_TRUE(register_translation(p.a, p.b, RegistrationOptions::coarse(), {7.0, -3.0}).converged);
 }
 
 TEST(Registration, SubPixelAccuracyUnderIlluminationChangeAndOcclusion) {
