@@ -53,6 +53,14 @@ class ImageComparator {
   /// reference number reference_count() - 1. The comparator keeps its own copy.
   virtual void add_reference(const cv::Mat& image) = 0;
 
+  /// The copy of reference `k` the comparator keeps, shared (a cv::Mat header on the same pixels,
+  /// which must then stay unchanged), or an empty Mat when it keeps none it can share. Lets a
+  /// caller that keeps the key image too (the key-image selection) do without a second copy.
+  [[nodiscard]] virtual cv::Mat shared_reference(std::size_t k) const {
+    (void)k;
+    return {};
+  }
+
   /// Sets the current image I_a for the following queries. The comparator keeps its own copy.
   virtual void set_current(const cv::Mat& image) = 0;
 

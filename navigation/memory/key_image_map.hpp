@@ -44,7 +44,9 @@ struct KeyImagePose {
 
 /// One node of the topological map: the image and where it came from.
 struct KeyImage {
-  cv::Mat image;                     ///< 8-bit gray, camera-sized.
+  /// 8-bit gray, camera-sized. The selection shares the pixels with its comparator's prepared
+  /// copy: treat them as read-only.
+  cv::Mat image;
   std::size_t source_frame = 0;      ///< 0-based index in the learning sequence.
   std::optional<KeyImagePose> pose;  ///< Known in simulation, absent on recorded sequences.
 };

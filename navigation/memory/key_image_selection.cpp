@@ -24,10 +24,14 @@ KeyImageSelector::KeyImageSelector(const MappingParameters& parameters,
 void KeyImageSelector::store(const cv::Mat& image, std::size_t frame,
                              const std::optional<KeyImagePose>& pose) {
   KeyImage key;
-  key.image = image.clone();
+  comparator_->add_reference(image);
+  // One copy of the pixels for the map and the comparator where it can share its own: a key image
+  // is 300 kB at 640 x 480, and fresh memory is not free (a page fault per 4 kB on first touch).
+  key.image = comparator_->shared_reference(comparator_->reference_count() - 1);
+  if (key.image.empty())
+    key.image = image.clone();
   key.source_frame = frame;
   key.pose = pose;
-  comparator_->add_reference(key.image);
   map_.key_images.push_back(std::move(key));
 }
 

@@ -133,6 +133,10 @@ class MiComparator final : public ImageComparator {
 
   [[nodiscard]] std::size_t reference_count() const override { return keys_.size(); }
   void add_reference(const cv::Mat& image) override;
+  /// The prepared key image's pixels (PreparedKeyImage::image), shared.
+  [[nodiscard]] cv::Mat shared_reference(std::size_t k) const override {
+    return keys_.at(k).prepared->image;
+  }
   /// Adds a key image prepared by this or another MiComparator. Throws std::invalid_argument when
   /// it does not fit this comparator (accepts()).
   void add_reference(std::shared_ptr<const PreparedKeyImage> key);
