@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <memory>
+#include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "tests/navigation/panorama_map.hpp"
 
@@ -43,6 +47,22 @@ TEST(PanoramaMapping, KeyImagesAreOrderedAndDenserInTheTurn) {
     }
   }
   EXPECT_GT(large_transform, 5);
+}
+
+TEST(PanoramaMapping, TheMapSharesThePreparedKeyImages) {
+  // One copy of each key image's pixels: the map's is the prepared one's, with the frame's values.
+  const PanoramaViews views;
+  std::vector<std::shared_ptr<const PreparedKeyImage>> prepared;
+  const KeyImageMap map =
+      testing::map_panorama_path(views, MappingParameters{}, nullptr, &prepared);
+  ASSERT_EQ(prepared.size(), map.key_images.size());
+  const PanoramaPath path;
+  for (std::size_t k = 0; k < map.key_images.size(); ++k) {
+    const cv::Mat& image = map.key_images[k].image;
+    EXPECT_EQ(image.data, prepared[k]->image.data) << "key image " << k;
+    const cv::Mat frame = path_view(views, path, static_cast<int>(map.key_images[k].source_frame));
+    EXPECT_EQ(cv::norm(image, frame, cv::NORM_INF), 0.0) << "key image " << k;
+  }
 }
 
 TEST(PanoramaMapping, KeyImageCountFollowsTheThresholds) {
