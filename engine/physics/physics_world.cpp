@@ -20,6 +20,9 @@ using namespace internal;
 
 namespace {
 
+// Contact manifolds and collision algorithms pooled per world (see Impl's constructor).
+constexpr int kPoolSize = 256;
+
 struct StaticMesh {
   std::unique_ptr<btTriangleMesh> mesh;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
@@ -55,7 +58,13 @@ struct PhysicsWorld::Impl {
 
   Impl(const PioneerParams& p, std::mt19937_64& r) : params(p), rng(&r) {
     validate(params);
-    configuration = std::make_unique<btDefaultCollisionConfiguration>();
+    // Pools for 256 contact manifolds and collision algorithms instead of Bullet's 4096: the robot
+    // meets the floor, a few wall or furniture triangles and the walkers, and Bullet allocates
+    // past a full pool. The full pools cost 20 ms of first-touch page faults per world here.
+    btDefaultCollisionConstructionInfo pools;
+    pools.m_defaultMaxPersistentManifoldPoolSize = kPoolSize;
+    pools.m_defaultMaxCollisionAlgorithmPoolSize = kPoolSize;
+    configuration = std::make_unique<btDefaultCollisionConfiguration>(pools);
     dispatcher = std::make_unique<btCollisionDispatcher>(configuration.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
     solver = std::make_unique<btMultiBodyConstraintSolver>();
