@@ -4,12 +4,17 @@
 #include <algorithm>
 #include <array>
 #include <assimp/Importer.hpp>
+#include <atomic>
 #include <cctype>
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -82,6 +87,7 @@ class Loader {
     }
     scene_ = scene;
     world_.source_path = path_;
+    decode_textures();
     load_materials();
     buckets_.resize(world_.materials.size());
     visit(scene->mRootNode, up_axis_transform(options_.up_axis));
@@ -107,13 +113,76 @@ class Loader {
   }
 
  private:
+  // The base colour texture of a material (glTF's base colour, else the diffuse one), if any.
+  static std::optional<aiString> base_texture(const aiMaterial* am) {
+    aiString tex;
+    if (am->GetTexture(aiTextureType_BASE_COLOR, 0, &tex) == AI_SUCCESS ||
+        am->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) {
+      return tex;
+    }
+    return std::nullopt;
+  }
+  static std::optional<aiString> emissive_texture(const aiMaterial* am) {
+    aiString tex;
+    if (am->GetTexture(aiTextureType_EMISSIVE, 0, &tex) == AI_SUCCESS)
+      return tex;
+    return std::nullopt;
+  }
+
+  // Decodes every texture the materials use into textures_, on this thread and one more: about
+  // 70 ms of decoding for room_corridor's on one core. load_texture() then finds them there. A
+  // texture that cannot be read throws, the first one in material order as when they were
+  // decoded one by one.
+  void decode_textures() {
+    std::vector<std::string> keys;
+    const auto add = [&](const std::optional<aiString>& ref) {
+      if (ref && std::find(keys.begin(), keys.end(), ref->C_Str()) == keys.end())
+        keys.emplace_back(ref->C_Str());
+    };
+    for (unsigned i = 0; i < scene_->mNumMaterials; ++i) {
+      add(base_texture(scene_->mMaterials[i]));
+      add(emissive_texture(scene_->mMaterials[i]));
+    }
+    std::vector<cv::Mat> decoded(keys.size());
+    std::vector<std::exception_ptr> errors(keys.size());
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+      for (std::size_t i = next++; i < keys.size(); i = next++) {
+        try {
+          decoded[i] = decode_texture(keys[i]);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      }
+    };
+    if (keys.size() > 1) {
+      std::thread helper(work);
+      work();
+      helper.join();
+    } else {
+      work();
+    }
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (errors[i])
+        std::rethrow_exception(errors[i]);
+      textures_[keys[i]] = decoded[i];
+    }
+  }
+
   cv::Mat load_texture(const aiString& ref) {
     const std::string key = ref.C_Str();
     if (auto it = textures_.find(key); it != textures_.end())
       return it->second;
+    cv::Mat rgb = decode_texture(key);
+    textures_[key] = rgb;
+    return rgb;
+  }
+
+  // Reads and decodes one texture (embedded or a file next to the world) as RGB. Thread-safe.
+  cv::Mat decode_texture(const std::string& key) const {
     cv::Mat bgr;
     std::string source;
-    if (const aiTexture* embedded = scene_->GetEmbeddedTexture(ref.C_Str())) {
+    if (const aiTexture* embedded = scene_->GetEmbeddedTexture(key.c_str())) {
       source = path_ + " (embedded texture " + key + ")";
       if (embedded->mHeight == 0) {
         const cv::Mat bytes(1, static_cast<int>(embedded->mWidth), CV_8UC1,
@@ -141,7 +210,6 @@ class Loader {
     }
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-    textures_[key] = rgb;
     return rgb;
   }
 
@@ -157,11 +225,8 @@ class Loader {
           am->Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS) {
         m.base_color = {color.r, color.g, color.b};
       }
-      aiString tex;
-      if (am->GetTexture(aiTextureType_BASE_COLOR, 0, &tex) == AI_SUCCESS ||
-          am->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == AI_SUCCESS) {
-        m.base_color_texture = load_texture(tex);
-      }
+      if (const std::optional<aiString> tex = base_texture(am))
+        m.base_color_texture = load_texture(*tex);
       aiColor3D emissive(0, 0, 0);
       if (am->Get(AI_MATKEY_COLOR_EMISSIVE, emissive) == AI_SUCCESS) {
         m.emissive = {emissive.r, emissive.g, emissive.b};
@@ -169,9 +234,8 @@ class Loader {
       float strength = 1.0f;
       if (am->Get(AI_MATKEY_EMISSIVE_INTENSITY, strength) == AI_SUCCESS)
         m.emissive *= strength;
-      if (am->GetTexture(aiTextureType_EMISSIVE, 0, &tex) == AI_SUCCESS) {
-        m.emissive_texture = load_texture(tex);
-      }
+      if (const std::optional<aiString> tex = emissive_texture(am))
+        m.emissive_texture = load_texture(*tex);
       // glTF materials are single-sided unless marked doubleSided. Other formats have no such
       // flag that assimp reports reliably: their triangles are drawn from both sides.
       int two_sided = 0;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -254,6 +255,53 @@ TEST(WorldLoader, MissingFilesNameTheFile) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("corrupt.glb"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WorldLoader, TexturesAreDecodedOnceAndTheFirstBadOneIsNamed) {
+  const auto dir = test::test_dir("many_textures");
+  std::filesystem::create_directories(dir);
+  for (int i = 0; i < 4; ++i) {
+    cv::Mat bgr(16, 8, CV_8UC3, cv::Scalar(10 * i, 20 * i, 30 * i));
+    cv::imwrite((dir / ("t" + std::to_string(i) + ".png")).string(), bgr);
+  }
+  std::ofstream(dir / "broken.png") << "not a PNG";
+  const std::vector<ObjQuad> quads = {ObjQuad{"a", "m0", {0, 0, 0}, {1, 0, 0}, {0, 0, 1}},
+                                      ObjQuad{"b", "m1", {1, 0, 0}, {1, 0, 0}, {0, 0, 1}},
+                                      ObjQuad{"c", "m2", {2, 0, 0}, {1, 0, 0}, {0, 0, 1}},
+                                      ObjQuad{"d", "m3", {3, 0, 0}, {1, 0, 0}, {0, 0, 1}},
+                                      ObjQuad{"e", "m4", {4, 0, 0}, {1, 0, 0}, {0, 0, 1}}};
+  // Five materials on four textures: m4 reuses m1's, and shares its pixels.
+  const std::string good = test::write_obj(
+      dir, "good", quads,
+      {ObjMaterial{"m0", {1, 1, 1}, "t0.png"}, ObjMaterial{"m1", {1, 1, 1}, "t1.png"},
+       ObjMaterial{"m2", {1, 1, 1}, "t2.png"}, ObjMaterial{"m3", {1, 1, 1}, "t3.png"},
+       ObjMaterial{"m4", {1, 1, 1}, "t1.png"}});
+  const world::World w = world::load_world(good);
+  std::map<std::string, const world::Material*> by_name;
+  for (const world::Material& m : w.materials)
+    by_name[m.name] = &m;
+  for (int i = 0; i < 4; ++i) {
+    const world::Material& m = *by_name.at("m" + std::to_string(i));
+    ASSERT_EQ(m.base_color_texture.size(), cv::Size(8, 16)) << m.name;
+    // RGB: red is the third channel written above.
+    EXPECT_EQ(m.base_color_texture.at<cv::Vec3b>(0, 0), cv::Vec3b(30 * i, 20 * i, 10 * i))
+        << m.name;
+  }
+  EXPECT_EQ(by_name.at("m4")->base_color_texture.data, by_name.at("m1")->base_color_texture.data);
+
+  // The first texture that cannot be read, in material order, is the one named.
+  const std::string bad = test::write_obj(
+      dir, "bad", quads,
+      {ObjMaterial{"m0", {1, 1, 1}, "t0.png"}, ObjMaterial{"m1", {1, 1, 1}, "broken.png"},
+       ObjMaterial{"m2", {1, 1, 1}, "t2.png"}, ObjMaterial{"m3", {1, 1, 1}, "missing.png"},
+       ObjMaterial{"m4", {1, 1, 1}, "t3.png"}});
+  try {
+    (void)world::load_world(bad);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.png"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cannot decode texture"), std::string::npos) << e.what();
   }
 }
 
