@@ -130,7 +130,7 @@ class Loader {
   }
 
   // Decodes every texture the materials use into textures_, on this thread and one more: about
-  // 70 ms of decoding for room_corridor's on one core. load_texture() then finds them there. A
+  // 70 ms of decoding for room_corridor's on one core; load_texture() looks them up. A
   // texture that cannot be read throws, the first one in material order as when they were
   // decoded one by one.
   void decode_textures() {
@@ -169,14 +169,8 @@ class Loader {
     }
   }
 
-  cv::Mat load_texture(const aiString& ref) {
-    const std::string key = ref.C_Str();
-    if (auto it = textures_.find(key); it != textures_.end())
-      return it->second;
-    cv::Mat rgb = decode_texture(key);
-    textures_[key] = rgb;
-    return rgb;
-  }
+  // A texture of a material, decoded by decode_textures().
+  const cv::Mat& load_texture(const aiString& ref) const { return textures_.at(ref.C_Str()); }
 
   // Reads and decodes one texture (embedded or a file next to the world) as RGB. Thread-safe.
   cv::Mat decode_texture(const std::string& key) const {
