@@ -8,7 +8,43 @@
 #include "core/error.hpp"
 #include "tools/minav/command.hpp"
 
+#include <malloc.h>
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
+
+namespace {
+
+// The main thread's heap on transparent huge pages. A page fault is expensive on the virtual
+// machine this testbed is measured on (11-16 us per 4 kB page; a 2 MB page costs 0.3 us per 4 kB
+// of it once the machine has used that memory before, up to 15 us the first time), and the main
+// thread allocates the world's textures, llvmpipe's copies of them and its
+// scenes, and the physics worlds. So: every allocation of the main thread's heap comes from the
+// heap (no separate mappings), the heap keeps what is freed, and its first gigabyte, reserved
+// here once (address space only: a page is backed when first written), is advised for huge pages.
+// Without transparent huge pages the advice does nothing. The other threads keep their own heaps:
+// one heap for all slowed the repeat in trials.
+void heap_on_huge_pages() {
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
+  constexpr std::size_t kReserved = std::size_t{1} << 30;
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+  void* block = std::malloc(kReserved);
+  if (block == nullptr)
+    return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t last = (begin + kReserved) & ~(kHugePage - 1);
+  (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  std::free(block);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  heap_on_huge_pages();
   // The run spreads its own work over the cores (mapping thread, paired registrations, the
   // renderer's threads); OpenCV's pool on top only spun its idle workers against them.
   cv::setNumThreads(1);
