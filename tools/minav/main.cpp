@@ -19,18 +19,19 @@ namespace {
 // The main thread's heap on transparent huge pages. A page fault is expensive on the virtual
 // machine this testbed is measured on (11-16 us per 4 kB page; a 2 MB page costs 0.3 us per 4 kB
 // of it once the machine has used that memory before, up to 15 us the first time), and the main
-// thread allocates the world's textures, llvmpipe's copies of them and its
-// scenes, and the physics worlds. So: every allocation of the main thread's heap comes from the
-// heap (no separate mappings), the heap keeps what is freed, and its first gigabyte, reserved
-// here once (address space only: a page is backed when first written), is advised for huge pages.
-// Without transparent huge pages the advice does nothing. The other threads keep their own heaps:
-// one heap for all slowed the repeat in trials.
+// thread allocates the world's textures, llvmpipe's copies of them and its scenes, and the
+// physics worlds: 57 MB of huge pages on room_corridor. So the main heap's next 64 MB are
+// reserved here once (address space only: a page is backed when first written) and advised for
+// huge pages, and the allocator keeps what is freed (trim threshold) and maps no block on its own
+// (every thread's large blocks come from its heap). The heap grows past the reserve in 64 MB
+// steps on ordinary pages. Without transparent huge pages the advice does nothing. The other
+// threads keep their own heaps: one heap for all slowed the repeat in trials.
 void heap_on_huge_pages() {
+  constexpr std::size_t kReserved = std::size_t{64} << 20;
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  mallopt(M_TOP_PAD, 64 << 20);
-  constexpr std::size_t kReserved = std::size_t{1} << 30;
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+  mallopt(M_TOP_PAD, static_cast<int>(kReserved));
   void* block = std::malloc(kReserved);
   if (block == nullptr)
     return;
