@@ -30,6 +30,29 @@ inline void require_finite(const char* flag, double value) {
   }
 }
 
+/// A CLI11 check that a number lies strictly between lo and hi (CLI::Range includes its ends);
+/// the message names the value and the interval, as CLI::Range's does.
+inline CLI::Validator open_interval(double lo, double hi) {
+  const auto text = [](double v) {
+    std::string s = std::to_string(v);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.')
+      s.pop_back();
+    return s;
+  };
+  const std::string interval = "(" + text(lo) + ", " + text(hi) + ")";
+  return CLI::Validator(
+      [lo, hi, interval](std::string& input) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(input, v))
+          return "Value " + input + " is not a number";
+        if (!(v > lo && v < hi))
+          return "Value " + input + " not in " + interval;
+        return {};
+      },
+      "FLOAT in " + interval);
+}
+
 // Each subcommand lives in its own file and registers itself on the root app.
 Command add_drive_command(CLI::App& root);
 Command add_render_command(CLI::App& root);

@@ -1,5 +1,6 @@
 // minav map: builds a key-image map (section II.C) from a recorded image sequence.
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -93,16 +94,22 @@ Command add_map_command(CLI::App& root) {
       "positions in the given list).");
   app->add_option("images", options->images, "Images in path order");
   app->add_option("--dir", options->dir, "Folder of images, sorted by file name");
-  app->add_option("--every", options->every, "Use every N-th image (default 1)");
+  app->add_option("--every", options->every, "Use every N-th image (default 1)")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   app->add_option("--out", options->out, "Map folder to write")->required();
   app->add_option("--hfov-deg", options->hfov_deg,
                   "Horizontal field of view of the camera, degrees (default 60)");
+  // The ranges of MappingParameters::validate(), checked here so that an error names the flag.
   app->add_option("--nmi-threshold", options->mapping.nmi_threshold,
-                  "New key image below this registered normalized MI (default 0.45)");
+                  "New key image below this registered normalized MI (default 0.45)")
+      ->check(open_interval(0.0, 1.0));
   app->add_option("--max-heading-deg", options->mapping.max_heading_change_deg,
-                  "New key image when atan(|tx|/fx) exceeds this, degrees (default 3)");
-  app->add_option("--bins", options->mapping.bins, "MI histogram bins (default 8)");
-  app->add_option("--levels", options->mapping.levels, "Registration pyramid levels (default 3)");
+                  "New key image when atan(|tx|/fx) exceeds this, degrees (default 3)")
+      ->check(open_interval(0.0, 90.0));
+  app->add_option("--bins", options->mapping.bins, "MI histogram bins (default 8)")
+      ->check(CLI::Range(2, 64));
+  app->add_option("--levels", options->mapping.levels, "Registration pyramid levels (default 3)")
+      ->check(CLI::Range(1, 8));
   return Command{app, [options] { return run_map(*options); }};
 }
 

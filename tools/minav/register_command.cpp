@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <string>
@@ -109,15 +110,18 @@ Command add_register_command(CLI::App& root) {
   app->add_option("A", args->current, "Current image (any format OpenCV reads; read as 8-bit gray)")
       ->required();
   app->add_option("B", args->reference, "Reference image, same size as A")->required();
-  app->add_option("--bins", args->bins, "Histogram bins N_c (2..64)")->capture_default_str();
+  app->add_option("--bins", args->bins, "Histogram bins N_c")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 64));
   app->add_option("--levels", args->levels,
                   "Pyramid levels; the last refinement is at full resolution")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
   app->add_flag("--coarse", args->coarse,
                 "Coarse mode (switching): 4 iterations per level, no search, from zero");
   app->add_option("--repeat", args->repeat, "Time N registrations and report the median")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   return Command{app, [args]() { return run_register(*args); }};
 }
 

@@ -183,6 +183,10 @@ TEST(ScenarioOverrides, ErrorsNameTheOverride) {
             "--set repeat.speed_mps: expected a number, got 'fast'");
   EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.speed_mps=-1")}),
             "--set repeat.speed_mps: -1 is out of range (expected > 0 and <= 1.5)");
+  // The range the MI histograms support (above it the navigation itself refused, naming no
+  // scenario key).
+  EXPECT_EQ(error_of(kMinimal, {parse_override("navigation.bins=65")}),
+            "--set navigation.bins: 65 is out of range (expected >= 2 and <= 64)");
   EXPECT_EQ(
       error_of(kMinimal, {parse_override("repeat.sped_mps=1")})
           .rfind(
