@@ -535,6 +535,9 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
 
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<ScenarioOverride>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(where_what(file.string(), "is a directory (expected a scenario YAML file)"));
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw InputError(where_what(file.string(), "cannot open the scenario file"));

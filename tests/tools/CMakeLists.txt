@@ -28,6 +28,8 @@ minav_validate_test(bad_set 2 ARGS scenarios/room.yaml --set repeat.speed_mps=fa
   STDERR "--set repeat.speed_mps: expected a number, got 'fast'")
 minav_validate_test(missing_world 2 ARGS tests/tools/data/missing_world.yaml --check-files
   STDERR "scenario 'missing_world': world file .*tests/tools/data/nowhere.glb does not exist")
+minav_validate_test(directory 2 ARGS scenarios
+  STDERR "scenarios: is a directory \\(expected a scenario YAML file\\)")
 minav_validate_test(fields 0 ARGS --fields STDOUT "\\| `repeat.lost_timeout_s` \\| number")
 minav_validate_test(short_path 2 ARGS scenarios/room.yaml
   --set "teach.waypoints=[[1, 1.5], [1.01, 1.5]]"
