@@ -58,6 +58,10 @@ void MiComparatorOptions::validate() const {
     throw InputError("mi.omega_level: expected -1 (coarsest) or a value in [0, 8], got " +
                      std::to_string(omega_level));
   }
+  if (worker_spin.count() < 0) {
+    throw InputError("mi.worker_spin: expected a duration >= 0 us, got " +
+                     std::to_string(worker_spin.count()));
+  }
   try {
     fine.validate();
     coarse.validate();
@@ -448,7 +452,7 @@ void MiComparator::run_pair(bool parallel, First&& first, Second&& second) {
     return;
   }
   if (!worker_)
-    worker_ = std::make_unique<internal::TaskThread>();
+    worker_ = std::make_unique<internal::TaskThread>(options_.worker_spin);
   worker_->start(std::forward<First>(first));
   // The worker's task uses lane 1 and its key: wait for it even when this side throws.
   try {

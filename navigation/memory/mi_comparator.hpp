@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <deque>
 #include <memory>
@@ -88,6 +89,11 @@ struct MiComparatorOptions {
   /// neither depends on the other, compare_all() in fine mode shares the key images between two
   /// threads (the results are the same bits either way).
   bool parallel_pairs = true;
+  /// How long the second thread of parallel_pairs polls for its next task, and a caller polls
+  /// for its result, before sleeping (internal::TaskThread). Polling saves the tens of
+  /// microseconds of a wake-up on a virtual machine when hand-overs come in bursts and a core is
+  /// free; 0 always sleeps, which spares the CPU where every core is busy.
+  std::chrono::microseconds worker_spin{200};
 
   /// The default `track` options: fine() with a +-24 x +-8 px search and a 0.05 px tolerance.
   [[nodiscard]] static RegistrationOptions tracking();

@@ -20,6 +20,14 @@ navigation::MiComparatorOptions comparator_options(const engine::Scenario& scena
   return options;
 }
 
+// The mapping runs beside the teach's renderer and physics, which keep both cores busy: its
+// second thread sleeps between tasks instead of polling.
+navigation::MiComparatorOptions mapping_comparator_options(const engine::Scenario& scenario) {
+  navigation::MiComparatorOptions options = comparator_options(scenario);
+  options.worker_spin = std::chrono::microseconds{0};
+  return options;
+}
+
 const char* selection_detail(navigation::SelectionReason reason) {
   switch (reason) {
     case navigation::SelectionReason::kFirst:
@@ -82,8 +90,8 @@ constexpr std::size_t kQueuedFrames = 32;
 
 MappingSink::MappingSink(const engine::Scenario& scenario)
     : camera_(camera_intrinsics(scenario.camera)),
-      comparator_(
-          std::make_unique<navigation::MiComparator>(camera_, comparator_options(scenario))),
+      comparator_(std::make_unique<navigation::MiComparator>(camera_,
+                                                             mapping_comparator_options(scenario))),
       selector_(std::in_place, mapping_parameters(scenario), camera_, *comparator_),
       worker_([this] { work(); }) {}
 

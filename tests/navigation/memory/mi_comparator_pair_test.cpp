@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -150,6 +151,22 @@ TEST(MiComparatorPairs, MappingInPairsSelectsTheSameKeyImages) {
   // same maximum, reached along another path.
   for (std::size_t k = 0; k < single.size(); ++k)
     EXPECT_NEAR(paired[k].nmi, single[k].nmi, 1e-3) << "frame " << k;
+}
+
+TEST(MiComparatorPairs, ASleepingWorkerGivesTheBitsOfAPollingOne) {
+  // The teach's mapping runs its second thread without polling (worker_spin 0).
+  const PanoramaViews views;
+  std::vector<SelectionRecord> polling, sleeping;
+  MiComparatorOptions options;
+  options.worker_spin = std::chrono::microseconds{0};
+  const KeyImageMap a = select_on_path(views, MiComparatorOptions{}, true, polling);
+  const KeyImageMap b = select_on_path(views, options, true, sleeping);
+  EXPECT_EQ(b.key_frames(), a.key_frames());
+  ASSERT_EQ(sleeping.size(), polling.size());
+  for (std::size_t k = 0; k < polling.size(); ++k) {
+    EXPECT_EQ(sleeping[k].nmi, polling[k].nmi) << "frame " << k;
+    EXPECT_EQ(sleeping[k].heading_change_deg, polling[k].heading_change_deg) << "frame " << k;
+  }
 }
 
 TEST(MiComparatorPairs, RegistrationsEndingAtHalfResolutionMeasureTheSameMi) {
