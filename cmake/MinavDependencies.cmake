@@ -2,6 +2,8 @@
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 
 if(MINAV_BUILD_SIMULATOR)
   # Bullet in double precision (Debian ships both builds; the -float64 libraries need

@@ -5,7 +5,7 @@
 include(CMakePackageConfigHelpers)
 
 set(MINAV_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/minav)
-set(_minav_install_targets minav_core minav_navigation)
+set(_minav_install_targets minav_core minav_image_io minav_navigation)
 
 install(TARGETS ${_minav_install_targets} EXPORT minavTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

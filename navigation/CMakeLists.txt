@@ -8,7 +8,7 @@ target_include_directories(minav_navigation PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/minav>)
 find_package(Threads REQUIRED)
 target_link_libraries(minav_navigation PUBLIC minav_core Eigen3::Eigen opencv_core opencv_imgproc
-  Threads::Threads PRIVATE opencv_imgcodecs)
+  Threads::Threads PRIVATE minav_image_io)
 minav_target(minav_navigation)
 
 # Each topic folder adds its sources with target_sources(minav_navigation PRIVATE ...).

@@ -7,7 +7,8 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libbullet-dev libosmesa6-dev libegl-dev libgl-dev libopencv-dev libeigen3-dev libassimp-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libpng-dev
+  libjpeg-dev
   python3 python3-matplotlib python3-numpy
 )
 for arg in "$@"; do

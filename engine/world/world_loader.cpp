@@ -9,7 +9,6 @@
 #include <exception>
 #include <filesystem>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/image_file.hpp"
 #include "core/log.hpp"
 #include "engine/world/person_mesh.hpp"
 #include "engine/world/subdivide.hpp"
@@ -179,9 +179,9 @@ class Loader {
     if (const aiTexture* embedded = scene_->GetEmbeddedTexture(key.c_str())) {
       source = path_ + " (embedded texture " + key + ")";
       if (embedded->mHeight == 0) {
-        const cv::Mat bytes(1, static_cast<int>(embedded->mWidth), CV_8UC1,
-                            const_cast<aiTexel*>(embedded->pcData));
-        bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
+        bgr = io::decode_image(
+            {reinterpret_cast<const std::uint8_t*>(embedded->pcData), embedded->mWidth},
+            io::ImageMode::kColor);
       } else {
         // Raw ARGB8888 texels (aiTexel is b, g, r, a).
         const cv::Mat bgra(static_cast<int>(embedded->mHeight), static_cast<int>(embedded->mWidth),
@@ -197,7 +197,7 @@ class Loader {
         throw InputError(
             where_what(source, "cannot read texture (referenced by " + path_ + "): no such file"));
       }
-      bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
+      bgr = io::read_image(file, io::ImageMode::kColor);
     }
     if (bgr.empty()) {
       throw InputError(where_what(source, "cannot decode texture (not a readable image)"));

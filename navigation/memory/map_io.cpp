@@ -4,12 +4,12 @@
 
 #include <cstdio>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/image_file.hpp"
 
 namespace minav::navigation {
 namespace {
@@ -138,14 +138,9 @@ void save_map(const KeyImageMap& map, const std::filesystem::path& folder) {
     const KeyImage& key = map.key_images[k];
     const std::string name = key_file_name(k);
     const std::filesystem::path image_path = folder / name;
-    bool written = false;
-    try {
-      written = cv::imwrite(image_path.string(), key.image);
-    } catch (const cv::Exception&) {
-      written = false;
-    }
-    if (!written)
-      throw InputError(where_what(image_path.string(), "cannot write the key image"));
+    std::string why;
+    if (!io::write_image(image_path, key.image, &why))
+      throw InputError(where_what(image_path.string(), "cannot write the key image: " + why));
     out << YAML::BeginMap;
     out << YAML::Key << "file" << YAML::Value << name;
     out << YAML::Key << "source_frame" << YAML::Value << key.source_frame;
@@ -234,7 +229,7 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
     if (!std::filesystem::is_regular_file(image_path)) {
       r.fail(node["file"], path + ".file", "missing image " + image_path.string());
     }
-    key.image = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+    key.image = io::read_image(image_path, io::ImageMode::kUnchanged);
     if (key.image.empty()) {
       r.fail(node["file"], path + ".file", "cannot read image " + image_path.string());
     }

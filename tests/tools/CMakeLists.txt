@@ -133,3 +133,11 @@ add_dependencies(tools_render_command_test minav)
 minav_add_test(cli_map_localize_test SOURCES map_localize_cli_test.cpp
   LIBS minav_navigation opencv_imgcodecs nlohmann_json::nlohmann_json)
 add_dependencies(cli_map_localize_test minav)
+
+# Formats other than PNG and JPEG go through OpenCV's imgcodecs, loaded at run time.
+add_test(NAME cli.image_formats.bmp_through_imgcodecs
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav>
+    -DWORLD=${PROJECT_SOURCE_DIR}/worlds/room/room.glb
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bmp_formats
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/fallback_codecs.cmake)
+set_tests_properties(cli.image_formats.bmp_through_imgcodecs PROPERTIES LABELS unit)

@@ -15,5 +15,5 @@ add_executable(minav
 target_compile_definitions(minav PRIVATE MINAV_PLOT_DIR="${PROJECT_SOURCE_DIR}/tools/plot")
 target_include_directories(minav PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(minav PRIVATE minav_engine minav_navigation CLI11::CLI11
-  nlohmann_json::nlohmann_json opencv_imgcodecs)
+  nlohmann_json::nlohmann_json minav_image_io)
 minav_target(minav)

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <opencv2/imgcodecs.hpp>
 #include <set>
 
 #include "core/error.hpp"
+#include "core/image_file.hpp"
 
 namespace minav::cli {
 
@@ -36,12 +36,7 @@ cv::Mat read_gray(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) {
     throw InputError(where_what(file.string(), "no such image file"));
   }
-  cv::Mat image;
-  try {
-    image = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-    image.release();
-  }
+  const cv::Mat image = io::read_image(file, io::ImageMode::kGray);
   if (image.empty())
     throw InputError(where_what(file.string(), "cannot read the image"));
   return image;

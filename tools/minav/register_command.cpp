@@ -3,12 +3,12 @@
 #include <chrono>
 #include <filesystem>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/image_file.hpp"
 #include "navigation/mi/mutual_information.hpp"
 #include "navigation/registration/registration.hpp"
 #include "tools/minav/command.hpp"
@@ -32,12 +32,7 @@ cv::Mat load_gray(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(where_what(path, "no such file"));
   }
-  cv::Mat img;
-  try {
-    img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-    img.release();
-  }
+  const cv::Mat img = io::read_image(path, io::ImageMode::kGray);
   if (img.empty())
     throw InputError(where_what(path, "cannot read the image"));
   return img;

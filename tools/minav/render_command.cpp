@@ -1,12 +1,14 @@
 // `minav render WORLD_FILE --pose x,y,yaw_deg --out img.png`: what the robot camera sees there.
 #include <cmath>
 #include <numbers>
-#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <sstream>
 #include <string>
 
+#include <opencv2/core.hpp>
+
 #include "core/error.hpp"
+#include "core/image_file.hpp"
 #include "engine/render/camera.hpp"
 #include "engine/render/camera_effects.hpp"
 #include "engine/render/image_stats.hpp"
@@ -110,14 +112,9 @@ int run_render(const RenderArgs& a) {
   // Camera effects (off unless asked for) draw from one seeded generator.
   std::mt19937_64 rng(a.seed);
   render::apply_camera_effects(image, a.effects, rng);
-  bool written = false;
-  try {
-    written = cv::imwrite(a.out, image);
-  } catch (const cv::Exception& e) {
-    throw InputError(where_what(a.out, std::string("cannot write image: ") + e.what()));
-  }
-  if (!written)
-    throw InputError(where_what(a.out, "cannot write image"));
+  std::string why;
+  if (!io::write_image(a.out, image, &why))
+    throw InputError(where_what(a.out, "cannot write image: " + why));
   nlohmann::ordered_json j;
   j["out"] = a.out;
   j["world"] = a.world_file;

@@ -1,0 +1,157 @@
+// minav's image files give the pixels of OpenCV's imgcodecs, which the tests (only) link.
+#include "core/image_file.hpp"
+
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+
+#include <assimp/Importer.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
+
+namespace minav::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kData = fs::path(MINAV_SOURCE_DIR) / "tests" / "data";
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(MINAV_BINARY_DIR) / "test_scratch" / "image_file";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+int cv_flag(ImageMode mode) {
+  switch (mode) {
+    case ImageMode::kGray:
+      return cv::IMREAD_GRAYSCALE;
+    case ImageMode::kColor:
+      return cv::IMREAD_COLOR;
+    case ImageMode::kUnchanged:
+      break;
+  }
+  return cv::IMREAD_UNCHANGED;
+}
+
+void expect_same_pixels(const cv::Mat& a, const cv::Mat& b, const std::string& what) {
+  ASSERT_FALSE(b.empty()) << what;
+  ASSERT_FALSE(a.empty()) << what;
+  ASSERT_EQ(a.type(), b.type()) << what;
+  ASSERT_EQ(a.size(), b.size()) << what;
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << what;
+}
+
+std::vector<std::uint8_t> file_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+constexpr ImageMode kModes[] = {ImageMode::kGray, ImageMode::kColor, ImageMode::kUnchanged};
+
+TEST(ImageFile, ReadsTheTestPhotosAsImreadDoes) {
+  for (const char* name :
+       {"photo_coffee.png", "small_coffee_64x48.png", "uniform_gray_coffee_size.png"}) {
+    for (const ImageMode mode : kModes) {
+      expect_same_pixels(read_image(kData / name, mode),
+                         cv::imread((kData / name).string(), cv_flag(mode)),
+                         std::string(name) + " mode " + std::to_string(cv_flag(mode)));
+    }
+  }
+}
+
+TEST(ImageFile, DecodesTheWorldsTexturesAsImdecodeDoes) {
+  // The shipped worlds embed their textures as JPEG.
+  int decoded = 0;
+  for (const char* world : {"room", "corridor", "room_corridor", "corridor_windows"}) {
+    Assimp::Importer importer;
+    const fs::path file =
+        fs::path(MINAV_SOURCE_DIR) / "worlds" / world / (std::string(world) + ".glb");
+    const aiScene* scene = importer.ReadFile(file.string(), 0);
+    ASSERT_NE(scene, nullptr) << file;
+    for (unsigned t = 0; t < scene->mNumTextures; ++t) {
+      const aiTexture* texture = scene->mTextures[t];
+      ASSERT_EQ(texture->mHeight, 0u) << "compressed texture expected";
+      const auto* data = reinterpret_cast<const std::uint8_t*>(texture->pcData);
+      const std::vector<std::uint8_t> bytes(data, data + texture->mWidth);
+      for (const ImageMode mode : {ImageMode::kColor, ImageMode::kGray}) {
+        expect_same_pixels(decode_image(bytes, mode), cv::imdecode(bytes, cv_flag(mode)),
+                           std::string(world) + " texture " + std::to_string(t));
+      }
+      ++decoded;
+    }
+  }
+  EXPECT_GT(decoded, 40);
+}
+
+TEST(ImageFile, DecodesEveryPngLayoutAsImreadDoes) {
+  cv::RNG rng(7);
+  cv::Mat gray(37, 53, CV_8UC1), bgr(37, 53, CV_8UC3), bgra(37, 53, CV_8UC4);
+  cv::Mat gray16(37, 53, CV_16UC1), bgr16(37, 53, CV_16UC3);
+  for (cv::Mat* m : {&gray, &bgr, &bgra, &gray16, &bgr16})
+    rng.fill(*m, cv::RNG::UNIFORM, 0, m->depth() == CV_8U ? 256 : 65536);
+  int k = 0;
+  for (const cv::Mat* m : {&gray, &bgr, &bgra, &gray16, &bgr16}) {
+    const fs::path file = scratch("layout_" + std::to_string(k++) + ".png");
+    ASSERT_TRUE(cv::imwrite(file.string(), *m));
+    for (const ImageMode mode : kModes) {
+      expect_same_pixels(read_image(file, mode), cv::imread(file.string(), cv_flag(mode)),
+                         file.string() + " mode " + std::to_string(cv_flag(mode)));
+    }
+  }
+}
+
+TEST(ImageFile, WritesPngsThatReadBackAndMatchImwrite) {
+  // A photo: its runs and smooth areas exercise the encoder's settings (noise does not).
+  const cv::Mat bgr = cv::imread((kData / "photo_coffee.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat gray = cv::imread((kData / "photo_coffee.png").string(), cv::IMREAD_GRAYSCALE);
+  for (const cv::Mat* m : {&gray, &bgr}) {
+    const fs::path mine = scratch("written.png");
+    const fs::path theirs = scratch("imwrite.png");
+    std::string why;
+    ASSERT_TRUE(write_image(mine, *m, &why)) << why;
+    ASSERT_TRUE(cv::imwrite(theirs.string(), *m));
+    expect_same_pixels(cv::imread(mine.string(), cv::IMREAD_UNCHANGED), *m, "read back");
+    // The same encoder settings as imwrite's defaults: the same file.
+    EXPECT_EQ(file_bytes(mine), file_bytes(theirs));
+  }
+}
+
+TEST(ImageFile, OtherFormatsGoThroughImgcodecs) {
+  cv::Mat bgr(20, 30, CV_8UC3);
+  cv::RNG(5).fill(bgr, cv::RNG::UNIFORM, 0, 256);
+  const fs::path bmp = scratch("other.bmp");
+  std::string why;
+  ASSERT_TRUE(write_image(bmp, bgr, &why)) << why;
+  expect_same_pixels(cv::imread(bmp.string(), cv::IMREAD_COLOR), bgr, "bmp written");
+  for (const ImageMode mode : kModes)
+    expect_same_pixels(read_image(bmp, mode), cv::imread(bmp.string(), cv_flag(mode)), "bmp read");
+}
+
+TEST(ImageFile, BadInputGivesNoImage) {
+  const std::vector<std::uint8_t> none;
+  EXPECT_TRUE(decode_image(none, ImageMode::kColor).empty());
+  const std::vector<std::uint8_t> text{'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'a', 'g', 'e'};
+  EXPECT_TRUE(decode_image(text, ImageMode::kColor).empty());
+  // A PNG and a JPEG cut short.
+  std::vector<std::uint8_t> png = file_bytes(kData / "photo_coffee.png");
+  png.resize(png.size() / 2);
+  EXPECT_TRUE(decode_image(png, ImageMode::kGray).empty());
+  std::vector<std::uint8_t> jpeg;
+  ASSERT_TRUE(cv::imencode(".jpg", cv::Mat(32, 32, CV_8UC3, cv::Scalar(10, 200, 30)), jpeg));
+  jpeg.resize(20);  // inside its header
+  EXPECT_TRUE(decode_image(jpeg, ImageMode::kColor).empty());
+  EXPECT_TRUE(read_image(scratch("missing.png"), ImageMode::kGray).empty());
+  std::string why;
+  EXPECT_FALSE(write_image(scratch("no_dir") / "x.png", cv::Mat(4, 4, CV_8UC1), &why));
+  EXPECT_FALSE(why.empty());
+  EXPECT_FALSE(write_image(scratch("float.png"), cv::Mat(4, 4, CV_32FC1), &why));
+  EXPECT_EQ(why, "expected an 8-bit gray or BGR image");
+}
+
+}  // namespace
+}  // namespace minav::io
