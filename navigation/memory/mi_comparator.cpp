@@ -109,6 +109,8 @@ MiComparator::MiComparator(const CameraIntrinsics& camera, const MiComparatorOpt
     omega_level_ = std::min(options_.omega_level, coarsest);
   }
   coarse_camera_ = camera_.scaled(std::ldexp(1.0, -coarse_level_));
+  const int finest = std::min(options_.track.finest_level, fine_full_.finest_level);
+  transient_level_ = finest > 0 && finest != omega_level_ ? finest : ReferenceOptions::kNoLevel;
 }
 
 namespace {
@@ -136,7 +138,11 @@ void MiComparator::check_image(const cv::Mat& image, const char* what) const {
 std::shared_ptr<const PreparedKeyImage> MiComparator::prepare(const cv::Mat& image) const {
   check_image(image, "key image");
   // Only the ω level keeps the per-pixel ω derivatives: a third of the memory of a key image.
-  const ReferenceOptions reference_options{options_.bins, options_.levels, omega_level_};
+  // The finest level of the fine and tracking registrations, when above full resolution, keeps
+  // its derivative arrays only while they are in use (add_reference(), compare_all()): 60 % of
+  // the memory of a 640 x 480 key image, and fresh memory is CPU time.
+  ReferenceOptions reference_options{options_.bins, options_.levels, omega_level_};
+  reference_options.transient_level = transient_level_;
   std::optional<ReferenceImage> reduced;
   if (coarse_level_ > 0) {
     const cv::Mat small = reduce(image, coarse_level_);
@@ -164,6 +170,9 @@ void MiComparator::add_reference(std::shared_ptr<const PreparedKeyImage> key) {
         "level or ω level");
   }
   keys_.push_back(Key{std::move(key), std::nullopt, std::nullopt, -1, 1.0, std::nullopt, -1, 0.0});
+  // The mapping registers frames to its newest key image only: the one before is done with.
+  if (keys_.size() >= 2)
+    keys_[keys_.size() - 2].prepared->reference.release_transient_derivatives();
 }
 
 bool MiComparator::accepts(const PreparedKeyImage& key) const {
@@ -535,20 +544,27 @@ std::vector<Comparison> MiComparator::compare_all(RegistrationMode mode) {
   std::vector<Comparison> out(keys_.size());
   // Fine: each start is the key image's own (initial_guess), so the odd key images go to the
   // worker and the even ones stay here. Coarse starts may chain: in order, here.
+  // In fine mode each key image's transient arrays are dropped after its registration (on the
+  // lane that used it): the localization needs them of every key image once.
+  const auto compare_and_release = [&](std::size_t k, Lane& lane) {
+    out[k] = compare_on(k, mode, lane);
+    if (mode == RegistrationMode::kFine)
+      keys_[k].prepared->reference.release_transient_derivatives();
+  };
   if (!options_.parallel_pairs || mode == RegistrationMode::kCoarse || keys_.size() < 2) {
     for (std::size_t k = 0; k < keys_.size(); ++k)
-      out[k] = compare_on(k, mode, lanes_[0]);
+      compare_and_release(k, lanes_[0]);
     return out;
   }
   run_pair(
       true,
       [&] {
         for (std::size_t k = 1; k < keys_.size(); k += 2)
-          out[k] = compare_on(k, mode, lanes_[1]);
+          compare_and_release(k, lanes_[1]);
       },
       [&] {
         for (std::size_t k = 0; k < keys_.size(); k += 2)
-          out[k] = compare_on(k, mode, lanes_[0]);
+          compare_and_release(k, lanes_[0]);
       });
   return out;
 }

@@ -240,6 +240,8 @@ class MiComparator final : public ImageComparator {
   RegistrationOptions zoom_neighbour_;
   CameraIntrinsics coarse_camera_;
   int omega_level_ = 0;  // effective ω level
+  // The key images' transient level (ReferenceOptions::transient_level), set by the constructor.
+  int transient_level_ = ReferenceOptions::kNoLevel;
   bool self_mi_ready_ = false;
   double current_self_mi_ = 0.0;
   long frame_ = -1;

@@ -330,6 +330,11 @@ void ReferenceImage::build(const cv::Mat& reference) {
         "rotation_level: expected -2 (none), -1 (all) or a level in [0, 7], got " +
         std::to_string(options_.rotation_level));
   }
+  if (options_.transient_level != ReferenceOptions::kNoLevel &&
+      (options_.transient_level < 1 || options_.transient_level > 7)) {
+    throw std::invalid_argument("transient_level: expected -2 (none) or a level in [1, 7], got " +
+                                std::to_string(options_.transient_level));
+  }
   cv::Mat scaled;
   internal::scale_image(reference, options_.bins, scaled);
   // Extra coarse levels (down to about 96 px wide) serve the exhaustive translation search of the
@@ -345,16 +350,22 @@ void ReferenceImage::build(const cv::Mat& reference) {
   // Level 0's derivatives wait for their first use when they can be rebuilt from its codes alone
   // (the codes are the intensities) and the ω derivatives do not need them now.
   const bool defer = !rotation_at(0) && codes_are_intensities(options_.bins);
+  // The transient level's arrays are rebuilt from level 0's codes as well.
+  const int transient = options_.transient_level;
+  const bool has_transient = transient >= 1 && transient < options_.levels && transient < stored &&
+                             !rotation_at(transient) && codes_are_intensities(options_.bins);
   std::size_t bytes = 0;
   for (int l = 0, w = reference.cols, h = reference.rows; l < stored;
        ++l, w = (w + 1) / 2, h = (h + 1) / 2) {
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    const int arrays = (l == 0 && defer) ? 0 : (rotation_at(l) ? 7 : 5);
+    const int arrays =
+        ((l == 0 && defer) || (has_transient && l == transient)) ? 0 : (rotation_at(l) ? 7 : 5);
     bytes += internal::PixelArena::bytes_for(n, 1) +
              arrays * internal::PixelArena::bytes_for(n, sizeof(float));
   }
   arena_ = internal::PixelArena(bytes);
   deferred_ = defer ? std::make_unique<DeferredDerivatives>() : nullptr;
+  transient_ = has_transient ? std::make_unique<TransientDerivatives>() : nullptr;
   for (int l = 0; l < stored; ++l) {
     if (l > 0) {
       cv::Mat down;
@@ -368,8 +379,8 @@ void ReferenceImage::build(const cv::Mat& reference) {
     level.code = arena_.take<uint8_t>(n);
     const float* v = scaled.ptr<float>(0);
     make_codes(level, v, options_.bins);
-    if (l == 0 && defer)
-      continue;  // no rotation arrays at level 0 either (rotation_at(0) is false)
+    if ((l == 0 && defer) || (has_transient && l == transient))
+      continue;  // no rotation arrays there either (rotation_at() is false)
     take_derivative_arrays(level, arena_);
     derivatives(level, v);
     if (rotation_at(l)) {
@@ -417,6 +428,11 @@ void ReferenceImage::build(const cv::Mat& reference) {
 
 const ReferenceImage::Level& ReferenceImage::level(int l) const {
   const Level& lv = levels_.at(static_cast<size_t>(l));
+  if (transient_ && l == options_.transient_level) {
+    const std::lock_guard lock(transient_->mutex);
+    if (!transient_->ready)
+      make_transient_derivatives();
+  }
   if (l == 0 && deferred_) {
     std::call_once(deferred_->once, [&] {
       // The codes of level 0 are its 8-bit intensities (codes_are_intensities), so scaling them
@@ -434,6 +450,45 @@ const ReferenceImage::Level& ReferenceImage::level(int l) const {
     });
   }
   return lv;
+}
+
+void ReferenceImage::make_transient_derivatives() const {
+  // Level 0's codes are its 8-bit intensities (codes_are_intensities): scaled and reduced again
+  // they are the very values build() made the level from.
+  const Level& l0 = levels_.front();
+  const cv::Mat codes(l0.height, l0.width, CV_8UC1, const_cast<uint8_t*>(l0.code.data()));
+  cv::Mat scaled;
+  internal::scale_image(codes, options_.bins, scaled);
+  for (int l = 0; l < options_.transient_level; ++l) {
+    cv::Mat down;
+    cv::pyrDown(scaled, down);
+    scaled = down;
+  }
+  Level& target = const_cast<Level&>(levels_[static_cast<size_t>(options_.transient_level)]);
+  transient_->arena =
+      internal::PixelArena(5 * internal::PixelArena::bytes_for(target.code.size(), sizeof(float)));
+  take_derivative_arrays(target, transient_->arena);
+  derivatives(target, scaled.ptr<float>(0));
+  transient_->ready = true;
+}
+
+bool ReferenceImage::transient_derivatives_ready() const {
+  if (!transient_)
+    return false;
+  const std::lock_guard lock(transient_->mutex);
+  return transient_->ready;
+}
+
+void ReferenceImage::release_transient_derivatives() const {
+  if (!transient_)
+    return;
+  const std::lock_guard lock(transient_->mutex);
+  if (!transient_->ready)
+    return;
+  Level& target = const_cast<Level&>(levels_[static_cast<size_t>(options_.transient_level)]);
+  target.gx = target.gy = target.gxx = target.gxy = target.gyy = {};
+  transient_->arena = internal::PixelArena();
+  transient_->ready = false;
 }
 
 bool ReferenceImage::full_resolution_derivatives_ready() const {

@@ -92,6 +92,13 @@ struct ReferenceOptions {
   /// pixel), where rotation_derivatives() can then be evaluated; kAllLevels: every level,
   /// kNoLevel: none.
   int rotation_level = kAllLevels;
+  /// A level in [1, levels) whose five derivative arrays (20 bytes per pixel) are made on first
+  /// use and dropped by ReferenceImage::release_transient_derivatives(), to be made again when
+  /// needed: a key image that registrations read at that level only for a while (the newest key
+  /// image of the mapping, the initial localization) then holds them only meanwhile. kNoLevel:
+  /// none. Ignored where the arrays could not be rebuilt from the codes alone (see
+  /// ReferenceImage::level()) or where the level is the rotation level.
+  int transient_level = kNoLevel;
   static constexpr int kAllLevels = -1;
   static constexpr int kNoLevel = -2;
 };
@@ -175,6 +182,16 @@ class ReferenceImage {
   [[nodiscard]] const Level& level_codes(int l) const { return levels_.at(static_cast<size_t>(l)); }
   /// Whether level 0's derivative arrays exist yet (they are made on first use, see level()).
   [[nodiscard]] bool full_resolution_derivatives_ready() const;
+  /// The transient level (ReferenceOptions::transient_level) in effect, or kNoLevel.
+  [[nodiscard]] int transient_level() const {
+    return transient_ ? options_.transient_level : ReferenceOptions::kNoLevel;
+  }
+  /// Whether the transient level's derivative arrays exist now.
+  [[nodiscard]] bool transient_derivatives_ready() const;
+  /// Drops the transient level's derivative arrays (their memory goes back to the arena cache,
+  /// for the next reference); level() makes them again, the same values. Not while another thread
+  /// uses this reference: a Level it holds would lose its arrays.
+  void release_transient_derivatives() const;
   /// Hessian at alignment of MI(ref, ref(x + delta)) w.r.t. delta (pixels of level l), both
   /// sides binned from the gray codes (exact at level 0 of an 8-bit image). Computed on the
   /// first call for a level (from any thread), then kept: the registration needs it only where
@@ -213,6 +230,14 @@ class ReferenceImage {
     internal::PixelArena arena;
   };
   std::unique_ptr<DeferredDerivatives> deferred_;
+  // The transient level's derivative arrays while they exist (null: no transient level).
+  struct TransientDerivatives {
+    std::mutex mutex;
+    bool ready = false;
+    internal::PixelArena arena;
+  };
+  std::unique_ptr<TransientDerivatives> transient_;
+  void make_transient_derivatives() const;  // with transient_->mutex held
   double self_mi_ = 0.0;
   int search_level_ = 0;
 };

@@ -213,6 +213,12 @@ TEST(MiComparatorPairs, LocalizationEndingAtHalfResolutionRanksKeyImagesAlike) {
   for (std::size_t k = 0; k < prepared.size(); ++k) {
     EXPECT_FALSE(prepared[k]->reference.full_resolution_derivatives_ready())
         << "mapping, key image " << k;
+    // Half resolution, where the mapping's registrations end, is a transient level: a key image
+    // holds its arrays while it is the newest, and the last one, stored at the end of the path,
+    // is never registered to.
+    EXPECT_EQ(prepared[k]->reference.transient_level(), 1);
+    EXPECT_FALSE(prepared[k]->reference.transient_derivatives_ready())
+        << "mapping, key image " << k;
   }
   MiComparatorOptions full_options;
   full_options.fine_min_width_px = 640;
@@ -247,6 +253,8 @@ TEST(MiComparatorPairs, LocalizationEndingAtHalfResolutionRanksKeyImagesAlike) {
   }
   for (std::size_t k = 0; k < prepared.size(); ++k) {
     EXPECT_FALSE(prepared[k]->reference.full_resolution_derivatives_ready())
+        << "localization, key image " << k;
+    EXPECT_FALSE(prepared[k]->reference.transient_derivatives_ready())
         << "localization, key image " << k;
   }
 }

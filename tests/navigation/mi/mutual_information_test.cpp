@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "navigation/mi/kernels.hpp"
+#include "navigation/registration/registration.hpp"
 #include "tests/navigation/photo_pairs.hpp"
 
 namespace minav::navigation {
@@ -334,6 +335,62 @@ TEST(ReferenceImage, FullResolutionDerivativesBuiltOnFirstUseLikeTheOthers) {
     const ReferenceImage r(small, ReferenceOptions{bins, 2, ReferenceOptions::kNoLevel});
     EXPECT_FALSE(r.full_resolution_derivatives_ready()) << "bins " << bins;
   }
+}
+
+TEST(ReferenceImage, TransientLevelIsMadeOnUseDroppedAndMadeAgainWithTheSameBits) {
+  // A transient level's derivative arrays exist only between its first use and a release; made
+  // (from two threads at once) or made again, they hold the bits of a reference that keeps them,
+  // and registrations through it give the same results.
+  const CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, 60.0);
+  const test::PhotoPair p = make_pair(0, 2.0, 1.0);
+  ReferenceOptions options{8, 3, 2};
+  const ReferenceImage kept(p.b, k, options);
+  options.transient_level = 1;
+  const ReferenceImage transient(p.b, k, options);
+  EXPECT_EQ(kept.transient_level(), ReferenceOptions::kNoLevel);
+  EXPECT_EQ(transient.transient_level(), 1);
+  EXPECT_FALSE(transient.transient_derivatives_ready());
+  EXPECT_TRUE(transient.level_codes(1).gx.empty());
+  const auto same_level = [](const ReferenceImage::Level& x, const ReferenceImage::Level& y) {
+    const auto same = [](std::span<const float> a, std::span<const float> b) {
+      return !a.empty() && a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+    };
+    return same(x.gx, y.gx) && same(x.gy, y.gy) && same(x.gxx, y.gxx) && same(x.gxy, y.gxy) &&
+           same(x.gyy, y.gyy);
+  };
+  for (int round = 0; round < 2; ++round) {
+    const ReferenceImage::Level* seen_by_other = nullptr;
+    std::thread other([&] { seen_by_other = &transient.level(1); });
+    const ReferenceImage::Level& lv = transient.level(1);
+    other.join();
+    EXPECT_EQ(seen_by_other, &lv);
+    EXPECT_TRUE(transient.transient_derivatives_ready());
+    EXPECT_TRUE(same_level(lv, kept.level(1))) << "round " << round;
+    const TranslationDerivatives a = transient.translation_derivatives(p.a, 0.5, 0.25, 1);
+    const TranslationDerivatives b = kept.translation_derivatives(p.a, 0.5, 0.25, 1);
+    EXPECT_EQ(a.mi, b.mi);
+    EXPECT_EQ(a.gradient, b.gradient);
+    EXPECT_EQ(a.hessian, b.hessian);
+    transient.release_transient_derivatives();
+    EXPECT_FALSE(transient.transient_derivatives_ready());
+    EXPECT_TRUE(transient.level_codes(1).gx.empty());
+  }
+  // A registration ending at the transient level makes its arrays; the same result.
+  RegistrationOptions fine = RegistrationOptions::fine();
+  fine.finest_level = 1;
+  const RegistrationResult a = register_translation(p.a, transient, fine, {}, nullptr);
+  const RegistrationResult b = register_translation(p.a, kept, fine, {}, nullptr);
+  EXPECT_EQ(a.tx, b.tx);
+  EXPECT_EQ(a.ty, b.ty);
+  EXPECT_EQ(a.mi, b.mi);
+  EXPECT_TRUE(transient.transient_derivatives_ready());
+  // Not at level 0, nor at the rotation level (those are no transient level), nor out of range.
+  options.transient_level = 2;
+  EXPECT_EQ(ReferenceImage(p.b, k, options).transient_level(), ReferenceOptions::kNoLevel);
+  options.transient_level = 0;
+  EXPECT_THROW(ReferenceImage(p.b, k, options), std::invalid_argument);
+  options.transient_level = 8;
+  EXPECT_THROW(ReferenceImage(p.b, k, options), std::invalid_argument);
 }
 
 }  // namespace minav::navigation
