@@ -14,8 +14,12 @@ namespace minav::navigation::internal {
 namespace {
 
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
-// Below this a block comes from the allocator: the heap recycles small blocks without faults.
+// From this size a block is mapped on its own.
 constexpr std::size_t kMapThreshold = std::size_t{1} << 20;
+// From this size to kMapThreshold a block is carved from a shared slab on huge pages (below, the
+// heap recycles small blocks without faults).
+constexpr std::size_t kSlabThreshold = std::size_t{128} << 10;
+constexpr std::size_t kSlabChunk = std::size_t{32} << 20;
 
 // Released mappings kept for reuse.
 struct Mapping {
@@ -52,6 +56,52 @@ void give_back(Mapping m) {
   munmap(m.address, m.size);
 }
 
+// Mid-sized blocks: the arrays of a key image once its half-resolution derivatives are made on
+// use (about 0.9 MB at 640 x 480), its reduced copy's. From the heap of the thread that builds
+// them they were fresh 4 kB pages, one page fault each (about 15 us here); carved one after the
+// other from chunks mapped on huge pages, two of them share one fault. Released blocks are kept
+// for blocks of about their size; the chunks stay mapped.
+std::mutex slab_mutex;
+std::byte* slab_next = nullptr;  // guarded by slab_mutex
+std::size_t slab_left = 0;
+std::vector<Mapping> slab_free;
+
+void* slab_take(std::size_t size) {
+  const std::lock_guard lock(slab_mutex);
+  for (std::size_t i = slab_free.size(); i-- > 0;) {
+    if (slab_free[i].size >= size && slab_free[i].size <= size + size / 4) {
+      void* p = slab_free[i].address;
+      slab_free.erase(slab_free.begin() + static_cast<std::ptrdiff_t>(i));
+      return p;
+    }
+  }
+  if (slab_left < size) {
+    void* p = mmap(nullptr, kSlabChunk + kHugePage, PROT_READ | PROT_WRITE,
+                   MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED)
+      return nullptr;
+    const auto base = reinterpret_cast<std::uintptr_t>(p);
+    const std::uintptr_t aligned = (base + kHugePage - 1) & ~(kHugePage - 1);
+    if (aligned > base)
+      munmap(p, aligned - base);
+    if (const std::size_t tail = base + kSlabChunk + kHugePage - (aligned + kSlabChunk); tail > 0)
+      munmap(reinterpret_cast<void*>(aligned + kSlabChunk), tail);
+    (void)madvise(reinterpret_cast<void*>(aligned), kSlabChunk, MADV_HUGEPAGE);
+    // The rest of the chunk before is left unused.
+    slab_next = reinterpret_cast<std::byte*>(aligned);
+    slab_left = kSlabChunk;
+  }
+  void* p = slab_next;
+  slab_next += size;
+  slab_left -= size;
+  return p;
+}
+
+void slab_give_back(void* address, std::size_t size) {
+  const std::lock_guard lock(slab_mutex);
+  slab_free.push_back(Mapping{address, size});
+}
+
 }  // namespace
 
 PixelArena::PixelArena(std::size_t bytes) : size_(bytes) {
@@ -84,6 +134,14 @@ PixelArena::PixelArena(std::size_t bytes) : size_(bytes) {
     // Only advice: without transparent huge pages the block is ordinary memory.
     (void)madvise(mapping_, mapping_size_, MADV_HUGEPAGE);
     data_ = static_cast<std::byte*>(mapping_);
+  } else if (bytes >= kSlabThreshold) {
+    // Whole kAlignment units keep the next block aligned.
+    const std::size_t kept = bytes_for(bytes, 1);
+    void* p = slab_take(kept);
+    if (p == nullptr)
+      throw std::bad_alloc();
+    data_ = static_cast<std::byte*>(p);
+    slab_size_ = kept;
   } else {
     // The kAlignment of the arrays is kept by aligning the start.
     void* p = std::aligned_alloc(kAlignment, bytes_for(bytes, 1));
@@ -102,7 +160,8 @@ PixelArena::PixelArena(PixelArena&& other) noexcept
       size_(std::exchange(other.size_, 0)),
       used_(std::exchange(other.used_, 0)),
       mapping_(std::exchange(other.mapping_, nullptr)),
-      mapping_size_(std::exchange(other.mapping_size_, 0)) {}
+      mapping_size_(std::exchange(other.mapping_size_, 0)),
+      slab_size_(std::exchange(other.slab_size_, 0)) {}
 
 PixelArena& PixelArena::operator=(PixelArena&& other) noexcept {
   if (this != &other) {
@@ -112,6 +171,7 @@ PixelArena& PixelArena::operator=(PixelArena&& other) noexcept {
     used_ = std::exchange(other.used_, 0);
     mapping_ = std::exchange(other.mapping_, nullptr);
     mapping_size_ = std::exchange(other.mapping_size_, 0);
+    slab_size_ = std::exchange(other.slab_size_, 0);
   }
   return *this;
 }
@@ -119,11 +179,13 @@ PixelArena& PixelArena::operator=(PixelArena&& other) noexcept {
 void PixelArena::release() noexcept {
   if (mapping_ != nullptr)
     give_back(Mapping{mapping_, mapping_size_});
+  else if (slab_size_ > 0)
+    slab_give_back(data_, slab_size_);
   else
     std::free(data_);
   data_ = nullptr;
   mapping_ = nullptr;
-  size_ = used_ = mapping_size_ = 0;
+  size_ = used_ = mapping_size_ = slab_size_ = 0;
 }
 
 void* PixelArena::take_bytes(std::size_t bytes) {

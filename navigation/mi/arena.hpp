@@ -9,10 +9,11 @@ namespace minav::navigation::internal {
 /// zeroed: the caller writes every element). A block of a megabyte or more comes from the kernel
 /// directly, aligned to 2 MiB and advised for transparent huge pages: a key image is touched once,
 /// right after it is built, and with 4 kB pages that first touch costs one page fault per 4 kB (a
-/// few thousand per key image at 640 x 480, more than building its arrays). Released blocks are
-/// kept for reuse (a few, up to kCachedBytes), so references built and dropped in a loop do not
-/// fault again. Move-only; the memory never moves, so the spans handed out stay valid when the
-/// arena is moved. Thread-safe.
+/// few thousand per key image at 640 x 480, more than building its arrays); one of 128 kB or more
+/// is carved from shared chunks on huge pages. Released blocks are kept for reuse (mapped ones a
+/// few, up to kCachedBytes; carved ones for blocks of about their size), so references built and
+/// dropped in a loop do not fault again. Move-only; the memory never moves, so the spans handed out
+/// stay valid when the arena is moved. Thread-safe.
 class PixelArena {
  public:
   PixelArena() = default;
@@ -47,8 +48,9 @@ class PixelArena {
   std::byte* data_ = nullptr;
   std::size_t size_ = 0;
   std::size_t used_ = 0;
-  void* mapping_ = nullptr;  // the mmap'd region when the block is one (else data_ is calloc'd)
+  void* mapping_ = nullptr;  // the mmap'd region when the block is one
   std::size_t mapping_size_ = 0;
+  std::size_t slab_size_ = 0;  // the slab block's size when the block is one (else allocated)
 };
 
 }  // namespace minav::navigation::internal

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <utility>
@@ -54,6 +55,40 @@ TEST(PixelArena, ReleasedLargeBlocksAreReused) {
   // A much smaller block does not take a large cached one.
   PixelArena small(std::size_t{2} << 20);
   EXPECT_NE(small.take<std::uint8_t>(std::size_t{2} << 20).data(), first);
+}
+
+TEST(PixelArena, MidSizedBlocksAreAlignedBoundedAndDisjoint) {
+  // 128 kB to 1 MB: carved from shared chunks, one after the other.
+  check_block(640 * 480 / 2);
+  const std::size_t bytes = 300 * 1024;
+  PixelArena a(bytes);
+  PixelArena b(bytes);
+  const std::span<std::uint8_t> x = a.take<std::uint8_t>(bytes);
+  const std::span<std::uint8_t> y = b.take<std::uint8_t>(bytes);
+  EXPECT_TRUE(x.data() + bytes <= y.data() || y.data() + bytes <= x.data());
+  std::fill(x.begin(), x.end(), std::uint8_t{1});
+  std::fill(y.begin(), y.end(), std::uint8_t{2});
+  EXPECT_EQ(x.back(), 1u);
+  EXPECT_EQ(y.front(), 2u);
+}
+
+TEST(PixelArena, ReleasedMidSizedBlocksAreReused) {
+  const std::size_t bytes = 700 * 1024;
+  void* first = nullptr;
+  {
+    PixelArena arena(bytes);
+    first = arena.take<std::uint8_t>(bytes).data();
+  }
+  PixelArena again(bytes);
+  EXPECT_EQ(again.take<std::uint8_t>(bytes).data(), first);
+  // A much smaller one does not take a larger released block.
+  void* second = nullptr;
+  {
+    PixelArena arena(bytes);
+    second = arena.take<std::uint8_t>(bytes).data();
+  }
+  PixelArena small(200 * 1024);
+  EXPECT_NE(small.take<std::uint8_t>(200 * 1024).data(), second);
 }
 
 TEST(PixelArena, EmptyBlockGivesEmptySpans) {
