@@ -435,40 +435,35 @@ const ReferenceImage::Level& ReferenceImage::level(int l) const {
   }
   if (l == 0 && deferred_) {
     std::call_once(deferred_->once, [&] {
-      // The codes of level 0 are its 8-bit intensities (codes_are_intensities), so scaling them
-      // again gives the very values the other levels were built from.
-      Level& target = const_cast<Level&>(lv);  // levels_ is not const; only this once
-      const cv::Mat codes(lv.height, lv.width, CV_8UC1, target.code.data());
-      cv::Mat scaled;
-      internal::scale_image(codes, options_.bins, scaled);
-      const std::size_t n = lv.code.size();
-      deferred_->arena =
-          internal::PixelArena(5 * internal::PixelArena::bytes_for(n, sizeof(float)));
-      take_derivative_arrays(target, deferred_->arena);
-      derivatives(target, scaled.ptr<float>(0));
+      deferred_->arena = rebuild_derivatives(0);
       deferred_->ready.store(true, std::memory_order_release);
     });
   }
   return lv;
 }
 
-void ReferenceImage::make_transient_derivatives() const {
-  // Level 0's codes are its 8-bit intensities (codes_are_intensities): scaled and reduced again
-  // they are the very values build() made the level from.
+internal::PixelArena ReferenceImage::rebuild_derivatives(int l) const {
+  // Level 0's codes are its 8-bit intensities (codes_are_intensities): scaled (and reduced)
+  // again they are the very values build() made the level from.
   const Level& l0 = levels_.front();
   const cv::Mat codes(l0.height, l0.width, CV_8UC1, const_cast<uint8_t*>(l0.code.data()));
   cv::Mat scaled;
   internal::scale_image(codes, options_.bins, scaled);
-  for (int l = 0; l < options_.transient_level; ++l) {
+  for (int k = 0; k < l; ++k) {
     cv::Mat down;
     cv::pyrDown(scaled, down);
     scaled = down;
   }
-  Level& target = const_cast<Level&>(levels_[static_cast<size_t>(options_.transient_level)]);
-  transient_->arena =
-      internal::PixelArena(5 * internal::PixelArena::bytes_for(target.code.size(), sizeof(float)));
-  take_derivative_arrays(target, transient_->arena);
+  Level& target = const_cast<Level&>(levels_[static_cast<size_t>(l)]);  // only its arrays
+  internal::PixelArena arena(5 *
+                             internal::PixelArena::bytes_for(target.code.size(), sizeof(float)));
+  take_derivative_arrays(target, arena);
   derivatives(target, scaled.ptr<float>(0));
+  return arena;
+}
+
+void ReferenceImage::make_transient_derivatives() const {
+  transient_->arena = rebuild_derivatives(options_.transient_level);
   transient_->ready = true;
 }
 

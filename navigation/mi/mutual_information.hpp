@@ -238,6 +238,8 @@ class ReferenceImage {
   };
   std::unique_ptr<TransientDerivatives> transient_;
   void make_transient_derivatives() const;  // with transient_->mutex held
+  // Level l's five derivative arrays made again from level 0's codes, in a new block.
+  [[nodiscard]] internal::PixelArena rebuild_derivatives(int l) const;
   double self_mi_ = 0.0;
   int search_level_ = 0;
 };
