@@ -57,3 +57,6 @@ target_include_directories(bench_navigation PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_navigation PRIVATE minav_navigation opencv_imgcodecs benchmark::benchmark)
 target_compile_definitions(bench_navigation PRIVATE MINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 minav_target(bench_navigation)
+# First writes to memory: 4 kB pages against transparent huge pages (no library).
+add_executable(bench_page_faults bench_page_faults.cpp)
+minav_target(bench_page_faults)
