@@ -152,9 +152,13 @@ std::shared_ptr<const PreparedKeyImage> MiComparator::prepare(const cv::Mat& ima
     reduced.emplace(small, k,
                     ReferenceOptions{options_.bins, options_.levels, ReferenceOptions::kNoLevel});
   }
+  // The pixel copy lives as long as the key image: on huge pages, like its arrays.
+  cv::Mat copy;
+  copy.allocator = internal::huge_page_mat_allocator();
+  image.copyTo(copy);
   return std::make_shared<const PreparedKeyImage>(PreparedKeyImage{
-      image.clone(), ReferenceImage(image, camera_, reference_options), std::move(reduced), camera_,
-      options_.bins, options_.levels, coarse_level_, omega_level_});
+      std::move(copy), ReferenceImage(image, camera_, reference_options), std::move(reduced),
+      camera_, options_.bins, options_.levels, coarse_level_, omega_level_});
 }
 
 void MiComparator::add_reference(const cv::Mat& image) {

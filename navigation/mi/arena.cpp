@@ -2,10 +2,12 @@
 
 #include <sys/mman.h>
 
+#include <opencv2/core/core_c.h>  // CV_AUTOSTEP
 #include <cstdint>
 #include <cstdlib>
 #include <mutex>
 #include <new>
+#include <opencv2/core/mat.hpp>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -102,7 +104,64 @@ void slab_give_back(void* address, std::size_t size) {
   slab_free.push_back(Mapping{address, size});
 }
 
+// cv::Mat's default allocation (the fields of OpenCV's standard allocator) with the block from the
+// chunks when its size is in their range.
+class HugePageMatAllocator final : public cv::MatAllocator {
+ public:
+  cv::UMatData* allocate(int dims, const int* sizes, int type, void* data0, std::size_t* step,
+                         cv::AccessFlag, cv::UMatUsageFlags) const override {
+    std::size_t total = CV_ELEM_SIZE(type);
+    for (int i = dims - 1; i >= 0; --i) {
+      if (step != nullptr) {
+        if (data0 != nullptr && step[i] != CV_AUTOSTEP)
+          total = step[i];
+        else
+          step[i] = total;
+      }
+      total *= static_cast<std::size_t>(sizes[i]);
+    }
+    auto* u = new cv::UMatData(this);
+    if (data0 != nullptr) {
+      u->data = u->origdata = static_cast<uchar*>(data0);
+      u->flags |= cv::UMatData::USER_ALLOCATED;
+    } else if (carved(total)) {
+      void* p = slab_take(PixelArena::bytes_for(total, 1));
+      if (p == nullptr) {
+        delete u;
+        throw std::bad_alloc();
+      }
+      u->data = u->origdata = static_cast<uchar*>(p);
+    } else {
+      u->data = u->origdata = static_cast<uchar*>(cv::fastMalloc(total));
+    }
+    u->size = total;
+    return u;
+  }
+  bool allocate(cv::UMatData* u, cv::AccessFlag, cv::UMatUsageFlags) const override {
+    return u != nullptr;
+  }
+  void deallocate(cv::UMatData* u) const override {
+    if (u == nullptr)
+      return;
+    if ((u->flags & cv::UMatData::USER_ALLOCATED) == 0) {
+      if (carved(u->size))
+        slab_give_back(u->origdata, PixelArena::bytes_for(u->size, 1));
+      else
+        cv::fastFree(u->origdata);
+    }
+    delete u;
+  }
+
+ private:
+  static bool carved(std::size_t bytes) { return bytes >= kSlabThreshold && bytes < kMapThreshold; }
+};
+
 }  // namespace
+
+cv::MatAllocator* huge_page_mat_allocator() {
+  static cv::MatAllocator* const allocator = new HugePageMatAllocator;
+  return allocator;
+}
 
 PixelArena::PixelArena(std::size_t bytes) : size_(bytes) {
   if (bytes == 0)

@@ -3,6 +3,10 @@
 #include <cstddef>
 #include <span>
 
+namespace cv {
+class MatAllocator;
+}
+
 namespace minav::navigation::internal {
 
 /// One block of memory that the arrays of a prepared reference image are carved from (not
@@ -52,5 +56,10 @@ class PixelArena {
   std::size_t mapping_size_ = 0;
   std::size_t slab_size_ = 0;  // the slab block's size when the block is one (else allocated)
 };
+
+/// A cv::Mat allocator whose blocks of 128 kB to 1 MB come from PixelArena's chunks on huge pages
+/// (others from OpenCV's own): for images kept as long as a key image (its pixel copy), which
+/// from the heap of the thread that makes them would be fresh 4 kB pages. Never destroyed.
+[[nodiscard]] cv::MatAllocator* huge_page_mat_allocator();
 
 }  // namespace minav::navigation::internal

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <stdexcept>
 #include <utility>
 
@@ -89,6 +90,39 @@ TEST(PixelArena, ReleasedMidSizedBlocksAreReused) {
   }
   PixelArena small(200 * 1024);
   EXPECT_NE(small.take<std::uint8_t>(200 * 1024).data(), second);
+}
+
+TEST(PixelArena, MatAllocatorSharesAndReusesItsBlocks) {
+  // A 640 x 480 gray image: carved from the chunks, shared by copies, given back by the last.
+  cv::Mat a;
+  a.allocator = huge_page_mat_allocator();
+  a.create(480, 640, CV_8UC1);
+  a.setTo(7);
+  cv::Mat b = a;
+  EXPECT_EQ(b.data, a.data);
+  EXPECT_EQ(b.at<std::uint8_t>(479, 639), 7u);
+  const void* block = a.data;
+  a.release();
+  EXPECT_EQ(b.at<std::uint8_t>(0, 0), 7u);  // still held by b
+  b.release();
+  cv::Mat c;
+  c.allocator = huge_page_mat_allocator();
+  c.create(480, 640, CV_8UC1);
+  EXPECT_EQ(static_cast<const void*>(c.data), block);
+  // Smaller and larger images come from OpenCV's own allocation and work alike.
+  for (const cv::Size size : {cv::Size(16, 16), cv::Size(1024, 1024)}) {
+    cv::Mat m;
+    m.allocator = huge_page_mat_allocator();
+    m.create(size, CV_32FC1);
+    m.setTo(1.5f);
+    EXPECT_EQ(cv::sum(m)[0], 1.5 * size.area());
+  }
+  // A copy made into it holds the pixels.
+  cv::Mat source(480, 640, CV_8UC1, cv::Scalar(3));
+  cv::Mat copy;
+  copy.allocator = huge_page_mat_allocator();
+  source.copyTo(copy);
+  EXPECT_EQ(cv::norm(copy, source, cv::NORM_INF), 0.0);
 }
 
 TEST(PixelArena, EmptyBlockGivesEmptySpans) {
