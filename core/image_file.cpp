@@ -14,7 +14,6 @@
 #include <cctype>
 #include <fstream>
 #include <iterator>
-#include <mutex>
 #include <opencv2/core.hpp>
 #include <vector>
 

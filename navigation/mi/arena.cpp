@@ -32,18 +32,25 @@ std::mutex cache_mutex;
 std::vector<Mapping> cache;  // guarded by cache_mutex
 std::size_t cached_bytes = 0;
 
-// The most recently released cached mapping of at least `size` bytes and not much more, or none.
-Mapping reuse(std::size_t size) {
-  const std::lock_guard lock(cache_mutex);
-  for (std::size_t i = cache.size(); i-- > 0;) {
-    if (cache[i].size >= size && cache[i].size <= size + size / 4) {
-      const Mapping m = cache[i];
-      cache.erase(cache.begin() + static_cast<std::ptrdiff_t>(i));
-      cached_bytes -= m.size;
+// Takes the most recently released block of at least `size` bytes and not much more out of
+// `blocks`, or none (the caller holds the lock that guards them).
+Mapping take_fitting(std::vector<Mapping>& blocks, std::size_t size) {
+  for (std::size_t i = blocks.size(); i-- > 0;) {
+    if (blocks[i].size >= size && blocks[i].size <= size + size / 4) {
+      const Mapping m = blocks[i];
+      blocks.erase(blocks.begin() + static_cast<std::ptrdiff_t>(i));
       return m;
     }
   }
   return {};
+}
+
+// A cached mapping for a block of `size` bytes, or none.
+Mapping reuse(std::size_t size) {
+  const std::lock_guard lock(cache_mutex);
+  const Mapping m = take_fitting(cache, size);
+  cached_bytes -= m.size;
+  return m;
 }
 
 void give_back(Mapping m) {
@@ -59,9 +66,10 @@ void give_back(Mapping m) {
 }
 
 // Mid-sized blocks: the arrays of a key image once its half-resolution derivatives are made on
-// use (about 0.9 MB at 640 x 480), its reduced copy's. From the heap of the thread that builds
-// them they were fresh 4 kB pages, one page fault each (about 15 us here); carved one after the
-// other from chunks mapped on huge pages, two of them share one fault. Released blocks are kept
+// use (about 0.9 MB at 640 x 480), its reduced copy's, its pixel copy (huge_page_mat_allocator).
+// From the heap of the thread that builds them they were fresh 4 kB pages, one page fault each
+// (about 15 us here); carved one after the other from chunks mapped on huge pages, two of them
+// share one fault. Released blocks are kept
 // for blocks of about their size; the chunks stay mapped.
 std::mutex slab_mutex;
 std::byte* slab_next = nullptr;  // guarded by slab_mutex
@@ -70,13 +78,8 @@ std::vector<Mapping> slab_free;
 
 void* slab_take(std::size_t size) {
   const std::lock_guard lock(slab_mutex);
-  for (std::size_t i = slab_free.size(); i-- > 0;) {
-    if (slab_free[i].size >= size && slab_free[i].size <= size + size / 4) {
-      void* p = slab_free[i].address;
-      slab_free.erase(slab_free.begin() + static_cast<std::ptrdiff_t>(i));
-      return p;
-    }
-  }
+  if (const Mapping m = take_fitting(slab_free, size); m.address != nullptr)
+    return m.address;
   if (slab_left < size) {
     void* p = mmap(nullptr, kSlabChunk + kHugePage, PROT_READ | PROT_WRITE,
                    MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);

@@ -37,8 +37,6 @@ int run_map(const MapOptions& o) {
       throw InputError("map: no images (give IMAGES... or --dir DIR)");
     files.assign(o.images.begin(), o.images.end());
   }
-  if (o.every < 1)
-    throw InputError("map: --every expects a positive integer");
   o.mapping.validate();
 
   // The camera is fixed by the first image; every other one must have its size.
