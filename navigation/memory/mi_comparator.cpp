@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "navigation/mi/zoom_warp.hpp"
 
 namespace minav::navigation {
 namespace {
@@ -359,8 +360,7 @@ Translation MiComparator::track_zoom(Key& key, Lane& lane) {
   const double cy = coarse_level_ > 0 ? coarse_camera_.cy : camera_.cy;
   const auto register_at = [&](double zoom, const Translation& guess,
                                const RegistrationOptions& options) {
-    cv::warpAffine(current, lane.zoomed, zoom_shift(zoom, cx, cy, 0.0, 0.0), current.size(),
-                   cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    internal::warp_axis_aligned(current, lane.zoomed, zoom_shift(zoom, cx, cy, 0.0, 0.0));
     return register_translation(lane.zoomed, reference, options, guess, &lane.workspace);
   };
   // A stale estimate (the key image was out of use, or never used: the new I_NN after a switch)
@@ -441,9 +441,9 @@ OmegaDerivatives MiComparator::omega_on(std::size_t reference, Lane& lane) {
     }
     const double scale = std::ldexp(1.0, -omega_level_);
     const CameraIntrinsics level_camera = camera_.scaled(scale);
-    cv::warpAffine(current_omega_level_, lane.shifted,
-                   zoom_shift(zoom, level_camera.cx, level_camera.cy, t.tx * scale, t.ty * scale),
-                   current_omega_level_.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    internal::warp_axis_aligned(
+        current_omega_level_, lane.shifted,
+        zoom_shift(zoom, level_camera.cx, level_camera.cy, t.tx * scale, t.ty * scale));
     current = &lane.shifted;
     offset_rad = std::atan(t.tx / camera_.fx);
   }

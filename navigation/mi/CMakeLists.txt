@@ -4,7 +4,8 @@ target_sources(minav_navigation PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/kernels.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/histogram_mi.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/alignment.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/arena.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/arena.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/zoom_warp.cpp)
 
 # The histogram kernels compiled for AVX2 (x86-64 CPUs of the last decade, e.g. the AMD EPYC CI machines):
 # their row passes run 8 floats wide. Every vector operation there is element-wise (no
@@ -23,7 +24,7 @@ if(MINAV_AVX2)
   # EIGEN_MAX_ALIGN_BYTES=16: Eigen's fixed-size types keep the SSE layout (an AVX build aligns
   # them to 32 bytes), so the file shares ReferenceImage and friends with the rest of minav.
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/kernels.cpp
-    TARGET_DIRECTORY minav_navigation PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off"
+    ${CMAKE_CURRENT_SOURCE_DIR}/zoom_warp.cpp TARGET_DIRECTORY minav_navigation PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off"
     COMPILE_DEFINITIONS "EIGEN_MAX_ALIGN_BYTES=16")
 endif()
 message(STATUS "MI kernels for AVX2 (MINAV_AVX2): ${MINAV_AVX2}")

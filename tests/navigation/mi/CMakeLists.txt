@@ -1,2 +1,3 @@
-minav_add_test(navigation_mi_test SOURCES mutual_information_test.cpp arena_test.cpp LIBS minav_navigation
+minav_add_test(navigation_mi_test SOURCES mutual_information_test.cpp arena_test.cpp zoom_warp_test.cpp
+  LIBS minav_navigation
   opencv_imgcodecs)
