@@ -150,8 +150,11 @@ std::shared_ptr<const PreparedKeyImage> MiComparator::prepare(const cv::Mat& ima
     CameraIntrinsics k = coarse_camera_;
     k.width = small.cols;  // pyrDown rounds up
     k.height = small.rows;
-    reduced.emplace(small, k,
-                    ReferenceOptions{options_.bins, options_.levels, ReferenceOptions::kNoLevel});
+    // The coarse registrations of the repeat end on the reduced images' level 0: its arrays
+    // exist only while the key image is ahead of the robot (release_behind()).
+    ReferenceOptions reduced_options{options_.bins, options_.levels, ReferenceOptions::kNoLevel};
+    reduced_options.transient_level = 0;
+    reduced.emplace(small, k, reduced_options);
   }
   // The pixel copy lives as long as the key image: on huge pages, like its arrays.
   cv::Mat copy;
@@ -480,12 +483,22 @@ void MiComparator::run_pair(bool parallel, First&& first, Second&& second) {
   worker_->wait();
 }
 
+void MiComparator::release_behind(std::size_t first_in_use) {
+  for (; released_below_ < first_in_use && released_below_ < keys_.size(); ++released_below_) {
+    if (const auto& reduced = keys_[released_below_].prepared->reduced)
+      reduced->release_transient_derivatives();
+  }
+}
+
 std::pair<Comparison, std::optional<Comparison>> MiComparator::compare_pair(
     std::size_t a, std::optional<std::size_t> b, RegistrationMode mode) {
   if (current_.empty())
     throw std::logic_error("MiComparator: compare before set_current");
   (void)keys_.at(a);
   ensure_current(mode);
+  // No task runs on the worker between the pairs.
+  if (mode == RegistrationMode::kCoarse)
+    release_behind(b ? std::min(a, *b) : a);
   if (!b)
     return {compare_on(a, mode, lanes_[0]), std::nullopt};
   (void)keys_.at(*b);

@@ -215,6 +215,10 @@ class MiComparator final : public ImageComparator {
   // Whether a comparison of key k on this frame (compare, or omega_derivatives when `compares`)
   // reads the state of key k - 1: its start is composed through the predecessor.
   [[nodiscard]] bool reads_predecessor(std::size_t k, RegistrationMode mode) const;
+  // Drops the derivative arrays of the reduced key images before `first_in_use` (a coarse
+  // comparison's lower target): the repeat is past them, and their memory goes to the key images
+  // ahead. They are made again, with the same values, if the memory is walked again.
+  void release_behind(std::size_t first_in_use);
   // Runs first() on the worker thread and second() here, or both here in order.
   template <class First, class Second>
   void run_pair(bool parallel, First&& first, Second&& second);
@@ -245,6 +249,7 @@ class MiComparator final : public ImageComparator {
   bool self_mi_ready_ = false;
   double current_self_mi_ = 0.0;
   long frame_ = -1;
+  std::size_t released_below_ = 0;  // release_behind(): the reduced key images before it
 };
 
 }  // namespace minav::navigation

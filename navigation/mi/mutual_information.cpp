@@ -331,8 +331,8 @@ void ReferenceImage::build(const cv::Mat& reference) {
         std::to_string(options_.rotation_level));
   }
   if (options_.transient_level != ReferenceOptions::kNoLevel &&
-      (options_.transient_level < 1 || options_.transient_level > 7)) {
-    throw std::invalid_argument("transient_level: expected -2 (none) or a level in [1, 7], got " +
+      (options_.transient_level < 0 || options_.transient_level > 7)) {
+    throw std::invalid_argument("transient_level: expected -2 (none) or a level in [0, 7], got " +
                                 std::to_string(options_.transient_level));
   }
   cv::Mat scaled;
@@ -347,13 +347,14 @@ void ReferenceImage::build(const cv::Mat& reference) {
     return has_intrinsics_ && (options_.rotation_level == ReferenceOptions::kAllLevels ||
                                options_.rotation_level == l);
   };
-  // Level 0's derivatives wait for their first use when they can be rebuilt from its codes alone
-  // (the codes are the intensities) and the ω derivatives do not need them now.
-  const bool defer = !rotation_at(0) && codes_are_intensities(options_.bins);
-  // The transient level's arrays are rebuilt from level 0's codes as well.
+  // The transient level's arrays are rebuilt from level 0's codes.
   const int transient = options_.transient_level;
-  const bool has_transient = transient >= 1 && transient < options_.levels && transient < stored &&
+  const bool has_transient = transient >= 0 && transient < options_.levels && transient < stored &&
                              !rotation_at(transient) && codes_are_intensities(options_.bins);
+  // Otherwise level 0's derivatives wait for their first use when they can be rebuilt from its
+  // codes alone (the codes are the intensities) and the ω derivatives do not need them now.
+  const bool defer =
+      !(has_transient && transient == 0) && !rotation_at(0) && codes_are_intensities(options_.bins);
   std::size_t bytes = 0;
   for (int l = 0, w = reference.cols, h = reference.rows; l < stored;
        ++l, w = (w + 1) / 2, h = (h + 1) / 2) {
@@ -487,6 +488,8 @@ void ReferenceImage::release_transient_derivatives() const {
 }
 
 bool ReferenceImage::full_resolution_derivatives_ready() const {
+  if (transient_ && options_.transient_level == 0)
+    return transient_derivatives_ready();
   return !deferred_ || deferred_->ready.load(std::memory_order_acquire);
 }
 

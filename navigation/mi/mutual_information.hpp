@@ -92,12 +92,13 @@ struct ReferenceOptions {
   /// pixel), where rotation_derivatives() can then be evaluated; kAllLevels: every level,
   /// kNoLevel: none.
   int rotation_level = kAllLevels;
-  /// A level in [1, levels) whose five derivative arrays (20 bytes per pixel) are made on first
+  /// A level in [0, levels) whose five derivative arrays (20 bytes per pixel) are made on first
   /// use and dropped by ReferenceImage::release_transient_derivatives(), to be made again when
   /// needed: a key image that registrations read at that level only for a while (the newest key
-  /// image of the mapping, the initial localization) then holds them only meanwhile. kNoLevel:
-  /// none. Ignored where the arrays could not be rebuilt from the codes alone (see
-  /// ReferenceImage::level()) or where the level is the rotation level.
+  /// image of the mapping, the initial localization, the key images ahead of the robot in the
+  /// repeat) then holds them only meanwhile. At level 0 it replaces the made-once-on-first-use
+  /// arrays of level(). kNoLevel: none. Ignored where the arrays could not be rebuilt from the
+  /// codes alone (see ReferenceImage::level()) or where the level is the rotation level.
   int transient_level = kNoLevel;
   static constexpr int kAllLevels = -1;
   static constexpr int kNoLevel = -2;
@@ -175,12 +176,13 @@ class ReferenceImage {
   /// bytes per pixel) are computed on the first call that needs them (from any thread), unless
   /// level 0 is the rotation level (or its codes are not the intensities, which no bin count in
   /// [2, 64] gives): MI values need only the codes, and a comparator whose registrations end at a
-  /// coarser level never computes them.
+  /// coarser level never computes them. The transient level's arrays (transient_level, which may
+  /// be level 0) are made here whenever they do not exist.
   [[nodiscard]] const Level& level(int l) const;
   /// Level l's size and codes only: its derivative spans may still be empty (level 0, see
   /// level()). For MI values and the exhaustive search, which read nothing else.
   [[nodiscard]] const Level& level_codes(int l) const { return levels_.at(static_cast<size_t>(l)); }
-  /// Whether level 0's derivative arrays exist yet (they are made on first use, see level()).
+  /// Whether level 0's derivative arrays exist now (they are made on first use, see level()).
   [[nodiscard]] bool full_resolution_derivatives_ready() const;
   /// The transient level (ReferenceOptions::transient_level) in effect, or kNoLevel.
   [[nodiscard]] int transient_level() const {

@@ -140,6 +140,41 @@ KeyImageMap select_on_path(const PanoramaViews& views, const MiComparatorOptions
   return map;
 }
 
+TEST(MiComparatorPairs, TheRepeatDropsTheReducedArraysOfTheKeyImagesBehind) {
+  // The coarse registrations of the repeat end on the reduced key images' level 0, whose arrays
+  // are made on use: those of the key images behind both targets go back to the arena, and a key
+  // image compared again makes them again. At 640 x 480 (reduced key images at 160 x 120).
+  const PanoramaViews views(640, 480, 60.0, 1.5);
+  const PanoramaPath path;
+  const KeyImageMap map = testing::map_panorama_path(views);
+  ASSERT_GE(map.key_images.size(), 4u);
+  MiComparator comparator(views.camera());
+  for (const KeyImage& key : map.key_images)
+    comparator.add_reference(key.image);
+  const auto holds = [&](std::size_t k) {
+    return comparator.prepared(k)->reduced->transient_derivatives_ready();
+  };
+  for (std::size_t k = 0; k < map.key_images.size(); ++k) {
+    ASSERT_TRUE(comparator.prepared(k)->reduced);
+    EXPECT_EQ(comparator.prepared(k)->reduced->transient_level(), 0);
+    EXPECT_FALSE(holds(k)) << "key image " << k;
+  }
+  const std::size_t last = map.key_images.size() - 1;
+  for (std::size_t next = 0; next < last; ++next) {
+    comparator.set_current(testing::path_view(views, path, static_cast<int>(next) * 4));
+    (void)comparator.compare_pair(next, next + 1, RegistrationMode::kCoarse);
+    (void)comparator.omega_derivatives_pair(next, next + 1);
+    for (std::size_t k = 0; k < next; ++k)
+      EXPECT_FALSE(holds(k)) << "key image " << k << " behind " << next;
+    EXPECT_TRUE(holds(next)) << "target " << next;
+    EXPECT_TRUE(holds(next + 1)) << "target " << next + 1;
+  }
+  comparator.set_current(testing::path_view(views, path, 0));
+  (void)comparator.compare_pair(0, 1, RegistrationMode::kCoarse);
+  EXPECT_TRUE(holds(0));
+  EXPECT_TRUE(holds(1));
+}
+
 TEST(MiComparatorPairs, MappingInPairsSelectsTheSameKeyImages) {
   const PanoramaViews views;
   std::vector<SelectionRecord> single, paired;

@@ -340,17 +340,13 @@ TEST(ReferenceImage, FullResolutionDerivativesBuiltOnFirstUseLikeTheOthers) {
 TEST(ReferenceImage, TransientLevelIsMadeOnUseDroppedAndMadeAgainWithTheSameBits) {
   // A transient level's derivative arrays exist only between its first use and a release; made
   // (from two threads at once) or made again, they hold the bits of a reference that keeps them,
-  // and registrations through it give the same results.
+  // and registrations through it give the same results. Level 1 (the key images of the mapping)
+  // and level 0 (the reduced key images of the repeat).
   const CameraIntrinsics k = CameraIntrinsics::from_hfov(640, 480, 60.0);
   const test::PhotoPair p = make_pair(0, 2.0, 1.0);
   ReferenceOptions options{8, 3, 2};
   const ReferenceImage kept(p.b, k, options);
-  options.transient_level = 1;
-  const ReferenceImage transient(p.b, k, options);
   EXPECT_EQ(kept.transient_level(), ReferenceOptions::kNoLevel);
-  EXPECT_EQ(transient.transient_level(), 1);
-  EXPECT_FALSE(transient.transient_derivatives_ready());
-  EXPECT_TRUE(transient.level_codes(1).gx.empty());
   const auto same_level = [](const ReferenceImage::Level& x, const ReferenceImage::Level& y) {
     const auto same = [](std::span<const float> a, std::span<const float> b) {
       return !a.empty() && a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
@@ -358,36 +354,46 @@ TEST(ReferenceImage, TransientLevelIsMadeOnUseDroppedAndMadeAgainWithTheSameBits
     return same(x.gx, y.gx) && same(x.gy, y.gy) && same(x.gxx, y.gxx) && same(x.gxy, y.gxy) &&
            same(x.gyy, y.gyy);
   };
-  for (int round = 0; round < 2; ++round) {
-    const ReferenceImage::Level* seen_by_other = nullptr;
-    std::thread other([&] { seen_by_other = &transient.level(1); });
-    const ReferenceImage::Level& lv = transient.level(1);
-    other.join();
-    EXPECT_EQ(seen_by_other, &lv);
-    EXPECT_TRUE(transient.transient_derivatives_ready());
-    EXPECT_TRUE(same_level(lv, kept.level(1))) << "round " << round;
-    const TranslationDerivatives a = transient.translation_derivatives(p.a, 0.5, 0.25, 1);
-    const TranslationDerivatives b = kept.translation_derivatives(p.a, 0.5, 0.25, 1);
-    EXPECT_EQ(a.mi, b.mi);
-    EXPECT_EQ(a.gradient, b.gradient);
-    EXPECT_EQ(a.hessian, b.hessian);
-    transient.release_transient_derivatives();
+  for (const int level : {1, 0}) {
+    options.transient_level = level;
+    const ReferenceImage transient(p.b, k, options);
+    EXPECT_EQ(transient.transient_level(), level);
     EXPECT_FALSE(transient.transient_derivatives_ready());
-    EXPECT_TRUE(transient.level_codes(1).gx.empty());
+    EXPECT_FALSE(transient.full_resolution_derivatives_ready());
+    EXPECT_TRUE(transient.level_codes(level).gx.empty());
+    for (int round = 0; round < 2; ++round) {
+      const ReferenceImage::Level* seen_by_other = nullptr;
+      std::thread other([&] { seen_by_other = &transient.level(level); });
+      const ReferenceImage::Level& lv = transient.level(level);
+      other.join();
+      EXPECT_EQ(seen_by_other, &lv);
+      EXPECT_TRUE(transient.transient_derivatives_ready());
+      EXPECT_EQ(transient.full_resolution_derivatives_ready(), level == 0);
+      EXPECT_TRUE(same_level(lv, kept.level(level))) << "level " << level << " round " << round;
+      const TranslationDerivatives a = transient.translation_derivatives(p.a, 0.5, 0.25, level);
+      const TranslationDerivatives b = kept.translation_derivatives(p.a, 0.5, 0.25, level);
+      EXPECT_EQ(a.mi, b.mi);
+      EXPECT_EQ(a.gradient, b.gradient);
+      EXPECT_EQ(a.hessian, b.hessian);
+      transient.release_transient_derivatives();
+      EXPECT_FALSE(transient.transient_derivatives_ready());
+      EXPECT_FALSE(transient.full_resolution_derivatives_ready());
+      EXPECT_TRUE(transient.level_codes(level).gx.empty());
+    }
+    // A registration ending at the transient level makes its arrays; the same result.
+    RegistrationOptions fine = RegistrationOptions::fine();
+    fine.finest_level = level;
+    const RegistrationResult a = register_translation(p.a, transient, fine, {}, nullptr);
+    const RegistrationResult b = register_translation(p.a, kept, fine, {}, nullptr);
+    EXPECT_EQ(a.tx, b.tx) << "level " << level;
+    EXPECT_EQ(a.ty, b.ty);
+    EXPECT_EQ(a.mi, b.mi);
+    EXPECT_TRUE(transient.transient_derivatives_ready());
   }
-  // A registration ending at the transient level makes its arrays; the same result.
-  RegistrationOptions fine = RegistrationOptions::fine();
-  fine.finest_level = 1;
-  const RegistrationResult a = register_translation(p.a, transient, fine, {}, nullptr);
-  const RegistrationResult b = register_translation(p.a, kept, fine, {}, nullptr);
-  EXPECT_EQ(a.tx, b.tx);
-  EXPECT_EQ(a.ty, b.ty);
-  EXPECT_EQ(a.mi, b.mi);
-  EXPECT_TRUE(transient.transient_derivatives_ready());
-  // Not at level 0, nor at the rotation level (those are no transient level), nor out of range.
+  // Not at the rotation level (that is no transient level), nor out of range.
   options.transient_level = 2;
   EXPECT_EQ(ReferenceImage(p.b, k, options).transient_level(), ReferenceOptions::kNoLevel);
-  options.transient_level = 0;
+  options.transient_level = -1;
   EXPECT_THROW(ReferenceImage(p.b, k, options), std::invalid_argument);
   options.transient_level = 8;
   EXPECT_THROW(ReferenceImage(p.b, k, options), std::invalid_argument);
