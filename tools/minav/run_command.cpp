@@ -1,12 +1,14 @@
 // minav run SCENARIO.yaml: teach the path in the simulator, select the key images, repeat the
 // path in closed loop with the navigation stack, score the lateral drift, write the run folder
 // and its plots. Exit code 0 when the run passed its thresholds, 1 when it failed them.
+#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <memory>
 #include <random>
@@ -97,6 +99,19 @@ double process_cpu_s() {
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
+// Runs `job` on a thread of its own that only takes a core the run leaves idle (SCHED_IDLE: the
+// repeat's physics steps leave one idle on every frame), for output files nothing waits for
+// until the end. The future's destructor waits for the job, so a run that throws loses no file.
+std::future<void> write_when_idle(std::function<void()> job) {
+  return std::async(std::launch::async, [job = std::move(job)] {
+#ifdef SCHED_IDLE
+    const sched_param none{};
+    (void)sched_setscheduler(0, SCHED_IDLE, &none);  // this thread only
+#endif
+    job();
+  });
+}
+
 void append(std::vector<engine::RunEvent>& to, const std::vector<engine::RunEvent>& from) {
   to.insert(to.end(), from.begin(), from.end());
 }
@@ -132,7 +147,8 @@ int run_scenario(const RunOptions& options) {
   const engine::PhaseResult teach =
       engine::run_teach(scenario, scene, mapping, rng, progress.callback(), teach_start);
   progress.done();
-  engine::write_tum(out.teach_tum(), teach.ground_truth);
+  std::future<void> teach_written =
+      write_when_idle([&] { engine::write_tum(out.teach_tum(), teach.ground_truth); });
   std::vector<engine::RunEvent> events = teach.events;
 
   engine::RunMetrics metrics;
@@ -150,10 +166,10 @@ int run_scenario(const RunOptions& options) {
     const auto mapping_start = std::chrono::steady_clock::now();
     teach_waits_s = mapping.wait_time_s();
     const navigation::KeyImageMap map = mapping.finish();
-    // The key images are written while the repeat runs (its physics steps leave a core idle). A
-    // failed write is reported after the repeat; if the repeat throws, the future's destructor
-    // still waits for the files.
-    std::future<void> saved = std::async(std::launch::async, [&map, &out] {
+    // The key images are written while the repeat runs, in its idle time. A failed write is
+    // reported after the repeat; if the repeat throws, the future's destructor still waits for
+    // the files.
+    std::future<void> saved = write_when_idle([&map, &out] {
       navigation::save_map(map, out.keyimages_dir());
       engine::write_keyimages_csv(out.keyimages_csv(), key_image_records(map));
     });
@@ -181,9 +197,12 @@ int run_scenario(const RunOptions& options) {
     run_failures.push_back("the teach phase ended on " + teach.end_reason +
                            " before the end of the taught path");
   }
-  engine::write_tum(out.repeat_tum(), repeat.ground_truth);
-  engine::write_tum(out.repeat_odom_tum(), repeat.odometry);
-  engine::write_walkers_csv(out.walkers(), repeat.walkers);
+  // The trajectories on a second thread while this one scores the run (both cores are free).
+  std::future<void> trajectories = std::async(std::launch::async, [&] {
+    engine::write_tum(out.repeat_tum(), repeat.ground_truth);
+    engine::write_tum(out.repeat_odom_tum(), repeat.odometry);
+    engine::write_walkers_csv(out.walkers(), repeat.walkers);
+  });
   engine::write_events_csv(out.events(), events);
 
   const int collisions = teach.collisions + repeat.collisions;
@@ -211,6 +230,8 @@ int run_scenario(const RunOptions& options) {
   metrics.repeat = repeat.timing;
   metrics.teach_profile = teach.profile;
   metrics.repeat_profile = repeat.profile;
+  trajectories.get();
+  teach_written.get();
   metrics.run_wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
   metrics.run_cpu_time_s = process_cpu_s() - cpu_start_s;
