@@ -1,8 +1,11 @@
 #include "engine/render/gl_context.hpp"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <stdexcept>
+#include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.hpp"
@@ -47,6 +50,46 @@ bool gl_backend_available(GlBackend backend) {
 namespace internal {
 namespace {
 
+// OSMesa's entry points, from the library loaded at run time (dlopen): linked, it and LLVM load
+// before main() in every minav command.
+struct OsmesaApi {
+  OSMesaContext (*create_context_attribs)(const int*, OSMesaContext) = nullptr;
+  void (*destroy_context)(OSMesaContext) = nullptr;
+  OSMesaContext (*get_current_context)() = nullptr;
+  GLboolean (*make_current)(OSMesaContext, void*, GLenum, GLsizei, GLsizei) = nullptr;
+  OSMESAproc (*get_proc_address)(const char*) = nullptr;
+  std::string error;  // why the library or an entry point is missing; "" when all are there
+};
+
+OsmesaApi load_osmesa() {
+  OsmesaApi api;
+  // Never closed: Mesa and LLVM keep state until exit.
+  void* library = dlopen(MINAV_OSMESA_SONAME, RTLD_NOW | RTLD_LOCAL);
+  if (library == nullptr) {
+    const char* why = dlerror();
+    api.error = std::string("cannot load ") + MINAV_OSMESA_SONAME + ": " +
+                (why != nullptr ? why : "unknown error");
+    return api;
+  }
+  const auto resolve = [&](auto& entry, const char* name) {
+    entry = reinterpret_cast<std::remove_reference_t<decltype(entry)>>(dlsym(library, name));
+    if (entry == nullptr && api.error.empty())
+      api.error = std::string(MINAV_OSMESA_SONAME) + " has no " + name;
+  };
+  resolve(api.create_context_attribs, "OSMesaCreateContextAttribs");
+  resolve(api.destroy_context, "OSMesaDestroyContext");
+  resolve(api.get_current_context, "OSMesaGetCurrentContext");
+  resolve(api.make_current, "OSMesaMakeCurrent");
+  resolve(api.get_proc_address, "OSMesaGetProcAddress");
+  return api;
+}
+
+// Loaded once per process, by whichever thread asks first; the others wait for it.
+const OsmesaApi& osmesa() {
+  static const OsmesaApi api = load_osmesa();
+  return api;
+}
+
 // Which of our contexts is current on this thread. Each backend only knows its own current
 // context, so with an OSMesa and an EGL renderer in one thread neither could tell that the
 // other took over; this one pointer can.
@@ -70,7 +113,9 @@ class OsmesaContext final : public GlContext {
                            OSMESA_CONTEXT_MINOR_VERSION,
                            3,
                            0};
-    context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!api_.error.empty())
+      throw std::runtime_error("OSMesa: " + api_.error);
+    context_ = api_.create_context_attribs(attribs, nullptr);
     if (context_ == nullptr) {
       throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context");
     }
@@ -81,24 +126,25 @@ class OsmesaContext final : public GlContext {
   ~OsmesaContext() override {
     if (t_current == this)
       t_current = nullptr;
-    OSMesaDestroyContext(context_);
+    api_.destroy_context(context_);
   }
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
   void make_current() override {
-    if (OSMesaGetCurrentContext() == context_)
+    if (api_.get_current_context() == context_)
       return;
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 4, 4)) {
+    if (!api_.make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, 4, 4)) {
       throw std::runtime_error("OSMesa: cannot make the context current");
     }
   }
   void* proc_address(const char* name) override {
-    return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+    return reinterpret_cast<void*>(api_.get_proc_address(name));
   }
   [[nodiscard]] std::string backend_name() const override { return "osmesa"; }
 
  private:
+  const OsmesaApi& api_ = osmesa();
   OSMesaContext context_ = nullptr;
   std::vector<unsigned char> buffer_;
 };
@@ -168,6 +214,16 @@ class EglContext final : public GlContext {
 #endif
 
 }  // namespace
+
+}  // namespace internal
+
+GlPreload::GlPreload() : thread_([] { (void)internal::osmesa(); }) {}
+
+GlPreload::~GlPreload() {
+  thread_.join();
+}
+
+namespace internal {
 
 std::unique_ptr<GlContext> create_gl_context(GlBackend backend) {
   if (backend == GlBackend::kOsmesa)

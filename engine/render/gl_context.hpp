@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <thread>
 
 namespace minav::render {
 
@@ -17,6 +18,22 @@ enum class GlBackend { kOsmesa, kEglSurfaceless };
 
 /// True when this build can create contexts of that backend (EGL is optional at build time).
 [[nodiscard]] bool gl_backend_available(GlBackend backend);
+
+/// Starts loading the OSMesa library (with LLVM, about 0.05 s of page faults, relocations and
+/// static constructors) on a thread of its own while the caller goes on, e.g. reads its scenario
+/// and loads the world; the first OSMesa context waits for it. minav loads OSMesa with dlopen, on
+/// first need, so that commands which never render do not pay for it. Lives as long as the
+/// loading: the destructor waits for it to end. Doing nothing when the library is loaded.
+class GlPreload {
+ public:
+  GlPreload();
+  ~GlPreload();
+  GlPreload(const GlPreload&) = delete;
+  GlPreload& operator=(const GlPreload&) = delete;
+
+ private:
+  std::thread thread_;
+};
 
 namespace internal {
 

@@ -1,6 +1,7 @@
 // `minav render WORLD_FILE --pose x,y,yaw_deg --out img.png`: what the robot camera sees there.
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -86,9 +87,13 @@ int run_render(const RenderArgs& a) {
   } else if (a.up_axis != "y") {
     throw InputError("--up-axis: expected 'y' or 'z', got '" + a.up_axis + "'");
   }
-  const world::World w = world::load_world(a.world_file, options);
   render::RenderOptions ro;
   ro.backend = render::parse_gl_backend(a.backend);
+  // OSMesa loads while the world does.
+  std::optional<render::GlPreload> preload;
+  if (ro.backend == render::GlBackend::kOsmesa)
+    preload.emplace();
+  const world::World w = world::load_world(a.world_file, options);
   ro.per_fragment_lighting = a.per_fragment;
   if (a.trilinear && a.nearest_min) {
     throw InputError("--trilinear and --nearest-minification exclude each other");

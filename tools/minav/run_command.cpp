@@ -17,6 +17,7 @@
 
 #include "core/error.hpp"
 #include "engine/io/tum.hpp"
+#include "engine/render/gl_context.hpp"
 #include "engine/scenario/drift.hpp"
 #include "engine/scenario/run_outputs.hpp"
 #include "engine/scenario/run_plan.hpp"
@@ -119,6 +120,8 @@ void append(std::vector<engine::RunEvent>& to, const std::vector<engine::RunEven
 int run_scenario(const RunOptions& options) {
   const auto run_start = std::chrono::steady_clock::now();
   const double cpu_start_s = process_cpu_s();
+  // The renderer's library loads while the scenario is read and the world loaded.
+  const render::GlPreload gl_preload;
   // Everything that can be wrong with the input is checked before anything is written.
   std::vector<engine::ScenarioOverride> overrides;
   for (const std::string& text : options.sets)
