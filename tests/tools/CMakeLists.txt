@@ -141,3 +141,9 @@ add_test(NAME cli.image_formats.bmp_through_imgcodecs
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bmp_formats
     -P ${CMAKE_CURRENT_SOURCE_DIR}/fallback_codecs.cmake)
 set_tests_properties(cli.image_formats.bmp_through_imgcodecs PROPERTIES LABELS unit)
+add_test(NAME cli.startup.no_renderer_library
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DOBJDUMP=${CMAKE_OBJDUMP}
+    -DWORLD=${PROJECT_SOURCE_DIR}/worlds/room/room.glb
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/startup_libraries
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries.cmake)
+set_tests_properties(cli.startup.no_renderer_library PROPERTIES LABELS unit)

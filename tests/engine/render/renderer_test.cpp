@@ -9,6 +9,7 @@
 
 #include "engine/render/camera.hpp"
 #include "engine/render/camera_effects.hpp"
+#include "engine/render/gl_context.hpp"
 #include "engine/world/world.hpp"
 #include "tests/engine/render/obj_scene.hpp"
 
@@ -65,6 +66,23 @@ world::WorldOptions unlit_options() {
 
 Eigen::Isometry3d camera_at(double x, double y, double yaw_deg) {
   return render::planar_pose(x, y, yaw_deg * M_PI / 180.0) * render::CameraMount{}.X_RC();
+}
+
+TEST(GlPreload, ContextsMadeWhileAndAfterItLoadsWork) {
+  // The library loads once, whichever thread asks first; a context made while a preload runs
+  // waits for it.
+  std::unique_ptr<render::internal::GlContext> during;
+  {
+    const render::GlPreload first;
+    const render::GlPreload second;
+    during = render::internal::create_gl_context(render::GlBackend::kOsmesa);
+  }
+  const auto after = render::internal::create_gl_context(render::GlBackend::kOsmesa);
+  for (render::internal::GlContext* c : {during.get(), after.get()}) {
+    c->make_current();
+    EXPECT_NE(c->proc_address("glGetString"), nullptr);
+    EXPECT_EQ(c->backend_name(), "osmesa");
+  }
 }
 
 TEST(Renderer, MarkerRendersWherePinholeIntrinsicsPredict) {
