@@ -6,6 +6,7 @@
 
 #include "navigation/mi/kernels.hpp"
 #include "navigation/mi/mutual_information.hpp"
+#include "navigation/mi/zoom_warp.hpp"
 #include "navigation/registration/registration.hpp"
 #include "tests/navigation/photo_pairs.hpp"
 
@@ -108,6 +109,29 @@ BENCHMARK(BM_TranslationHistograms)
     ->ArgsProduct({{0}, {0}})
     ->ArgsProduct({{1, 2, 3}, {0, 1, 2, 3}})
     ->Unit(benchmark::kMicrosecond);
+
+// The key-image tracking's zoom warp (zoom 1.04 about the centre and a fractional shift) of a
+// photo at 160 x 120 (the reduced images) or 640 x 480: range(0) 0 cv::warpAffine, 1
+// internal::warp_axis_aligned (the same bytes).
+void BM_ZoomWarp(benchmark::State& state) {
+  const bool exact = state.range(0) == 1;
+  cv::Mat image = pair(0).a;
+  for (int l = 0; l < state.range(1); ++l)
+    cv::pyrDown(cv::Mat(image), image);
+  const double zoom = 1.0404;
+  const double cx = 0.5 * (image.cols - 1);
+  const double cy = 0.5 * (image.rows - 1);
+  const cv::Matx23d m(zoom, 0.0, (1.0 - zoom) * cx + 0.3, 0.0, zoom, (1.0 - zoom) * cy - 0.2);
+  cv::Mat out;
+  for (auto _ : state) {
+    if (exact)
+      minav::navigation::internal::warp_axis_aligned(image, out, m);
+    else
+      cv::warpAffine(image, out, m, image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    benchmark::DoNotOptimize(out.data);
+  }
+}
+BENCHMARK(BM_ZoomWarp)->ArgsProduct({{0, 1}, {2, 0}})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
