@@ -70,9 +70,7 @@ void warp_axis_aligned(const cv::Mat& src, cv::Mat& dst, const cv::Matx23d& m) {
   std::vector<std::int32_t> column(static_cast<std::size_t>(w));
   std::vector<std::int32_t> weights(static_cast<std::size_t>(w));
   for (int x = 0; x < w; ++x) {
-    const int adelta = round_to_int(M[0] * x * kAbScale);
-    const int bdelta = round_to_int(M[3] * x * kAbScale);
-    (void)bdelta;  // 0: M[3] is zero
+    const int adelta = round_to_int(M[0] * x * kAbScale);  // OpenCV's row term M[3] x is 0
     const int X = (x0 + adelta) >> (kAbBits - kInterBits);
     const int sx = saturate_short(X >> kInterBits);
     const int fx = X & (kInterTab - 1);
@@ -113,7 +111,8 @@ void warp_axis_aligned(const cv::Mat& src, cv::Mat& dst, const cv::Matx23d& m) {
       const __m256i sum =
           _mm256_srai_epi32(_mm256_add_epi32(_mm256_madd_epi16(pairs, wx), half), 2 * kInterBits);
       // To bytes (0 ... 255 already): each 128-bit half packs its four values into its low four.
-      const __m256i bytes = _mm256_packus_epi16(_mm256_packus_epi32(sum, sum), sum);
+      const __m256i words = _mm256_packus_epi32(sum, sum);
+      const __m256i bytes = _mm256_packus_epi16(words, words);
       const auto low = static_cast<std::uint32_t>(_mm256_extract_epi32(bytes, 0));
       const auto high = static_cast<std::uint32_t>(_mm256_extract_epi32(bytes, 4));
       std::memcpy(out + x, &low, 4);
