@@ -9,7 +9,7 @@ packages=(
   libbullet-dev libosmesa6-dev libegl-dev libgl-dev libopencv-dev libeigen3-dev libassimp-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libpng-dev
   libjpeg-dev
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy time
 )
 for arg in "$@"; do
   case "$arg" in
