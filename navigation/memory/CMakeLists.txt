@@ -8,4 +8,4 @@ target_sources(minav_navigation PRIVATE
   key_image_selection.cpp
   map_io.cpp)
 target_link_libraries(minav_navigation PRIVATE yaml-cpp)
-target_sources(minav_navigation PRIVATE mi_comparator.cpp task_thread.cpp)
+target_sources(minav_navigation PRIVATE mi_comparator.cpp task_thread.cpp zoom_tracking.cpp)

@@ -202,6 +202,8 @@ class MiComparator final : public ImageComparator {
   void ensure_current(RegistrationMode mode);
   Comparison to_comparison(const RegistrationResult& r, double self_mi,
                            RegistrationMode mode) const;
+  // A warm start older than this many frames is not trusted.
+  static constexpr long kRecentFrames = 2;
   [[nodiscard]] bool recent(const Key& key) const;
   Translation initial_guess(std::size_t k, RegistrationMode mode, Lane& lane);
   // Registers key k (k > 0) to key k - 1 (Key::relative) unless it is done: it depends on the two

@@ -18,4 +18,10 @@ namespace minav::navigation::internal {
 /// cv::warpAffine itself. `dst` must not share memory with `src`.
 void warp_axis_aligned(const cv::Mat& src, cv::Mat& dst, const cv::Matx23d& m);
 
+/// The affine map of a zoom by `zoom` about (cx, cy) followed by a shift (tx, ty): content at p in
+/// the source lands at zoom (p - c) + c + t.
+inline cv::Matx23d zoom_shift(double zoom, double cx, double cy, double tx, double ty) {
+  return cv::Matx23d(zoom, 0.0, (1.0 - zoom) * cx + tx, 0.0, zoom, (1.0 - zoom) * cy + ty);
+}
+
 }  // namespace minav::navigation::internal

@@ -12,6 +12,7 @@
 namespace {
 
 using minav::navigation::internal::warp_axis_aligned;
+using minav::navigation::internal::zoom_shift;  // the map the comparator warps with
 
 cv::Mat reference_warp(const cv::Mat& src, const cv::Matx23d& m) {
   cv::Mat out;
@@ -34,11 +35,6 @@ std::string first_difference(const cv::Mat& a, const cv::Mat& b) {
     }
   }
   return "";
-}
-
-// A zoom by `zoom` about (cx, cy) followed by a shift (tx, ty), as the comparator builds it.
-cv::Matx23d zoom_shift(double zoom, double cx, double cy, double tx, double ty) {
-  return cv::Matx23d(zoom, 0.0, (1.0 - zoom) * cx + tx, 0.0, zoom, (1.0 - zoom) * cy + ty);
 }
 
 cv::Mat noise(int w, int h, unsigned seed) {
