@@ -6,7 +6,8 @@ namespace minav::navigation::internal {
 
 /// cv::warpAffine(src, dst, m, src.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE), the same
 /// bytes, for a map without rotation or shear (m(0, 1) = m(1, 0) = 0: a zoom and a shift, what the
-/// key-image tracking warps with) on an 8-bit one-channel image, about four times faster.
+/// key-image tracking warps with) on an 8-bit one-channel image, about three times faster at
+/// 160 x 120 (bench_mi BM_ZoomWarp).
 ///
 /// Why it can be exact: OpenCV inverts m, rounds each destination pixel's source position to
 /// 1/32 pixel in fixed point, and blends the four neighbours with integer weights that are the
