@@ -2,7 +2,10 @@
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>
+#include <sched.h>
 
+#include <cstdlib>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <type_traits>
@@ -217,7 +220,29 @@ class EglContext final : public GlContext {
 
 }  // namespace internal
 
-GlPreload::GlPreload() : thread_([] { (void)internal::osmesa(); }) {}
+namespace internal {
+
+void default_rasterizer_threads() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (std::getenv("LP_NUM_THREADS") != nullptr)
+      return;
+    cpu_set_t cpus;
+    CPU_ZERO(&cpus);
+    const int count = sched_getaffinity(0, sizeof cpus, &cpus) == 0
+                          ? CPU_COUNT(&cpus)
+                          : static_cast<int>(std::thread::hardware_concurrency());
+    if (count >= 2)
+      (void)setenv("LP_NUM_THREADS", std::to_string(count + 1).c_str(), 0);
+  });
+}
+
+}  // namespace internal
+
+GlPreload::GlPreload() {
+  internal::default_rasterizer_threads();
+  thread_ = std::thread([] { (void)internal::osmesa(); });
+}
 
 GlPreload::~GlPreload() {
   thread_.join();
@@ -226,6 +251,7 @@ GlPreload::~GlPreload() {
 namespace internal {
 
 std::unique_ptr<GlContext> create_gl_context(GlBackend backend) {
+  default_rasterizer_threads();
   if (backend == GlBackend::kOsmesa)
     return std::make_unique<OsmesaContext>();
 #ifdef MINAV_HAVE_EGL

@@ -37,6 +37,17 @@ class GlPreload {
 
 namespace internal {
 
+/// llvmpipe's rasterizer threads for this process when the environment does not choose them
+/// (LP_NUM_THREADS): one more than the CPUs the process may use, where llvmpipe would start one
+/// per CPU. On a virtual machine a CPU left idle for a millisecond halts, and the rasterizer
+/// thread woken onto it starts late; with the extra thread a frame after 1.5-4 ms of one busy
+/// thread renders in 2.2 ms instead of 2.4-2.7 ms on two CPUs (bench_render gapped/), and the
+/// same frame back to back as fast. The images are the same bytes for any thread count. With one
+/// CPU nothing is set (llvmpipe then rasterizes on the calling thread). Sets the variable once,
+/// before the first context: llvmpipe reads it when it creates its screen. GlPreload calls it
+/// before it starts its thread, so that no other thread of minav runs while it does.
+void default_rasterizer_threads();
+
 /// An OpenGL 3.3 core context with no window. Rendering goes to framebuffer objects, so the
 /// backend only has to create the context, make it current and resolve entry points.
 class GlContext {

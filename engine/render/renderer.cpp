@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -453,6 +454,8 @@ Renderer::Renderer(const world::World& world, const PinholeCamera& camera,
   r.description = r.context->backend_name() + ": " +
                   reinterpret_cast<const char*>(r.gl.GetString(GL_RENDERER)) + ", OpenGL " +
                   reinterpret_cast<const char*>(r.gl.GetString(GL_VERSION));
+  if (const char* threads = std::getenv("LP_NUM_THREADS"))
+    r.description += ", LP_NUM_THREADS=" + std::string(threads);
   r.projection = projection_matrix(camera, options.near_m, options.far_m);
   const cv::Mat white(1, 1, CV_8UC3, cv::Scalar(255, 255, 255));
   r.white_texture[0] = r.upload_texture(white, false);

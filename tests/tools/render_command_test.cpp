@@ -1,5 +1,6 @@
 // `minav render`: output image, exit code 2 naming the file for unreadable input.
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -30,6 +31,27 @@ Result run_minav(const std::string& args, const std::string& env = "") {
   std::stringstream ss;
   ss << in.rdbuf();
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+// The "renderer" line of `minav render`'s JSON (its stdout).
+std::string renderer_line(const std::string& env) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto out = std::filesystem::temp_directory_path() /
+                   (std::string("minav_render_test_") + info->name() + ".json");
+  const std::string cmd =
+      env + " " + std::string(MINAV_BINARY_DIR) + "/bin/minav render " +
+      std::string(MINAV_SOURCE_DIR) +
+      "/worlds/room/room.glb --pose 1,1.5,0 --width 64 --height 48 --out " +
+      (std::filesystem::temp_directory_path() / "minav_render_threads.png").string() + " >" +
+      out.string() + " 2>/dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find("\"renderer\"") != std::string::npos)
+      return line;
+  }
+  return "";
 }
 
 TEST(RenderCommand, WritesTheImage) {
@@ -117,6 +139,34 @@ TEST(RenderCommand, SameBytesForAnyNumberOfRasterizerThreads) {
   }
   EXPECT_EQ(cv::norm(images[0], images[1], cv::NORM_INF), 0.0);
   EXPECT_EQ(cv::norm(images[0], images[2], cv::NORM_INF), 0.0);
+}
+
+// Without LP_NUM_THREADS minav starts one rasterizer thread more than the CPUs it may use
+// (none is set with one CPU); a value in the environment is the user's and stays.
+TEST(RenderCommand, RasterizerThreadsAreOneMoreThanTheCpusUnlessTheEnvironmentSetsThem) {
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  ASSERT_EQ(sched_getaffinity(0, sizeof cpus, &cpus), 0);
+  const int count = CPU_COUNT(&cpus);
+  const std::string unset = renderer_line("env -u LP_NUM_THREADS");
+  ASSERT_NE(unset, "");
+  if (count >= 2) {
+    EXPECT_NE(unset.find("LP_NUM_THREADS=" + std::to_string(count + 1) + "\""), std::string::npos)
+        << unset;
+  } else {
+    EXPECT_EQ(unset.find("LP_NUM_THREADS"), std::string::npos) << unset;
+  }
+  const std::string one_cpu =
+      renderer_line("env -u LP_NUM_THREADS taskset -c " + std::to_string([&] {
+                      for (int c = 0; c < CPU_SETSIZE; ++c)
+                        if (CPU_ISSET(c, &cpus))
+                          return c;
+                      return 0;
+                    }()));
+  ASSERT_NE(one_cpu, "");
+  EXPECT_EQ(one_cpu.find("LP_NUM_THREADS"), std::string::npos) << one_cpu;
+  const std::string chosen = renderer_line("LP_NUM_THREADS=1");
+  EXPECT_NE(chosen.find("LP_NUM_THREADS=1\""), std::string::npos) << chosen;
 }
 
 }  // namespace

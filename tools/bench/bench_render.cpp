@@ -3,10 +3,14 @@
 // back-face culling). On a shared machine
 // read cpu_ms_per_frame (CPU of the whole process, all llvmpipe threads) rather than the CPU
 // column, which counts the calling thread only.
+// The gapped/ benchmarks time each frame after the calling thread has been busy alone for a few
+// milliseconds, as the repeat's physics is before each frame: the other core idles meanwhile, and
+// on a virtual machine a rasterizer thread that must wake a halted CPU starts late.
 // Run: build/bin/bench_render [--benchmark_filter=room] (LP_NUM_THREADS sets llvmpipe threads).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -38,7 +42,17 @@ constexpr Case kCases[] = {{"room", 1.0, 1.5, 6.5, 1.5, 0.0},
                            {"room_corridor", 5.0, 3.0, 5.0, 7.1, 90.0},
                            {"corridor_windows", 1.0, 0.0, 29.5, 0.0, 0.0}};
 
-void render_world(benchmark::State& state, const Case& c, render::RenderOptions options) {
+// Keeps the calling thread busy for `ms` milliseconds (the other cores may go idle).
+void busy_for(double ms) {
+  const auto until =
+      std::chrono::steady_clock::now() + std::chrono::duration<double, std::milli>(ms);
+  while (std::chrono::steady_clock::now() < until) {
+  }
+}
+
+// gap_ms > 0: each frame is timed alone (manual time), after busy_for(gap_ms).
+void render_world(benchmark::State& state, const Case& c, render::RenderOptions options,
+                  double gap_ms = 0.0) {
   const std::string path =
       std::string(MINAV_SOURCE_DIR) + "/worlds/" + c.name + "/" + c.name + ".glb";
   const world::World w = world::load_world(path);
@@ -55,13 +69,24 @@ void render_world(benchmark::State& state, const Case& c, render::RenderOptions 
     const double s = (i++ % 16) / 15.0;
     const Eigen::Isometry3d X_WR = render::planar_pose(
         c.x0 + s * (c.x1 - c.x0), c.y0 + s * (c.y1 - c.y0), c.yaw_deg * M_PI / 180.0);
-    renderer.render_gray_into(X_WR * X_RC, image);
+    if (gap_ms > 0.0) {
+      busy_for(gap_ms);
+      const auto t0 = std::chrono::steady_clock::now();
+      renderer.render_gray_into(X_WR * X_RC, image);
+      state.SetIterationTime(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    } else {
+      renderer.render_gray_into(X_WR * X_RC, image);
+    }
     benchmark::DoNotOptimize(image.data);
   }
-  state.counters["cpu_ms_per_frame"] =
-      1e3 * (process_cpu_s() - cpu0) / static_cast<double>(state.iterations());
-  state.counters["fps"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  // With gaps the process's CPU and the rate would include them.
+  if (gap_ms <= 0.0) {
+    state.counters["cpu_ms_per_frame"] =
+        1e3 * (process_cpu_s() - cpu0) / static_cast<double>(state.iterations());
+    state.counters["fps"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  }
   state.SetLabel(renderer.description());
 }
 
@@ -91,6 +116,17 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     }
+  }
+  // The default variant after 0.5, 1.5 and 4 ms of one busy thread, on the room_corridor world.
+  for (const double gap_ms : {0.5, 1.5, 4.0}) {
+    const Case& c = kCases[2];
+    benchmark::RegisterBenchmark(
+        ("gapped/" + std::string(c.name) + "/" + std::to_string(static_cast<int>(gap_ms * 1000)) +
+         "us")
+            .c_str(),
+        [&c, gap_ms](benchmark::State& s) { render_world(s, c, render::RenderOptions{}, gap_ms); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
