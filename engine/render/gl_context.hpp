@@ -43,7 +43,7 @@ namespace internal {
 /// thread woken onto it starts late; with the extra thread a frame after 1.5-4 ms of one busy
 /// thread renders in 2.2 ms instead of 2.4-2.7 ms on two CPUs (bench_render gapped/), and the
 /// same frame back to back as fast. The images are the same bytes for any thread count. With one
-/// CPU nothing is set (llvmpipe then rasterizes on the calling thread). Sets the variable once,
+/// CPU nothing is set (llvmpipe keeps its own default). Sets the variable once,
 /// before the first context: llvmpipe reads it when it creates its screen. GlPreload calls it
 /// before it starts its thread, so that no other thread of minav runs while it does.
 void default_rasterizer_threads();
