@@ -156,13 +156,11 @@ TEST(RenderCommand, RasterizerThreadsAreOneMoreThanTheCpusUnlessTheEnvironmentSe
   } else {
     EXPECT_EQ(unset.find("LP_NUM_THREADS"), std::string::npos) << unset;
   }
+  int first_cpu = 0;
+  while (first_cpu + 1 < CPU_SETSIZE && !CPU_ISSET(first_cpu, &cpus))
+    ++first_cpu;
   const std::string one_cpu =
-      renderer_line("env -u LP_NUM_THREADS taskset -c " + std::to_string([&] {
-                      for (int c = 0; c < CPU_SETSIZE; ++c)
-                        if (CPU_ISSET(c, &cpus))
-                          return c;
-                      return 0;
-                    }()));
+      renderer_line("env -u LP_NUM_THREADS taskset -c " + std::to_string(first_cpu));
   ASSERT_NE(one_cpu, "");
   EXPECT_EQ(one_cpu.find("LP_NUM_THREADS"), std::string::npos) << one_cpu;
   const std::string chosen = renderer_line("LP_NUM_THREADS=1");
