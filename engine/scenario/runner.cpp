@@ -66,9 +66,6 @@ world::Light to_world_light(const LightConfig& config) {
       light.outer_cone_deg = config.spot_angle_deg;
       light.inner_cone_deg = 0.75 * config.spot_angle_deg;
       break;
-    case LightType::kDirectional:
-      throw InputError(
-          "lights: type 'directional' is not supported by the renderer (expected point or spot)");
   }
   return light;
 }

@@ -9,8 +9,6 @@ const char* to_string(LightType type) {
   switch (type) {
     case LightType::kPoint:
       return "point";
-    case LightType::kDirectional:
-      return "directional";
     case LightType::kSpot:
       return "spot";
   }

@@ -108,13 +108,14 @@ struct PhysicsConfig {
 };
 
 /// The kind of a light source.
-enum class LightType { kPoint, kDirectional, kSpot };
+/// The renderer draws point and spot lights only, so a scenario has no directional ones.
+enum class LightType { kPoint, kSpot };
 
 /// One light added to the world (when `lights` is empty, the world file's own lights are used).
 struct LightConfig {
   LightType type = LightType::kPoint;
   std::array<double, 3> position{0.0, 0.0, 2.5};    ///< World position in metres (point, spot).
-  std::array<double, 3> direction{0.0, 0.0, -1.0};  ///< Direction (directional, spot).
+  std::array<double, 3> direction{0.0, 0.0, -1.0};  ///< Direction of a spot.
   double intensity = 1.0;                           ///< Relative intensity (before `lighting`).
   double spot_angle_deg = 45.0;                     ///< Half-angle of a spot's cone.
   bool operator==(const LightConfig&) const = default;
@@ -147,7 +148,7 @@ struct Scenario {
   bool operator==(const Scenario&) const = default;
 };
 
-/// The name of a light type as written in scenario files ("point", "directional", "spot").
+/// The name of a light type as written in scenario files ("point", "spot").
 [[nodiscard]] const char* to_string(LightType type);
 
 /// The pose where the teach phase starts: the first waypoint, heading to the second.

@@ -188,14 +188,16 @@ void read_leaf(const YAML::Node& node, std::array<double, 3>& out, const Spec&,
 void read_leaf(const YAML::Node& node, LightType& out, const Spec&, const std::string& path,
                const ReadContext& ctx) {
   if (node.IsScalar()) {
-    for (LightType t : {LightType::kPoint, LightType::kDirectional, LightType::kSpot}) {
+    for (LightType t : {LightType::kPoint, LightType::kSpot}) {
       if (node.Scalar() == to_string(t)) {
         out = t;
         return;
       }
     }
+    if (node.Scalar() == "directional")
+      fail(ctx, node, path, "the renderer draws no directional lights (expected point or spot)");
   }
-  fail(ctx, node, path, "expected one of point, directional, spot, got " + describe_node(node));
+  fail(ctx, node, path, "expected one of point, spot, got " + describe_node(node));
 }
 
 template <class T>
@@ -490,7 +492,7 @@ struct Validator {
       const LightConfig& l = s.lights[i];
       const double n = std::hypot(l.direction[0], l.direction[1], l.direction[2]);
       require(l.type == LightType::kPoint || n > 1e-9, "lights." + std::to_string(i) + ".direction",
-              "expected a non-zero direction for a " + std::string(to_string(l.type)) + " light");
+              "expected a non-zero direction for a spot light");
     }
   }
 };

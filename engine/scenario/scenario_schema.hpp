@@ -239,9 +239,9 @@ struct Schema<LightConfig> {
   static constexpr bool kIsMapping = true;
   template <class V, class L>
   static void describe(V& v, L& l) {
-    v.field("type", l.type, doc("point, directional or spot"));
+    v.field("type", l.type, doc("point or spot"));
     v.field("position", l.position, doc("[x, y, z] in the world frame [m] (point, spot)"));
-    v.field("direction", l.direction, doc("[x, y, z] direction of the light (directional, spot)"));
+    v.field("direction", l.direction, doc("[x, y, z] direction of a spot's axis"));
     v.field("intensity", l.intensity,
             doc("relative intensity, scaled by `lighting`").at_least(0).at_most(1000));
     v.field("spot_angle_deg", l.spot_angle_deg,

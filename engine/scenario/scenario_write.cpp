@@ -125,7 +125,7 @@ std::string type_name(const std::filesystem::path&) {
   return "path";
 }
 std::string type_name(LightType) {
-  return "point | directional | spot";
+  return "point | spot";
 }
 std::string type_name(const std::array<double, 3>&) {
   return "[x, y, z]";

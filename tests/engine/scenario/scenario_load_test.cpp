@@ -107,6 +107,18 @@ TEST(ScenarioLoad, WrongTypeNamesKeyPathAndExpectation) {
             "scenarios/room.yaml:7:50: repeat.walkers.0.loop: expected true or false, got 'yes'");
 }
 
+TEST(ScenarioLoad, LightTypesAreThoseTheRendererDraws) {
+  // Refused while loading, so that `minav validate` refuses it too and a run writes nothing.
+  EXPECT_EQ(error_of(std::string(kMinimal) + "lights: [{type: directional}]\n"),
+            "scenarios/room.yaml:9:17: lights.0.type: the renderer draws no directional lights "
+            "(expected point or spot)");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "lights: [{type: sun}]\n"),
+            "scenarios/room.yaml:9:17: lights.0.type: expected one of point, spot, got 'sun'");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "lights: [{type: spot, direction: [0, 0, 0]}]\n"),
+            "scenarios/room.yaml:9:23: lights.0.direction: expected a non-zero direction for a spot "
+            "light");
+}
+
 TEST(ScenarioLoad, MissingRequiredFieldNamesItsSection) {
   EXPECT_EQ(error_of(replace(kMinimal, "world: ../worlds/room/room.glb\n", "")),
             "scenarios/room.yaml:1:1: missing required key 'world' in the top level");
@@ -215,7 +227,7 @@ TEST(ScenarioOverrides, ErrorsNameTheOverride) {
 TEST(ScenarioResolved, WritesEveryValueAndLoadsBackEqual) {
   Scenario s =
       parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
-                     {parse_override("lights=[{type: directional, direction: [0.1, 0.2, -1]}]"),
+                     {parse_override("lights=[{type: spot, direction: [0.1, 0.2, -1]}]"),
                       parse_override("repeat.start={x: 0.1, y: 0.05, yaw_deg: 2}"),
                       parse_override("description='a: \"quoted\", # not a comment'")});
   s.teach.speed_mps = 0.1 + 0.2;  // not a short decimal: must still round-trip exactly
