@@ -9,7 +9,11 @@
 #include <cstdint>
 #include <cstdio>
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc > 1) {
+    std::fprintf(stderr, "bench_page_faults: expected no arguments, got '%s'\n", argv[1]);
+    return 2;
+  }
   constexpr std::size_t kHuge = std::size_t{2} << 20;
   constexpr std::size_t kLength = std::size_t{128} << 20;
   for (int round = 0; round < 3; ++round) {

@@ -10,9 +10,30 @@
 #include "navigation/registration/registration.hpp"
 #include "tests/navigation/photo_pairs.hpp"
 
+namespace {
+
+// The whole of `text` as a shift in [4, 300] pixels (the shifts tried go in steps of 4).
+bool parse_shift(const char* text, double& out) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(v >= 4.0 && v <= 300.0))
+    return false;
+  out = v;
+  return true;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace minav::navigation;
-  const double max_shift = argc > 1 ? std::atof(argv[1]) : 72.0;
+  double max_shift = 72.0;
+  if (argc > 2 || (argc == 2 && !parse_shift(argv[1], max_shift))) {
+    std::fprintf(stderr,
+                 "bench_mi_domain: expected at most one argument, the largest shift in pixels "
+                 "(a number in [4, 300]), got '%s'\nUsage: bench_mi_domain [max_shift_px]\n",
+                 argc > 1 ? argv[argc > 2 ? 2 : 1] : "");
+    return 2;
+  }
   std::printf("levels  search  largest |dx| recovered (px)  first failure\n");
   for (const bool search : {false, true}) {
     for (int levels = 1; levels <= 4; ++levels) {

@@ -145,32 +145,44 @@ Command add_render_command(CLI::App& root) {
   app->add_option("--pose", args->pose, "Robot pose x,y,yaw_deg in the world (metres, degrees)")
       ->required();
   app->add_option("--out", args->out, "Output image (PNG)")->required();
-  app->add_option("--lighting", args->lighting, "Lighting scale (1 = as designed, 0.4 = dimmed)");
-  app->add_option("--emissive", args->emissive, "Brightness scale of emissive surfaces");
-  app->add_option("--width", args->width, "Image width, pixels");
-  app->add_option("--height", args->height, "Image height, pixels");
-  app->add_option("--hfov-deg", args->hfov_deg, "Horizontal field of view, degrees");
+  app->add_option("--lighting", args->lighting, "Lighting scale (1 = as designed, 0.4 = dimmed)")
+      ->capture_default_str();
+  app->add_option("--emissive", args->emissive, "Brightness scale of emissive surfaces")
+      ->capture_default_str();
+  app->add_option("--width", args->width, "Image width, pixels")->capture_default_str();
+  app->add_option("--height", args->height, "Image height, pixels")->capture_default_str();
+  app->add_option("--hfov-deg", args->hfov_deg, "Horizontal field of view, degrees")
+      ->capture_default_str();
   // The ranges of the scenario's camera fields (README, "Writing a scenario").
   app->add_option("--camera-height", args->camera_height_m, "Camera height above the floor, m")
-      ->check(CLI::Range(1e-9, 3.0));
+      ->check(CLI::Range(1e-9, 3.0))
+      ->capture_default_str();
   app->add_option("--camera-forward", args->camera_forward_m, "Camera ahead of the robot origin, m")
-      ->check(CLI::Range(-1.0, 1.0));
+      ->check(CLI::Range(-1.0, 1.0))
+      ->capture_default_str();
   app->add_option("--camera-pitch-deg", args->camera_pitch_deg,
                   "Camera pitch, degrees (+ looks down)")
-      ->check(CLI::Range(-89.0, 89.0));
-  app->add_option("--backend", args->backend, "OpenGL backend: osmesa or egl");
-  app->add_option("--up-axis", args->up_axis, "Up axis of the file: y (glTF, OBJ) or z");
+      ->check(CLI::Range(-89.0, 89.0))
+      ->capture_default_str();
+  app->add_option("--backend", args->backend, "OpenGL backend: osmesa or egl")
+      ->capture_default_str();
+  app->add_option("--up-axis", args->up_axis, "Up axis of the file: y (glTF, OBJ) or z")
+      ->capture_default_str();
   app->add_flag("--color", args->color, "Write a colour image instead of gray");
   app->add_option("--noise-sigma", args->effects.noise_sigma, "Sensor noise, gray levels (off: 0)")
-      ->check(CLI::Range(0.0, 255.0));
+      ->check(CLI::Range(0.0, 255.0))
+      ->capture_default_str();
   app->add_option("--gain", args->effects.gain, "Camera gain (off: 1)")
-      ->check(CLI::Range(1e-9, 100.0));
+      ->check(CLI::Range(1e-9, 100.0))
+      ->capture_default_str();
   app->add_option("--exposure", args->effects.exposure, "Exposure factor (off: 1)")
-      ->check(CLI::Range(1e-9, 100.0));
+      ->check(CLI::Range(1e-9, 100.0))
+      ->capture_default_str();
   app->add_option("--vignetting", args->effects.vignetting,
                   "Vignetting strength: brightness 1 - v r^2, r = 1 at a corner (off: 0)")
-      ->check(CLI::Range(0.0, 1.0));
-  app->add_option("--seed", args->seed, "Seed of the camera-effect noise");
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app->add_option("--seed", args->seed, "Seed of the camera-effect noise")->capture_default_str();
   app->add_flag("--per-fragment-lighting", args->per_fragment,
                 "Light per fragment, not per vertex");
   app->add_flag("--trilinear", args->trilinear,
