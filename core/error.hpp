@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -16,5 +17,13 @@ class InputError : public std::runtime_error {
 /// Builds the conventional message "<where>: <what>" (e.g. "scenarios/room.yaml:12:3: unknown
 /// key").
 [[nodiscard]] std::string where_what(const std::string& where, const std::string& what);
+
+/// Why `file` cannot be read as a file, or "" when it can: "no such file", "is a folder", "is
+/// not a regular file", or what the system says of the path (a loop of symbolic links, a name
+/// too long). Never throws.
+[[nodiscard]] std::string unreadable_file_reason(const std::filesystem::path& file);
+
+/// The same for a folder: "no such folder", "is not a folder", or what the system says.
+[[nodiscard]] std::string unreadable_folder_reason(const std::filesystem::path& folder);
 
 }  // namespace minav

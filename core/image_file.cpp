@@ -364,6 +364,11 @@ bool write_image(const std::filesystem::path& file, const cv::Mat& image, std::s
     return fail("expected an 8-bit gray or BGR image");
   std::vector<std::uint8_t> bytes;
   const std::string extension = lower_extension(file);
+  std::error_code status_error;
+  if (std::filesystem::is_directory(file, status_error))
+    return fail("is a folder (expected an image file name)");
+  if (extension.empty())
+    return fail("no file extension (expected .png, or another image format such as .jpg)");
   if (extension == ".png") {
     PngWriter w;
     std::vector<png_bytep> rows;
@@ -376,8 +381,9 @@ bool write_image(const std::filesystem::path& file, const cv::Mat& image, std::s
     try {
       if (!c.imencode(extension, image, bytes, {}))
         return fail("cannot encode an image as '" + extension + "'");
-    } catch (const cv::Exception& e) {
-      return fail("cannot encode an image as '" + extension + "': " + e.what());
+    } catch (const cv::Exception&) {
+      return fail("no image format has the extension '" + extension +
+                  "' (expected .png, or another image format such as .jpg)");
     }
   }
   std::ofstream out(file, std::ios::binary | std::ios::trunc);

@@ -71,9 +71,8 @@ class Loader {
       : path_(path), options_(options), dir_(fs::path(path).parent_path()), gltf_(is_gltf(path)) {}
 
   World load() {
-    if (!fs::exists(path_)) {
-      throw InputError(where_what(path_, "cannot read world file: no such file"));
-    }
+    if (const std::string why = unreadable_file_reason(path_); !why.empty())
+      throw InputError(where_what(path_, "cannot read world file: " + why));
     Assimp::Importer importer;
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                                 aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -82,8 +81,14 @@ class Loader {
                                      aiProcess_SortByPType | aiProcess_JoinIdenticalVertices);
     if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 ||
         scene->mRootNode == nullptr) {
-      throw InputError(
-          where_what(path_, std::string("cannot load world: ") + importer.GetErrorString()));
+      const std::string why = importer.GetErrorString();
+      throw InputError(where_what(
+          path_,
+          "cannot load world: " +
+              (why.empty()
+                   ? std::string("the importer found no complete scene in it (expected a mesh "
+                                 "file such as glTF 2.0 or OBJ with triangles)")
+                   : why)));
     }
     scene_ = scene;
     world_.source_path = path_;
@@ -193,9 +198,9 @@ class Loader {
       std::replace(rel.begin(), rel.end(), '\\', '/');
       const fs::path file = fs::path(rel).is_absolute() ? fs::path(rel) : dir_ / rel;
       source = file.string();
-      if (!fs::exists(file)) {
+      if (const std::string why = unreadable_file_reason(file); !why.empty()) {
         throw InputError(
-            where_what(source, "cannot read texture (referenced by " + path_ + "): no such file"));
+            where_what(source, "cannot read texture (referenced by " + path_ + "): " + why));
       }
       bgr = io::read_image(file, io::ImageMode::kColor);
     }
@@ -255,7 +260,14 @@ class Loader {
       for (unsigned v = 0; v < am->mNumVertices; ++v) {
         const aiVector3D& p = am->mVertices[v];
         world_positions[v] = (transform * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>();
-        bucket.positions.push_back(world_positions[v].cast<float>());
+        const Eigen::Vector3f position = world_positions[v].cast<float>();
+        if (!position.allFinite()) {
+          throw InputError(where_what(
+              path_, "mesh '" + std::string(am->mName.C_Str()) + "': vertex " + std::to_string(v) +
+                         " is not finite in the world frame (a NaN or infinite coordinate, or "
+                         "one beyond the range of a float after its node's transform)"));
+        }
+        bucket.positions.push_back(position);
         Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
         if (am->mNormals != nullptr) {
           n = (normal_matrix *

@@ -173,8 +173,12 @@ void save_map(const KeyImageMap& map, const std::filesystem::path& folder) {
 KeyImageMap load_map(const std::filesystem::path& folder) {
   const std::filesystem::path yaml_path = folder / kMapFileName;
   const std::string file = yaml_path.string();
-  if (!std::filesystem::is_regular_file(yaml_path)) {
-    throw InputError(where_what(file, "no map here (missing " + std::string(kMapFileName) + ")"));
+  if (const std::string why = unreadable_file_reason(yaml_path); !why.empty()) {
+    throw InputError(
+        where_what(file, "no map here (" +
+                             (why == "no such file" ? "missing " + std::string(kMapFileName)
+                                                    : std::string(kMapFileName) + ": " + why) +
+                             ")"));
   }
   YAML::Node root;
   try {
@@ -226,9 +230,8 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
     KeyImage key;
     const std::string name = r.get<std::string>(node, path, "file");
     const std::filesystem::path image_path = folder / name;
-    if (!std::filesystem::is_regular_file(image_path)) {
-      r.fail(node["file"], path + ".file", "missing image " + image_path.string());
-    }
+    if (const std::string why = unreadable_file_reason(image_path); !why.empty())
+      r.fail(node["file"], path + ".file", "cannot read image " + image_path.string() + ": " + why);
     key.image = io::read_image(image_path, io::ImageMode::kUnchanged);
     if (key.image.empty()) {
       r.fail(node["file"], path + ".file", "cannot read image " + image_path.string());

@@ -10,14 +10,15 @@
 namespace minav::cli {
 
 std::vector<std::filesystem::path> list_images(const std::filesystem::path& folder) {
-  if (!std::filesystem::is_directory(folder)) {
-    throw InputError(where_what(folder.string(), "not a folder"));
-  }
+  if (const std::string why = unreadable_folder_reason(folder); !why.empty())
+    throw InputError(where_what(folder.string(), why));
   static const std::set<std::string> kExtensions = {".png", ".jpg", ".jpeg", ".pgm",
                                                     ".ppm", ".bmp", ".tif",  ".tiff"};
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-    if (!entry.is_regular_file())
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    std::error_code kind;
+    if (!entry.is_regular_file(kind))
       continue;
     std::string ext = entry.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -27,15 +28,16 @@ std::vector<std::filesystem::path> list_images(const std::filesystem::path& fold
   }
   std::sort(files.begin(), files.end(),
             [](const auto& a, const auto& b) { return a.filename() < b.filename(); });
+  if (error)
+    throw InputError(where_what(folder.string(), "cannot list the folder: " + error.message()));
   if (files.empty())
     throw InputError(where_what(folder.string(), "no image files in this folder"));
   return files;
 }
 
 cv::Mat read_gray(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) {
-    throw InputError(where_what(file.string(), "no such image file"));
-  }
+  if (const std::string why = unreadable_file_reason(file); !why.empty())
+    throw InputError(where_what(file.string(), "cannot read the image: " + why));
   const cv::Mat image = io::read_image(file, io::ImageMode::kGray);
   if (image.empty())
     throw InputError(where_what(file.string(), "cannot read the image"));

@@ -28,10 +28,8 @@ struct RegisterArgs {
 };
 
 cv::Mat load_gray(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(where_what(path, "no such file"));
-  }
+  if (const std::string why = unreadable_file_reason(path); !why.empty())
+    throw InputError(where_what(path, why));
   const cv::Mat img = io::read_image(path, io::ImageMode::kGray);
   if (img.empty())
     throw InputError(where_what(path, "cannot read the image"));

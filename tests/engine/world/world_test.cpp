@@ -258,6 +258,37 @@ TEST(WorldLoader, MissingFilesNameTheFile) {
   }
 }
 
+// Vertices the renderer and the physics cannot take, and a texture name that is a folder, are
+// input errors naming the file.
+TEST(WorldLoader, NonFiniteVerticesAndFolderTexturesAreRefused) {
+  const auto dir = test::test_dir("non_finite");
+  std::filesystem::create_directories(dir);
+  for (const char* vertex : {"nan 0 0", "1e39 0 0"}) {
+    const std::string path = (dir / "bad.obj").string();
+    std::ofstream(path) << "v " << vertex << "\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    try {
+      (void)world::load_world(path);
+      ADD_FAILURE() << vertex;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": mesh "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("vertex 0 is not finite"), std::string::npos)
+          << e.what();
+    }
+  }
+  std::filesystem::create_directories(dir / "folder.png");
+  const std::string path =
+      test::write_obj(dir, "m", {ObjQuad{"wall", "w", {0, 0, 0}, {1, 0, 0}, {0, 0, 1}}},
+                      {ObjMaterial{"w", {1, 1, 1}, "folder.png"}});
+  try {
+    (void)world::load_world(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("folder.png: cannot read texture"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
+}
+
 TEST(WorldLoader, TexturesAreDecodedOnceAndTheFirstBadOneIsNamed) {
   const auto dir = test::test_dir("many_textures");
   std::filesystem::create_directories(dir);
