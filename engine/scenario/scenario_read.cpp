@@ -166,13 +166,25 @@ void read_leaf(const YAML::Node& node, std::filesystem::path& out, const Spec&,
   out = std::filesystem::absolute(ctx.base_dir / node.Scalar()).lexically_normal();
 }
 
+// A coordinate of a point or vector of the world: an indoor testbed's worlds span metres to
+// kilometres, and beyond this bound finite values overflow the driver's and the scoring's sums.
+double read_coordinate(const YAML::Node& node, const std::string& path, const ReadContext& ctx) {
+  const double value = read_number(node, path, ctx);
+  if (std::abs(value) > kMaxCoordinateM) {
+    fail(ctx, node, path,
+         node.Scalar() + " is out of range (expected >= -" + format_number(kMaxCoordinateM) +
+             " and <= " + format_number(kMaxCoordinateM) + ")");
+  }
+  return value;
+}
+
 void read_leaf(const YAML::Node& node, Point2& out, const Spec&, const std::string& path,
                const ReadContext& ctx) {
   if (!node.IsSequence() || node.size() != 2) {
     fail(ctx, node, path, "expected a point [x, y] of 2 numbers, got " + describe_node(node));
   }
-  out.x = read_number(node[0], path + ".x", ctx);
-  out.y = read_number(node[1], path + ".y", ctx);
+  out.x = read_coordinate(node[0], path + ".x", ctx);
+  out.y = read_coordinate(node[1], path + ".y", ctx);
 }
 
 void read_leaf(const YAML::Node& node, std::array<double, 3>& out, const Spec&,
@@ -181,7 +193,7 @@ void read_leaf(const YAML::Node& node, std::array<double, 3>& out, const Spec&,
     fail(ctx, node, path, "expected [x, y, z] of 3 numbers, got " + describe_node(node));
   }
   for (std::size_t i = 0; i < 3; ++i) {
-    out[i] = read_number(node[i], path + "." + std::to_string(i), ctx);
+    out[i] = read_coordinate(node[i], path + "." + std::to_string(i), ctx);
   }
 }
 
@@ -317,14 +329,25 @@ void read_struct(const YAML::Node& node, T& out, const std::string& path, const 
   Schema<T>::describe(reader, out);
 }
 
+std::string at_mark(const std::string& source, const YAML::Mark& mark) {
+  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+// The one YAML document of `text` (a null node when it has none). What follows the document,
+// a second one or text after a flow collection ("[1, 2] junk"), is refused: YAML::Load would
+// drop it silently.
 YAML::Node parse_yaml(std::string_view text, const std::string& source) {
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(std::string(text));
+    documents = YAML::LoadAll(std::string(text));
   } catch (const YAML::ParserException& e) {
-    const std::string where =
-        source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
-    throw InputError(where_what(where, "YAML syntax error: " + e.msg));
+    throw InputError(where_what(at_mark(source, e.mark), "YAML syntax error: " + e.msg));
   }
+  if (documents.size() > 1) {
+    throw InputError(where_what(at_mark(source, documents[1].Mark()),
+                                "text after the scenario (expected one YAML document)"));
+  }
+  return documents.empty() ? YAML::Node() : documents[0];
 }
 
 std::vector<std::string> split_path(const std::string& path) {
@@ -405,12 +428,18 @@ void apply_override(Scenario& scenario, const ScenarioOverride& o,
     if (p.empty())
       throw InputError(where_what(ctx.source, "empty component in the key path"));
   }
-  YAML::Node value;
+  std::vector<YAML::Node> documents;
   try {
-    value = YAML::Load(o.value);
+    documents = YAML::LoadAll(o.value);
   } catch (const YAML::ParserException& e) {
     throw InputError(where_what(ctx.source, "cannot read '" + o.value + "' as YAML: " + e.msg));
   }
+  if (documents.size() > 1) {
+    throw InputError(where_what(ctx.source, "cannot read '" + o.value +
+                                                "' as one YAML value: text follows it at column " +
+                                                std::to_string(documents[1].Mark().column + 1)));
+  }
+  const YAML::Node value = documents.empty() ? YAML::Node() : documents[0];
   OverrideApplier root{parts, 0, value, ctx};
   Schema<Scenario>::describe(root, scenario);
   if (!root.found) {
@@ -483,8 +512,6 @@ struct Validator {
       require(!s.repeat.walkers[i].waypoints.empty(), p, "expected at least 1 waypoint");
       distinct_points(s.repeat.walkers[i].waypoints, p);
     }
-    require(s.navigation.h1 + s.navigation.h2 > 0.0, "navigation.h2",
-            "h1 + h2 must be > 0 (eq. (26) would give no command)");
     require(
         s.pass.rms_lateral_drift_m <= s.pass.max_lateral_drift_m, "pass.rms_lateral_drift_m",
         "expected <= pass.max_lateral_drift_m (" + format_number(s.pass.max_lateral_drift_m) + ")");
@@ -540,6 +567,17 @@ Scenario load_scenario(const std::filesystem::path& file,
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
     throw InputError(where_what(file.string(), "is a directory (expected a scenario YAML file)"));
+  if (const std::string why = unreadable_file_reason(file); !why.empty())
+    throw InputError(where_what(file.string(), why + " (expected a scenario YAML file)"));
+  // A scenario is a few kilobytes; the bound keeps a wrong file (an image, a log) from being read
+  // whole into memory.
+  constexpr std::uintmax_t kMaxScenarioBytes = std::uintmax_t{64} << 20;
+  if (const std::uintmax_t size = std::filesystem::file_size(file, ec);
+      !ec && size > kMaxScenarioBytes) {
+    throw InputError(where_what(file.string(), std::to_string(size) +
+                                                   " bytes (expected a scenario YAML file of at "
+                                                   "most 64 MB)"));
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw InputError(where_what(file.string(), "cannot open the scenario file"));

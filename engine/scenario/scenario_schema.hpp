@@ -63,6 +63,12 @@ constexpr Spec doc(const char* text) {
   return Spec{text};
 }
 
+/// The largest coordinate of a world point or vector in a scenario, metres.
+inline constexpr double kMaxCoordinateM = 10000.0;
+/// The longest simulated time a phase may be given (a day), seconds: with the shortest physics
+/// step (1e-5 s) its step count stays far inside the counters' range.
+inline constexpr double kMaxSimTimeS = 86400.0;
+
 /// Schema<T>::describe(visitor, value) calls visitor.field(key, member, spec) for every field of
 /// a struct, in file order. Specialized for every struct that is a YAML mapping.
 template <class T>
@@ -78,8 +84,16 @@ struct Schema<Pose2Config> {
   static constexpr bool kIsMapping = true;
   template <class V, class P>
   static void describe(V& v, P& p) {
-    v.field("x", p.x, doc("x position in the world frame [m]").needed());
-    v.field("y", p.y, doc("y position in the world frame (left) [m]").needed());
+    v.field("x", p.x,
+            doc("x position in the world frame [m]")
+                .needed()
+                .at_least(-kMaxCoordinateM)
+                .at_most(kMaxCoordinateM));
+    v.field("y", p.y,
+            doc("y position in the world frame (left) [m]")
+                .needed()
+                .at_least(-kMaxCoordinateM)
+                .at_most(kMaxCoordinateM));
     v.field("yaw_deg", p.yaw_deg,
             doc("heading, counter-clockwise from +x [deg]").needed().at_least(-360).at_most(360));
   }
@@ -132,7 +146,8 @@ struct Schema<TeachConfig> {
             doc("driver acceleration and braking limit [m/s^2]").above(0).at_most(10));
     v.field("goal_tolerance_m", t.goal_tolerance_m,
             doc("the driver stops this close to the last waypoint [m]").above(0).at_most(1));
-    v.field("timeout_s", t.timeout_s, doc("teach fails after this simulated time [s]").above(0));
+    v.field("timeout_s", t.timeout_s,
+            doc("teach fails after this simulated time [s]").above(0).at_most(kMaxSimTimeS));
   }
 };
 
@@ -142,7 +157,7 @@ struct Schema<WalkerConfig> {
   template <class V, class W>
   static void describe(V& v, W& w) {
     v.field("waypoints", w.waypoints, doc("walked path [[x, y], ...] [m]").needed().items(1));
-    v.field("speed_mps", w.speed_mps, doc("walking speed [m/s]").non_negative().at_most(3));
+    v.field("speed_mps", w.speed_mps, doc("walking speed [m/s]").above(0).at_most(3));
     v.field("loop", w.loop,
             doc("walk back to the first waypoint and repeat (else stop at the end)"));
     v.field("start_time_s", w.start_time_s,
@@ -170,10 +185,12 @@ struct Schema<RepeatConfig> {
             doc("scale of every light's intensity (0.4: dimmed)").at_least(0).at_most(10));
     v.field("emissive_scale", r.emissive_scale,
             doc("scale of emissive materials (> 1: brighter windows)").at_least(0).at_most(100));
-    v.field("timeout_s", r.timeout_s,
-            doc("the run ends, failed, after this simulated time [s]").above(0));
-    v.field("lost_timeout_s", r.lost_timeout_s,
-            doc("the run ends, failed, after being lost this long [s]").above(0));
+    v.field(
+        "timeout_s", r.timeout_s,
+        doc("the run ends, failed, after this simulated time [s]").above(0).at_most(kMaxSimTimeS));
+    v.field(
+        "lost_timeout_s", r.lost_timeout_s,
+        doc("the run ends, failed, after being lost this long [s]").above(0).at_most(kMaxSimTimeS));
     v.field("command_delay_frames", r.command_delay_frames,
             doc("camera frames from a frame's capture to its command reaching the wheels (0: at "
                 "once; 1: the navigator computes for one camera period)")
@@ -210,13 +227,13 @@ struct Schema<NavigationConfig> {
             doc("switching threshold on normalized MI (paper: 0.15)").above(0).below(1));
     v.field("lambda", n.lambda,
             doc("gain of the omega law, eq. (26) (paper: 1.0)").above(0).at_most(100));
-    v.field("h1", n.h1, doc("weight of I_N in eq. (26) (paper: 0.7)").at_least(0).at_most(1));
+    v.field("h1", n.h1, doc("weight of I_N in eq. (26) (paper: 0.7)").above(0).at_most(1));
     v.field("h2", n.h2, doc("weight of I_NN in eq. (26) (paper: 0.3)").at_least(0).at_most(1));
     v.field(
         "switch_iterations", n.switch_iterations,
         doc("coarse registration iterations when switching (paper: 3-4)").at_least(1).at_most(100));
     v.field("turn_omega_radps", n.turn_omega_radps,
-            doc("|omega| above which the robot slows to turn_speed_mps [rad/s]").non_negative());
+            doc("|omega| above which the robot slows to turn_speed_mps [rad/s]").above(0));
     v.field("zoom_in_switching", n.zoom_in_switching,
             doc("order I_N and I_NN by their zoom-compensated MI when switching (long "
                 "corridors whose far end fills the view)"));
@@ -230,7 +247,7 @@ struct Schema<PhysicsConfig> {
   template <class V, class P>
   static void describe(V& v, P& p) {
     v.field("dt_s", p.dt_s,
-            doc("fixed physics step [s] (at most 1/240 s)").above(0).at_most(1.0 / 240.0));
+            doc("fixed physics step [s] (at most 1/240 s)").at_least(1e-5).at_most(1.0 / 240.0));
   }
 };
 

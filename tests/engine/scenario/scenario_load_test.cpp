@@ -119,6 +119,33 @@ TEST(ScenarioLoad, LightTypesAreThoseTheRendererDraws) {
             "light");
 }
 
+// Values the run refuses are refused while loading, so that `minav validate` refuses them too.
+TEST(ScenarioLoad, ValuesTheRunCannotTakeAreOutOfRange) {
+  EXPECT_EQ(error_of(replace(kMinimal, "[[0, 0], [3, 0], [4, 1]]", "[[1e308, 0], [3, 0]]")),
+            "scenarios/room.yaml:4:16: teach.waypoints.0.x: 1e308 is out of range (expected >= "
+            "-10000 and <= 10000)");
+  EXPECT_EQ(error_of(replace(kMinimal, "[5, -1]]}", "[5, -1]], speed_mps: 0}")),
+            "scenarios/room.yaml:7:55: repeat.walkers.0.speed_mps: 0 is out of range (expected > 0 "
+            "and <= 3)");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "navigation: {h1: 0}\n"),
+            "scenarios/room.yaml:9:18: navigation.h1: 0 is out of range (expected > 0 and <= 1)");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "physics: {dt_s: 1e-9}\n"),
+            "scenarios/room.yaml:9:17: physics.dt_s: 1e-9 is out of range (expected >= 1e-05 and "
+            "<= 0.004166666666666667)");
+  EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.start={x: 2e4, y: 0, yaw_deg: 0}")}),
+            "--set repeat.start: repeat.start.x: 2e4 is out of range (expected >= -10000 and <= "
+            "10000)");
+}
+
+// Text after the scenario, or after an override's value, is not dropped silently.
+TEST(ScenarioLoad, OneDocumentAndOneValueOnly) {
+  EXPECT_EQ(error_of(std::string(kMinimal) + "---\nbogus: 1\n"),
+            "scenarios/room.yaml:10:1: text after the scenario (expected one YAML document)");
+  EXPECT_EQ(error_of(kMinimal, {parse_override("teach.waypoints=[[0, 0], [1, 0]] garbage")}),
+            "--set teach.waypoints: cannot read '[[0, 0], [1, 0]] garbage' as one YAML value: text "
+            "follows it at column 18");
+}
+
 TEST(ScenarioLoad, MissingRequiredFieldNamesItsSection) {
   EXPECT_EQ(error_of(replace(kMinimal, "world: ../worlds/room/room.glb\n", "")),
             "scenarios/room.yaml:1:1: missing required key 'world' in the top level");
@@ -251,6 +278,18 @@ TEST(ScenarioResolved, FileWriterWritesTheSameText) {
   EXPECT_EQ(minav::engine::load_scenario(file), s);
   std::filesystem::remove(file);
   EXPECT_THROW(minav::engine::write_resolved_scenario("/nonexistent/dir/x.yaml", s), InputError);
+}
+
+TEST(ScenarioFiles, OnlyRegularFilesAreRead) {
+  for (const char* file : {"/dev/zero", "/dev/null"}) {
+    try {
+      (void)minav::engine::load_scenario(file);
+      ADD_FAILURE() << file;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                std::string(file) + ": is not a regular file (expected a scenario YAML file)");
+    }
+  }
 }
 
 TEST(ScenarioFiles, WorldExistenceIsCheckedSeparately) {
