@@ -75,6 +75,23 @@ TEST(DriveCommand, WritesOneTumLinePerPhysicsStepIdenticallyTwice) {
   EXPECT_LT(poses.back().position_m.x(), 0.0);  // backwards
 }
 
+// A refused command line leaves an existing --out file as it was, and a probe leaves no file.
+TEST(DriveCommand, RefusedRunsKeepTheOutputFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "minav_drive_keep";
+  std::filesystem::create_directories(dir);
+  const auto kept = dir / "kept.tum";
+  ASSERT_EQ(run_minav("drive --v 0.2 --seconds 1 --out '" + kept.string() + "'").exit_code, 0);
+  const std::string before = slurp(kept);
+  ASSERT_FALSE(before.empty());
+  EXPECT_EQ(run_minav("drive --seconds 3600 --dt 1e-5 --out '" + kept.string() + "'").exit_code,
+            2);
+  EXPECT_EQ(slurp(kept), before);
+  const auto probe = dir / "never.tum";
+  std::filesystem::remove(probe);
+  EXPECT_EQ(run_minav("drive --seconds 1 --dt 2 --out '" + probe.string() + "'").exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(probe));
+}
+
 TEST(DriveCommand, BadCommandLinesExitWithTwoAndSayWhy) {
   const struct {
     const char* args;
@@ -89,6 +106,9 @@ TEST(DriveCommand, BadCommandLinesExitWithTwoAndSayWhy) {
       {"drive --seconds 1 --out /nonexistent-dir/x.tum", "/nonexistent-dir/x.tum"},
       {"drive --seconds 1 --speed 3", "--speed"},
       {"drive --seconds", "--seconds"},
+      {"drive --seconds 1 --dt 1e-300", "--dt: value 1e-300, expected 1e-05 <= dt"},
+      {"drive --seconds 3600 --dt 1e-5 --out /tmp/minav_drive_long.tum",
+       "would write 360000000 trajectory lines"},
   };
   for (const auto& c : cases) {
     const Result r = run_minav(c.args, /*with_stderr=*/true);

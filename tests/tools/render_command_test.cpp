@@ -115,7 +115,11 @@ TEST(RenderCommand, OutOfRangeCameraValuesExitTwoNamingTheOption) {
         {"--pose 1,1,0 --camera-pitch-deg 95", "--camera-pitch-deg"},
         {"--pose 1,1,0 --noise-sigma -3", "--noise-sigma"},
         {"--pose 1,1,0 --gain nan", "--gain"},
-        {"--pose 1,1,0 --vignetting 5", "--vignetting"}}) {
+        {"--pose 1,1,0 --vignetting 5", "--vignetting"},
+        {"--pose 1,1,0,4", "--pose"},
+        {"--pose 1,1,0,", "--pose"},
+        {"--pose 1,1,0 --lighting inf", "--lighting"},
+        {"--pose 1,1,0 --emissive 1e9", "--emissive"}}) {
     const Result r = run_minav("render " + world + " " + args + " --out /nonexistent_dir/x.png");
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_NE(r.stderr_text.find(option), std::string::npos) << args << ": " << r.stderr_text;

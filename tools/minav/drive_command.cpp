@@ -1,6 +1,7 @@
 // minav drive: the simulated Pioneer 3-DX from rest under a constant velocity command.
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -19,6 +20,17 @@ namespace minav::cli {
 namespace {
 
 constexpr double kMaxSeconds = 3600.0;
+// The shortest physics step (the scenario's physics.dt_s has the same bound).
+constexpr double kMinDtS = 1e-5;
+// The most trajectory lines --out writes (at 1/240 s, an hour is 864 000).
+constexpr double kMaxTrajectoryLines = 2e7;
+
+// A value as typed, to the precision a message needs (1e-09, not 0.000000).
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
 
 struct DriveOptions {
   double v_mps = 0.0;
@@ -37,24 +49,38 @@ void check(const DriveOptions& o) {
   require_finite("--dt", o.dt_s);
   require_finite("--encoder-noise", o.encoder_noise);
   if (o.seconds < 0.0 || o.seconds > kMaxSeconds) {
-    throw InputError(where_what(
-        "--seconds", "value " + std::to_string(o.seconds) + ", expected 0 <= seconds <= 3600"));
-  }
-  if (!(o.dt_s > 0.0) || o.dt_s > 1.0 / 240.0) {
     throw InputError(
-        where_what("--dt", "value " + std::to_string(o.dt_s) + ", expected 0 < dt <= 1/240 s"));
+        where_what("--seconds", "value " + number(o.seconds) + ", expected 0 <= seconds <= 3600"));
+  }
+  if (!(o.dt_s >= kMinDtS) || o.dt_s > 1.0 / 240.0) {
+    throw InputError(
+        where_what("--dt", "value " + number(o.dt_s) + ", expected 1e-05 <= dt <= 1/240 s"));
+  }
+  if (!o.out.empty() && o.seconds / o.dt_s > kMaxTrajectoryLines) {
+    throw InputError(where_what(
+        "--dt", "--seconds " + number(o.seconds) + " at a step of " + number(o.dt_s) +
+                    " s would write " + std::to_string(std::llround(o.seconds / o.dt_s)) +
+                    " trajectory lines to --out (expected at most 20000000: a longer step or a "
+                    "shorter time)"));
   }
   if (o.encoder_noise < 0.0 || o.encoder_noise > 0.5) {
-    throw InputError(where_what("--encoder-noise", "value " + std::to_string(o.encoder_noise) +
-                                                       ", expected 0 <= fraction <= 0.5"));
+    throw InputError(where_what(
+        "--encoder-noise", "value " + number(o.encoder_noise) + ", expected 0 <= fraction <= 0.5"));
   }
 }
 
-// Fails before the simulation runs when the output cannot be written.
+// Fails before the simulation runs when the output cannot be written. An existing file keeps
+// its content until the trajectory replaces it; a probe file that did not exist is removed.
 void check_writable(const std::string& file) {
-  std::ofstream probe(file, std::ios::binary | std::ios::trunc);
-  if (!probe)
-    throw InputError(where_what(file, "cannot open for writing (--out)"));
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(file, ec);
+  {
+    std::ofstream probe(file, std::ios::binary | std::ios::app);
+    if (!probe)
+      throw InputError(where_what(file, "cannot open for writing (--out)"));
+  }
+  if (!existed)
+    std::filesystem::remove(file, ec);
 }
 
 int run_drive(const DriveOptions& o) {
@@ -66,12 +92,12 @@ int run_drive(const DriveOptions& o) {
   params.time_step_s = o.dt_s;
   params.encoder_noise_fraction = o.encoder_noise;
   if (std::abs(o.v_mps) > params.max_speed_mps) {
-    log::warning("--v " + std::to_string(o.v_mps) + " m/s saturates at the robot's " +
-                 std::to_string(params.max_speed_mps) + " m/s");
+    log::warning("--v " + number(o.v_mps) + " m/s saturates at the robot's " +
+                 number(params.max_speed_mps) + " m/s");
   }
   if (std::abs(o.w_radps) > params.max_yaw_rate_radps) {
-    log::warning("--w " + std::to_string(o.w_radps) + " rad/s saturates at the robot's " +
-                 std::to_string(params.max_yaw_rate_radps) + " rad/s");
+    log::warning("--w " + number(o.w_radps) + " rad/s saturates at the robot's " +
+                 number(params.max_yaw_rate_radps) + " rad/s");
   }
 
   std::mt19937_64 rng(o.seed);

@@ -45,34 +45,41 @@ struct RenderArgs {
 };
 
 std::array<double, 3> parse_pose(const std::string& text) {
+  const auto bad = [&] {
+    return InputError("--pose: expected x,y,yaw_deg (three finite numbers), got '" + text + "'");
+  };
   std::array<double, 3> v{};
   std::stringstream ss(text);
   std::string item;
-  int n = 0;
+  std::size_t n = 0;
   while (std::getline(ss, item, ',')) {
-    if (n >= 3)
-      break;
+    if (n == v.size())
+      throw bad();  // a fourth item
     try {
       std::size_t used = 0;
-      v[static_cast<std::size_t>(n)] = std::stod(item, &used);
+      v[n] = std::stod(item, &used);
       if (used != item.size())
-        throw std::invalid_argument(item);
+        throw bad();
     } catch (const std::exception&) {
-      throw InputError("--pose: expected x,y,yaw_deg (three finite numbers), got '" + text + "'");
+      throw bad();
     }
     ++n;
   }
-  if (n != 3 || std::getline(ss, item, ',') ||
+  if (n != v.size() || text.back() == ',' ||
       !(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]))) {
-    throw InputError("--pose: expected x,y,yaw_deg (three finite numbers), got '" + text + "'");
+    throw bad();
   }
   return v;
 }
 
 int run_render(const RenderArgs& a) {
   const auto pose = parse_pose(a.pose);
-  if (!(a.lighting >= 0.0) || !(a.emissive >= 0.0)) {
-    throw InputError("--lighting and --emissive must be >= 0");
+  // The ranges of the scenario's teach/repeat lighting and emissive_scale.
+  if (!(a.lighting >= 0.0 && a.lighting <= 10.0)) {
+    throw InputError("--lighting: expected a value in [0, 10], got " + std::to_string(a.lighting));
+  }
+  if (!(a.emissive >= 0.0 && a.emissive <= 100.0)) {
+    throw InputError("--emissive: expected a value in [0, 100], got " + std::to_string(a.emissive));
   }
   require_finite("--camera-height", a.camera_height_m);
   require_finite("--camera-forward", a.camera_forward_m);
