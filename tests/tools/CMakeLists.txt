@@ -35,8 +35,7 @@ minav_validate_test(short_path 2 ARGS scenarios/room.yaml
   --set "teach.waypoints=[[1, 1.5], [1.01, 1.5]]"
   STDERR "--set teach.waypoints: teach.waypoints: the path is 0.010 m long \\(expected longer than teach.goal_tolerance_m")
 
-# A teach that records a single camera frame is refused (exit 2) with the scenario fields to change;
-# what it wrote (teach.tum, the resolved scenario) stays.
+# A teach that records a single camera frame is refused (exit 2) with the scenario fields to change.
 add_test(NAME cli.run.refuses_one_teach_frame
   COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DSUBCOMMAND=run
     "-DARGS=scenarios/room.yaml|--set|camera.width=160|--set|camera.height=120|--set|teach.waypoints=[[1, 1.5], [1.05, 1.5]]|--set|teach.camera_rate_hz=0.2|--no-plots|--quiet|--out|${CMAKE_CURRENT_BINARY_DIR}/one_teach_frame"
@@ -68,6 +67,14 @@ foreach(_case unknown_key missing_world bad_set)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.run.refuses_${_case} PROPERTIES LABELS unit)
 endforeach()
+
+# Bad input found after the world is loaded or the teach has run leaves an earlier run's files.
+add_test(NAME cli.run.refused_run_keeps_the_folder
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/kept_run
+    -DNOT_A_WORLD=${PROJECT_SOURCE_DIR}/tests/tools/data/typo.yaml
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/refused_run_keeps_folder.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run.refused_run_keeps_the_folder PROPERTIES LABELS unit)
 
 # minav register: success on an image pair, exit 2 naming the file on unreadable or mismatched input.
 set(_reg_data ${PROJECT_SOURCE_DIR}/tests/data)

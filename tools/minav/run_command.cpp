@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <future>
 #include <memory>
@@ -113,6 +114,38 @@ std::future<void> write_when_idle(std::function<void()> job) {
   });
 }
 
+// Makes the run folder and checks that it takes the run's files before anything runs: a probe
+// file is created there and removed, and no output's name is a folder. Nothing of an earlier
+// run in the folder changes.
+void check_run_folder(const engine::RunPaths& out) {
+  std::error_code error;
+  fs::create_directories(out.dir, error);
+  if (error) {
+    throw InputError(
+        where_what(out.dir.string(), "cannot create the run folder: " + error.message()));
+  }
+  for (const fs::path& file :
+       {out.metrics(), out.resolved_scenario(), out.teach_tum(), out.repeat_tum(),
+        out.repeat_odom_tum(), out.events(), out.keyimages_csv(), out.localization(),
+        out.navigation(), out.walkers(), out.drift(), out.dir / "trajectory.png",
+        out.dir / "lateral_drift.png", out.dir / "localization_mi.png"}) {
+    if (fs::is_directory(file, error))
+      throw InputError(
+          where_what(file.string(), "is a folder (expected a file of the run or none)"));
+  }
+  if (fs::exists(out.keyimages_dir(), error) && !fs::is_directory(out.keyimages_dir(), error)) {
+    throw InputError(
+        where_what(out.keyimages_dir().string(), "is a file (expected the key images' folder)"));
+  }
+  const fs::path probe = out.dir / ".minav-write-probe";
+  {
+    std::ofstream file(probe, std::ios::binary | std::ios::trunc);
+    if (!file)
+      throw InputError(where_what(out.dir.string(), "cannot write in the run folder"));
+  }
+  fs::remove(probe, error);
+}
+
 void append(std::vector<engine::RunEvent>& to, const std::vector<engine::RunEvent>& from) {
   to.insert(to.end(), from.begin(), from.end());
 }
@@ -131,13 +164,7 @@ int run_scenario(const RunOptions& options) {
   (void)mapping_parameters(scenario);
   (void)navigator_parameters(scenario);
   const engine::RunPaths out = engine::run_paths(scenario, options.out);
-  std::error_code error;
-  fs::create_directories(out.dir, error);
-  if (error) {
-    throw InputError(
-        where_what(out.dir.string(), "cannot create the run folder: " + error.message()));
-  }
-  engine::write_resolved_scenario(out.resolved_scenario(), scenario);
+  check_run_folder(out);
 
   std::mt19937_64 rng(scenario.seed);
   ProgressLine progress(!options.quiet);
@@ -150,6 +177,16 @@ int run_scenario(const RunOptions& options) {
   const engine::PhaseResult teach =
       engine::run_teach(scenario, scene, mapping, rng, progress.callback(), teach_start);
   progress.done();
+  if (teach.end_reason == "finished" && teach.frames < 2) {
+    throw InputError(where_what(
+        options.scenario,
+        "teach: " + std::to_string(teach.frames) +
+            " camera frame before the driver reached the end; the mapping needs at least 2 "
+            "(expected a longer teach.waypoints path or a higher teach.camera_rate_hz)"));
+  }
+  // The input is good: from here on the run writes its folder (an earlier run's files there
+  // stay as they were until now).
+  engine::write_resolved_scenario(out.resolved_scenario(), scenario);
   std::future<void> teach_written =
       write_when_idle([&] { engine::write_tum(out.teach_tum(), teach.ground_truth); });
   std::vector<engine::RunEvent> events = teach.events;
@@ -159,13 +196,6 @@ int run_scenario(const RunOptions& options) {
   double teach_waits_s = mapping.wait_time_s();
   std::vector<std::string> run_failures;
   if (teach.end_reason == "finished") {
-    if (teach.frames < 2) {
-      throw InputError(where_what(
-          options.scenario,
-          "teach: " + std::to_string(teach.frames) +
-              " camera frame before the driver reached the end; the mapping needs at least 2 "
-              "(expected a longer teach.waypoints path or a higher teach.camera_rate_hz)"));
-    }
     const auto mapping_start = std::chrono::steady_clock::now();
     teach_waits_s = mapping.wait_time_s();
     const navigation::KeyImageMap map = mapping.finish();
