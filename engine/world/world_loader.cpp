@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <atomic>
 #include <cctype>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -356,14 +357,27 @@ class Loader {
                         .normalized();
       // assimp folds the intensity into the colour.
       const aiColor3D& c = al->mColorDiffuse;
+      const std::string where = path_ + ": light '" + l.name + "'";
+      if (!l.position_m.allFinite() || !std::isfinite(c.r) || !std::isfinite(c.g) ||
+          !std::isfinite(c.b) || (l.type == Light::Type::kSpot && !l.direction.allFinite())) {
+        throw InputError(where + ": a position, direction or intensity that is not finite");
+      }
       const double peak = std::max({c.r, c.g, c.b});
-      if (peak <= 0.0)
+      if (peak <= 0.0 || std::min({c.r, c.g, c.b}) < 0.0) {
+        log::warning(where + " has no positive intensity (negative or zero colour); ignored");
         continue;
+      }
       l.color = Eigen::Vector3f(c.r, c.g, c.b) / static_cast<float>(peak);
       l.intensity = peak * options_.file_light_scale;
       if (l.type == Light::Type::kSpot) {
         l.inner_cone_deg = al->mAngleInnerCone * 180.0 / 3.14159265358979323846;
         l.outer_cone_deg = al->mAngleOuterCone * 180.0 / 3.14159265358979323846;
+        if (!(l.outer_cone_deg > 0.0 && l.outer_cone_deg <= 90.0) ||
+            !(l.inner_cone_deg >= 0.0 && l.inner_cone_deg <= l.outer_cone_deg)) {
+          throw InputError(where + ": spot cone angles inner " + std::to_string(l.inner_cone_deg) +
+                           " and outer " + std::to_string(l.outer_cone_deg) +
+                           " deg (expected 0 <= inner <= outer, 0 < outer <= 90)");
+        }
       }
       world_.lights.push_back(l);
     }

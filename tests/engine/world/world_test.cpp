@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -286,6 +288,40 @@ TEST(WorldLoader, NonFiniteVerticesAndFolderTexturesAreRefused) {
     EXPECT_NE(std::string(e.what()).find("folder.png: cannot read texture"), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
+}
+
+// room.glb with the first occurrence of `from` in its JSON replaced by `to` (the same length, so
+// the chunk sizes stay right), written as NAME.glb.
+std::string edited_room(const std::string& name, const std::string& from, const std::string& to) {
+  std::ifstream in(shipped("room"), std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = bytes.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  EXPECT_EQ(from.size(), to.size());
+  bytes.replace(at, from.size(), to);
+  const auto dir = test::test_dir("edited_room");
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / (name + ".glb")).string();
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+// A light of the file that cannot shine is left out with a warning; one whose cone is no cone is
+// an input error naming the light.
+TEST(WorldLoader, FileLightsThatCannotShineAreLeftOutOrRefused) {
+  const std::size_t lights = world::load_world(shipped("room")).lights.size();
+  const std::string dark = edited_room("dark", "\"intensity\":3.2", "\"intensity\":-32");
+  EXPECT_EQ(world::load_world(dark).lights.size(), lights - 1);
+  const std::string no_cone = edited_room("no_cone", "\"outerConeAngle\":1.4835298641951802",
+                                          "\"outerConeAngle\":0.0000000000000000");
+  try {
+    (void)world::load_world(no_cone);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(no_cone + ": light 'ceiling_light_0': spot cone angles"),
+              std::string::npos)
+        << e.what();
   }
 }
 
