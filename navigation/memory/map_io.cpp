@@ -168,6 +168,11 @@ void save_map(const KeyImageMap& map, const std::filesystem::path& folder) {
   file.close();
   if (!file)
     throw InputError(where_what(yaml_path.string(), "cannot write the map description"));
+  // Key images of a longer map saved here before are not this map's: they go.
+  for (std::size_t k = map.key_images.size();; ++k) {
+    if (!std::filesystem::remove(folder / key_file_name(k), ec))
+      break;
+  }
 }
 
 KeyImageMap load_map(const std::filesystem::path& folder) {

@@ -92,6 +92,21 @@ TEST(MapIo, RoundTripIsExact) {
   EXPECT_FALSE(back.key_images[1].pose.has_value());
 }
 
+// A shorter map saved over a longer one leaves none of the longer one's key images.
+TEST(MapIo, SavingOverALongerMapRemovesItsExtraKeyImages) {
+  const fs::path dir = scratch("shorter");
+  KeyImageMap longer = small_map();
+  longer.key_images.push_back(longer.key_images.back());
+  longer.key_images.back().source_frame = 10;
+  longer.frame_count = 11;
+  save_map(longer, dir);
+  ASSERT_TRUE(fs::exists(dir / "key_0003.png"));
+  save_map(small_map(), dir);
+  EXPECT_TRUE(fs::exists(dir / "key_0002.png"));
+  EXPECT_FALSE(fs::exists(dir / "key_0003.png"));
+  EXPECT_EQ(load_map(dir).key_images.size(), 3u);
+}
+
 TEST(MapIo, RefusesAFolderWithoutMapYaml) {
   const fs::path dir = scratch("empty");
   fs::create_directories(dir);
