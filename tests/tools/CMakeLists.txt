@@ -76,6 +76,13 @@ add_test(NAME cli.run.refused_run_keeps_the_folder
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run.refused_run_keeps_the_folder PROPERTIES LABELS unit)
 
+# A run into an earlier run's folder leaves none of the earlier run's files it does not write.
+add_test(NAME cli.run.rerun_replaces_the_folder
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rerun
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/rerun_replaces_folder.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run.rerun_replaces_the_folder PROPERTIES LABELS unit)
+
 # minav register: success on an image pair, exit 2 naming the file on unreadable or mismatched input.
 set(_reg_data ${PROJECT_SOURCE_DIR}/tests/data)
 add_test(NAME cli_register_ok COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav>

@@ -117,6 +117,44 @@ std::future<void> write_when_idle(std::function<void()> job) {
 // Makes the run folder and checks that it takes the run's files before anything runs: a probe
 // file is created there and removed, and no output's name is a folder. Nothing of an earlier
 // run in the folder changes.
+// The files a run writes in its folder (the key images aside).
+std::vector<fs::path> run_files(const engine::RunPaths& out) {
+  return {out.metrics(),
+          out.resolved_scenario(),
+          out.teach_tum(),
+          out.repeat_tum(),
+          out.repeat_odom_tum(),
+          out.events(),
+          out.keyimages_csv(),
+          out.localization(),
+          out.navigation(),
+          out.walkers(),
+          out.drift(),
+          out.dir / "trajectory.png",
+          out.dir / "lateral_drift.png",
+          out.dir / "localization_mi.png"};
+}
+
+// Removes what an earlier run left in the folder, once this run's input is known good: a run
+// that ends early (a teach that times out) writes fewer files, and the earlier run's would
+// otherwise sit beside its metrics.json as if they were its own.
+void remove_earlier_outputs(const engine::RunPaths& out) {
+  std::error_code error;
+  for (const fs::path& file : run_files(out))
+    fs::remove(file, error);
+  if (!fs::is_directory(out.keyimages_dir(), error))
+    return;
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(out.keyimages_dir(), error)) {
+    const std::string name = entry.path().filename().string();
+    if (name == navigation::kMapFileName ||
+        (name.starts_with("key_") && entry.path().extension() == ".png"))
+      stale.push_back(entry.path());
+  }
+  for (const fs::path& file : stale)
+    fs::remove(file, error);
+}
+
 void check_run_folder(const engine::RunPaths& out) {
   std::error_code error;
   fs::create_directories(out.dir, error);
@@ -124,11 +162,7 @@ void check_run_folder(const engine::RunPaths& out) {
     throw InputError(
         where_what(out.dir.string(), "cannot create the run folder: " + error.message()));
   }
-  for (const fs::path& file :
-       {out.metrics(), out.resolved_scenario(), out.teach_tum(), out.repeat_tum(),
-        out.repeat_odom_tum(), out.events(), out.keyimages_csv(), out.localization(),
-        out.navigation(), out.walkers(), out.drift(), out.dir / "trajectory.png",
-        out.dir / "lateral_drift.png", out.dir / "localization_mi.png"}) {
+  for (const fs::path& file : run_files(out)) {
     if (fs::is_directory(file, error))
       throw InputError(
           where_what(file.string(), "is a folder (expected a file of the run or none)"));
@@ -186,6 +220,7 @@ int run_scenario(const RunOptions& options) {
   }
   // The input is good: from here on the run writes its folder (an earlier run's files there
   // stay as they were until now).
+  remove_earlier_outputs(out);
   engine::write_resolved_scenario(out.resolved_scenario(), scenario);
   std::future<void> teach_written =
       write_when_idle([&] { engine::write_tum(out.teach_tum(), teach.ground_truth); });
