@@ -1,6 +1,7 @@
 #include "core/camera_intrinsics.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -41,8 +42,21 @@ void CameraIntrinsics::validate() const {
     throw InputError("camera: expected a width and height in [1, 8192], got " +
                      std::to_string(width) + " x " + std::to_string(height));
   }
-  if (!(fx > 0.0) || !(fy > 0.0)) {
-    throw InputError("camera: expected positive focal lengths fx, fy");
+  const auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return std::string(text);
+  };
+  // Under a pixel the field of view exceeds 179 degrees; a pinhole camera has none of that.
+  if (!(fx >= 1.0 && fx <= 1e6) || !(fy >= 1.0 && fy <= 1e6)) {
+    throw InputError("camera: expected focal lengths fx, fy in [1, 1e6] pixels, got " + number(fx) +
+                     ", " + number(fy));
+  }
+  if (!(cx >= 0.0 && cx <= width) || !(cy >= 0.0 && cy <= height)) {
+    throw InputError(
+        "camera: expected the principal point cx, cy inside the image (0..width, 0..height), "
+        "got " +
+        number(cx) + ", " + number(cy));
   }
 }
 

@@ -51,10 +51,13 @@ class Reader {
       fail(node, path, "expected a mapping");
     std::set<std::string> allowed(required.begin(), required.end());
     allowed.insert(optional.begin(), optional.end());
+    std::set<std::string> seen;
     for (const auto& item : node) {
       const std::string key = item.first.as<std::string>();
       if (!allowed.contains(key))
         fail(item.first, path, "unknown key '" + key + "'");
+      if (!seen.insert(key).second)
+        fail(item.first, path, "duplicate key '" + key + "'");
     }
     for (const std::string& key : required) {
       if (!node[key])
@@ -214,6 +217,14 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
   map.parameters.nmi_threshold = r.get<double>(parameters, "parameters", "nmi_threshold");
   map.parameters.max_heading_change_deg =
       r.get<double>(parameters, "parameters", "max_heading_change_deg");
+  // Checked here, at the node, so that the message names the line and the key of map.yaml.
+  try {
+    map.parameters.validate();
+  } catch (const InputError& e) {
+    const std::string what = e.what();  // "mapping.<key>: <expectation>"
+    const std::string key = what.substr(std::string("mapping.").size(), what.find(':') - 8);
+    r.fail(parameters[key], "parameters." + key, what.substr(what.find(':') + 2));
+  }
 
   const YAML::Node camera = root["camera"];
   r.expect_keys(camera, "camera", {"width", "height", "fx", "fy", "cx", "cy"});
@@ -223,6 +234,12 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
   map.camera.fy = r.get<double>(camera, "camera", "fy");
   map.camera.cx = r.get<double>(camera, "camera", "cx");
   map.camera.cy = r.get<double>(camera, "camera", "cy");
+  try {
+    map.camera.validate();
+  } catch (const InputError& e) {
+    const std::string what = e.what();  // "camera: <expectation>"
+    r.fail(camera, "camera", what.substr(what.find(':') + 2));
+  }
   map.frame_count = r.get<std::size_t>(root, "", "frame_count");
 
   const YAML::Node keys = root["key_images"];

@@ -107,6 +107,22 @@ TEST(MapIo, SavingOverALongerMapRemovesItsExtraKeyImages) {
   EXPECT_EQ(load_map(dir).key_images.size(), 3u);
 }
 
+// Values out of range name the line and key of map.yaml; a duplicate key is refused.
+TEST(MapIo, RefusesOutOfRangeValuesAtTheirLine) {
+  const fs::path dir = scratch("ranges");
+  save_map(small_map(), dir);
+  const std::string good = read_text(dir / "map.yaml");
+  write_text(dir / "map.yaml", std::regex_replace(good, std::regex("bins: 16"), "bins: 1"));
+  expect_refused(dir, {"map.yaml:7:9: parameters.bins: expected a value in [2, 64], got 1"});
+  write_text(dir / "map.yaml", std::regex_replace(good, std::regex("cx: [0-9.]+"), "cx: 1e308"));
+  expect_refused(dir, {"map.yaml:10:3: camera: expected the principal point", "got 1e+308"});
+  write_text(dir / "map.yaml", std::regex_replace(good, std::regex("fy: [0-9.]+"), "fy: 1e-300"));
+  expect_refused(dir, {"camera: expected focal lengths fx, fy in [1, 1e6] pixels"});
+  write_text(dir / "map.yaml",
+             std::regex_replace(good, std::regex("version: 1\n"), "version: 1\nversion: 1\n"));
+  expect_refused(dir, {"map.yaml:4:1: map: duplicate key 'version'"});
+}
+
 TEST(MapIo, RefusesAFolderWithoutMapYaml) {
   const fs::path dir = scratch("empty");
   fs::create_directories(dir);
