@@ -9,6 +9,8 @@
 #include <cstring>
 // jpeglib.h needs FILE and size_t declared first.
 #include <jpeglib.h>
+// After jpeglib.h: the message codes (JWRN_JPEG_EOF).
+#include <jerror.h>
 
 #include <algorithm>
 #include <cctype>
@@ -206,15 +208,21 @@ bool is_jpeg(std::span<const std::uint8_t> b) {
 }
 
 struct JpegError {
-  jpeg_error_mgr manager{};
+  jpeg_error_mgr manager{};  // first: the callbacks get its address
   std::jmp_buf jump{};
+  bool truncated = false;  // the data ended before the image did
 };
 
 void jpeg_fail(j_common_ptr cinfo) {
   std::longjmp(reinterpret_cast<JpegError*>(cinfo->err)->jump, 1);
 }
 
-void jpeg_quiet(j_common_ptr, int) {}
+// Warnings are not printed. One says the data ended before the image: libjpeg fills the rest
+// with gray, and OpenCV would return that image; a cut file is refused here instead.
+void jpeg_quiet(j_common_ptr cinfo, int level) {
+  if (level < 0 && cinfo->err->msg_code == JWRN_JPEG_EOF)
+    reinterpret_cast<JpegError*>(cinfo->err)->truncated = true;
+}
 
 struct JpegReader {
   jpeg_decompress_struct cinfo{};
@@ -259,7 +267,7 @@ bool decode_jpeg(JpegReader& r, std::span<const std::uint8_t> bytes, ImageMode m
     jpeg_read_scanlines(&r.cinfo, &row, 1);
   }
   jpeg_finish_decompress(&r.cinfo);
-  return true;
+  return !r.error.truncated;
 }
 
 // ---- imgcodecs, loaded on first need ------------------------------------------------------------

@@ -145,6 +145,16 @@ TEST(ImageFile, BadInputGivesNoImage) {
   ASSERT_TRUE(cv::imencode(".jpg", cv::Mat(32, 32, CV_8UC3, cv::Scalar(10, 200, 30)), jpeg));
   jpeg.resize(20);  // inside its header
   EXPECT_TRUE(decode_image(jpeg, ImageMode::kColor).empty());
+  // A JPEG cut inside its scan data: libjpeg would fill the rest with gray (and cv::imdecode
+  // return that); it is refused.
+  cv::Mat noise(64, 64, CV_8UC3);
+  cv::randu(noise, 0, 256);
+  std::vector<std::uint8_t> cut;
+  ASSERT_TRUE(cv::imencode(".jpg", noise, cut));
+  EXPECT_FALSE(decode_image(cut, ImageMode::kColor).empty());
+  cut.resize(cut.size() * 6 / 10);
+  EXPECT_TRUE(decode_image(cut, ImageMode::kColor).empty());
+  EXPECT_TRUE(decode_image(cut, ImageMode::kGray).empty());
   EXPECT_TRUE(read_image(scratch("missing.png"), ImageMode::kGray).empty());
   std::string why;
   EXPECT_FALSE(write_image(scratch("no_dir") / "x.png", cv::Mat(4, 4, CV_8UC1), &why));
