@@ -220,6 +220,10 @@ TEST(ScenarioOverrides, SingleStartFieldAppliesOnTopOfTheDerivedStart) {
 TEST(ScenarioOverrides, ErrorsNameTheOverride) {
   EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.speed_mps=fast")}),
             "--set repeat.speed_mps: expected a number, got 'fast'");
+  // A check between two fields points at the one a --set changed, the other coming from the file
+  // or the defaults.
+  EXPECT_EQ(error_of(kMinimal, {parse_override("teach.lookahead_m=0.1")}),
+            "--set teach.lookahead_m: teach.min_lookahead_m: expected <= teach.lookahead_m (0.1)");
   EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.speed_mps=-1")}),
             "--set repeat.speed_mps: -1 is out of range (expected > 0 and <= 1.5)");
   // The range the MI histograms support (above it the navigation itself refused, naming no
