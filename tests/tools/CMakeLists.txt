@@ -139,6 +139,14 @@ foreach(_case map_bins map_levels map_every map_nmi register_bins register_level
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
   set_tests_properties(cli.${_sub}.refuses_${_flag} PROPERTIES LABELS unit)
 endforeach()
+# An option where --out's value should be is not taken as the path (CLI11 would take it).
+add_test(NAME cli.run.refuses_an_option_as_out
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DSUBCOMMAND=run
+    "-DARGS=scenarios/room.yaml|--out|--quiet" -DEXPECT_CODE=2
+    "-DEXPECT_STDERR=--out: expected a path, got the option '--quiet'"
+    -DEXPECT_ABSENT=${PROJECT_SOURCE_DIR}/--quiet -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run.refuses_an_option_as_out PROPERTIES LABELS unit)
 minav_add_test(tools_render_command_test SOURCES render_command_test.cpp LIBS opencv_core
   opencv_imgcodecs)
 add_dependencies(tools_render_command_test minav)

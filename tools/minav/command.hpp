@@ -30,6 +30,21 @@ inline void require_finite(const char* flag, double value) {
   }
 }
 
+/// A CLI11 check for the value of a file or folder option (--out): CLI11 takes the next
+/// argument as the value even when it is another option (`--out --quiet` would name a folder
+/// "--quiet"); a value that starts with "--" is refused.
+inline CLI::Validator not_an_option() {
+  return CLI::Validator(
+      [](std::string& input) -> std::string {
+        if (input.rfind("--", 0) == 0)
+          return "expected a path, got the option '" + input + "' (is the value missing?)";
+        if (input.empty())
+          return "expected a path, got an empty value";
+        return "";
+      },
+      "PATH");
+}
+
 /// A CLI11 check that a number lies strictly between lo and hi (CLI::Range includes its ends);
 /// the message names the value and the interval, as CLI::Range's does.
 inline CLI::Validator open_interval(double lo, double hi) {

@@ -148,7 +148,8 @@ Command add_drive_command(CLI::App& root) {
                   "300 deg/s)")
       ->capture_default_str();
   app->add_option("--seconds", options->seconds, "Simulated duration, s (0..3600)")->required();
-  app->add_option("--out", options->out, "Ground-truth trajectory file (TUM)");
+  app->add_option("--out", options->out, "Ground-truth trajectory file (TUM)")
+      ->check(not_an_option());
   app->add_option("--dt", options->dt_s, "Physics step, s (<= 1/240)")->capture_default_str();
   app->add_option("--encoder-noise", options->encoder_noise,
                   "Std of a multiplicative noise on each step's wheel rotation (0 = off)")

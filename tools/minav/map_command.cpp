@@ -94,7 +94,7 @@ Command add_map_command(CLI::App& root) {
   app->add_option("--dir", options->dir, "Folder of images, sorted by file name");
   app->add_option("--every", options->every, "Use every N-th image (default 1)")
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
-  app->add_option("--out", options->out, "Map folder to write")->required();
+  app->add_option("--out", options->out, "Map folder to write")->required()->check(not_an_option());
   app->add_option("--hfov-deg", options->hfov_deg,
                   "Horizontal field of view of the camera, degrees (default 60)");
   // The ranges of MappingParameters::validate(), checked here so that an error names the flag.

@@ -151,7 +151,7 @@ Command add_render_command(CLI::App& root) {
       ->required();
   app->add_option("--pose", args->pose, "Robot pose x,y,yaw_deg in the world (metres, degrees)")
       ->required();
-  app->add_option("--out", args->out, "Output image (PNG)")->required();
+  app->add_option("--out", args->out, "Output image (PNG)")->required()->check(not_an_option());
   app->add_option("--lighting", args->lighting, "Lighting scale (1 = as designed, 0.4 = dimmed)")
       ->capture_default_str();
   app->add_option("--emissive", args->emissive, "Brightness scale of emissive surfaces")

@@ -329,7 +329,8 @@ Command add_run_command(CLI::App& root) {
   app->add_option("scenario", options->scenario, "scenario file (YAML)")->required();
   app->add_option("--set", options->sets, "override a field: key.path=value (repeatable)")
       ->take_all();
-  app->add_option("--out", options->out, "run folder (default: runs/<scenario name>)");
+  app->add_option("--out", options->out, "run folder (default: runs/<scenario name>)")
+      ->check(not_an_option());
   app->add_flag("--no-plots", options->no_plots, "do not draw the plots");
   app->add_flag("--quiet", options->quiet, "no progress line");
   app->footer(
