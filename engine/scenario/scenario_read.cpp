@@ -412,6 +412,11 @@ struct OverrideApplier {
                                                     " items)"));
       }
       descend(member[i], Spec{}, at + 1);
+    } else if constexpr (IsVector<M>::value) {
+      throw InputError(where_what(ctx.source, "'" + here +
+                                                  "' is a list of values: set it whole (--set " +
+                                                  here + "=[...]), not its part '" +
+                                                  parts[at + 1] + "'"));
     } else {
       throw InputError(where_what(
           ctx.source,

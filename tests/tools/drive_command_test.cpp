@@ -107,6 +107,8 @@ TEST(DriveCommand, BadCommandLinesExitWithTwoAndSayWhy) {
       {"drive --seconds 1 --speed 3", "--speed"},
       {"drive --seconds", "--seconds"},
       {"drive --seconds 1 --dt 1e-300", "--dt: value 1e-300, expected 1e-05 <= dt"},
+      {"drive --seconds 1 --seed -1", "--seed: expected a whole number"},
+      {"drive --seconds 1 --seed 99999999999999999999999", "--seed: expected a whole number"},
       {"drive --seconds 3600 --dt 1e-5 --out /tmp/minav_drive_long.tum",
        "would write 360000000 trajectory lines"},
   };

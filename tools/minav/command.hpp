@@ -1,7 +1,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -43,6 +45,20 @@ inline CLI::Validator not_an_option() {
         return "";
       },
       "PATH");
+}
+
+/// A CLI11 check for a seed: a whole decimal number in [0, 2^64 - 1]. CLI11 reads "-1" and
+/// numbers past the range as the largest seed.
+inline CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](std::string& input) -> std::string {
+        std::uint64_t v = 0;
+        const auto [end, ec] = std::from_chars(input.data(), input.data() + input.size(), v);
+        if (ec != std::errc() || end != input.data() + input.size())
+          return "expected a whole number in [0, 18446744073709551615], got '" + input + "'";
+        return "";
+      },
+      "SEED");
 }
 
 /// A CLI11 check that a number lies strictly between lo and hi (CLI::Range includes its ends);

@@ -155,6 +155,7 @@ Command add_drive_command(CLI::App& root) {
                   "Std of a multiplicative noise on each step's wheel rotation (0 = off)")
       ->capture_default_str();
   app->add_option("--seed", options->seed, "Seed of the run's RNG (used by --encoder-noise)")
+      ->check(seed_value())
       ->capture_default_str();
   return Command{app, [options] { return run_drive(*options); }};
 }

@@ -189,7 +189,9 @@ Command add_render_command(CLI::App& root) {
                   "Vignetting strength: brightness 1 - v r^2, r = 1 at a corner (off: 0)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  app->add_option("--seed", args->seed, "Seed of the camera-effect noise")->capture_default_str();
+  app->add_option("--seed", args->seed, "Seed of the camera-effect noise")
+      ->check(seed_value())
+      ->capture_default_str();
   app->add_flag("--per-fragment-lighting", args->per_fragment,
                 "Light per fragment, not per vertex");
   app->add_flag("--trilinear", args->trilinear,

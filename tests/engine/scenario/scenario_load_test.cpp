@@ -222,6 +222,9 @@ TEST(ScenarioOverrides, ErrorsNameTheOverride) {
             "--set repeat.speed_mps: expected a number, got 'fast'");
   // A check between two fields points at the one a --set changed, the other coming from the file
   // or the defaults.
+  EXPECT_EQ(error_of(kMinimal, {parse_override("teach.waypoints.0=[1, 2]")}),
+            "--set teach.waypoints.0: 'teach.waypoints' is a list of values: set it whole (--set "
+            "teach.waypoints=[...]), not its part '0'");
   EXPECT_EQ(error_of(kMinimal, {parse_override("teach.lookahead_m=0.1")}),
             "--set teach.lookahead_m: teach.min_lookahead_m: expected <= teach.lookahead_m (0.1)");
   EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.speed_mps=-1")}),
