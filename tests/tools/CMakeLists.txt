@@ -139,6 +139,15 @@ foreach(_case map_bins map_levels map_every map_nmi register_bins register_level
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
   set_tests_properties(cli.${_sub}.refuses_${_flag} PROPERTIES LABELS unit)
 endforeach()
+# A mistyped command is named, with the commands there are.
+add_test(NAME cli.unknown_command
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DSUBCOMMAND=rnu "-DARGS=scenarios/room.yaml"
+    -DEXPECT_CODE=2
+    "-DEXPECT_STDERR=unknown command 'rnu' \\(expected one of: drive, render, register, map, localize, run, validate\\)"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.unknown_command PROPERTIES LABELS unit)
+
 # An option where --out's value should be is not taken as the path (CLI11 would take it).
 add_test(NAME cli.run.refuses_an_option_as_out
   COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DSUBCOMMAND=run

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <opencv2/core/utility.hpp>
+#include <string>
 #include <vector>
 
 #include "core/error.hpp"
@@ -64,6 +65,20 @@ int main(int argc, char** argv) {
   commands.push_back(add_run_command(root));
   commands.push_back(add_validate_command(root));
 
+  // CLI11 answers a mistyped command with "A subcommand is required"; name it and the commands.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const Command& command : commands) {
+      known = known || command.app->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + command.app->get_name();
+    }
+    if (!known) {
+      std::fprintf(stderr, "minav: error: unknown command '%s' (expected one of: %s)\n", argv[1],
+                   names.c_str());
+      return kExitBadInput;
+    }
+  }
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
