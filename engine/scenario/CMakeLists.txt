@@ -3,6 +3,7 @@
 target_sources(minav_engine PRIVATE
   scenario.cpp
   scenario_read.cpp
+  scenario_checks.cpp
   scenario_write.cpp
   polyline.cpp
   drift.cpp

@@ -5,14 +5,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <system_error>
 
 #include "core/error.hpp"
-#include "engine/scenario/polyline.hpp"
 #include "engine/scenario/scenario_io.hpp"
 #include "engine/scenario/scenario_schema.hpp"
 
@@ -413,10 +411,9 @@ struct OverrideApplier {
       }
       descend(member[i], Spec{}, at + 1);
     } else if constexpr (IsVector<M>::value) {
-      throw InputError(where_what(ctx.source, "'" + here +
-                                                  "' is a list of values: set it whole (--set " +
-                                                  here + "=[...]), not its part '" +
-                                                  parts[at + 1] + "'"));
+      throw InputError(
+          where_what(ctx.source, "'" + here + "' is a list of values: set it whole (--set " + here +
+                                     "=[...]), not its part '" + parts[at + 1] + "'"));
     } else {
       throw InputError(where_what(
           ctx.source,
@@ -460,92 +457,6 @@ bool starts_with_path(const std::string& path, const std::string& prefix) {
   return path == prefix || path.rfind(prefix + ".", 0) == 0;
 }
 
-/// Cross-field checks, after every override, with the location of the field concerned.
-struct Validator {
-  const Scenario& s;
-  const std::map<std::string, std::string>& locations;
-  const std::string& source;
-
-  [[nodiscard]] std::string where(std::string path) const {
-    while (true) {
-      const auto it = locations.find(path);
-      if (it != locations.end())
-        return it->second;
-      const auto dot = path.rfind('.');
-      if (dot == std::string::npos)
-        return source;
-      path.resize(dot);
-    }
-  }
-  void require(bool ok, const std::string& path, const std::string& what) const {
-    if (!ok)
-      throw InputError(where_what(where(path), path + ": " + what));
-  }
-  // A check between `path` and `other`: located at a --set of `other` when `path` comes from the
-  // file, so that the message points at the input the user just changed.
-  void require_pair(bool ok, const std::string& path, const std::string& other,
-                    const std::string& what) const {
-    if (ok)
-      return;
-    const std::string here = where(path);
-    const std::string there = where(other);
-    const bool here_set = here.rfind("--set ", 0) == 0;
-    const bool there_set = there.rfind("--set ", 0) == 0;
-    throw InputError(where_what(there_set && !here_set ? there : here, path + ": " + what));
-  }
-  void distinct_points(const std::vector<Point2>& points, const std::string& path) const {
-    for (std::size_t i = 1; i < points.size(); ++i) {
-      const double d = std::hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);
-      require(d > 1e-6, path,
-              "waypoints " + std::to_string(i - 1) + " and " + std::to_string(i) +
-                  " coincide (expected distinct consecutive waypoints)");
-    }
-  }
-  void run() const {
-    bool name_ok = !s.name.empty();
-    for (char c : s.name) {
-      const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '_' || c == '-';
-      name_ok = name_ok && ok;
-    }
-    require(name_ok, "name", "'" + s.name + "' is not a valid name (expected [A-Za-z0-9_-]+)");
-    require(s.teach.waypoints.size() >= 2, "teach.waypoints", "expected at least 2 waypoints");
-    distinct_points(s.teach.waypoints, "teach.waypoints");
-    const double length = Polyline(s.teach.waypoints).length_m();
-    char length_text[32];
-    std::snprintf(length_text, sizeof length_text, "%.3f", length);
-    require_pair(length > s.teach.goal_tolerance_m, "teach.waypoints", "teach.goal_tolerance_m",
-                 std::string("the path is ") + length_text +
-                     " m long (expected longer than teach.goal_tolerance_m = " +
-                     format_number(s.teach.goal_tolerance_m) +
-                     " m: the driver would stop at once)");
-    require_pair(s.teach.min_lookahead_m <= s.teach.lookahead_m, "teach.min_lookahead_m",
-                 "teach.lookahead_m",
-                 "expected <= teach.lookahead_m (" + format_number(s.teach.lookahead_m) + ")");
-    require_pair(s.teach.corner_speed_mps <= s.teach.speed_mps, "teach.corner_speed_mps",
-                 "teach.speed_mps",
-                 "expected <= teach.speed_mps (" + format_number(s.teach.speed_mps) + ")");
-    require_pair(s.repeat.turn_speed_mps <= s.repeat.speed_mps, "repeat.turn_speed_mps",
-                 "repeat.speed_mps",
-                 "expected <= repeat.speed_mps (" + format_number(s.repeat.speed_mps) + ")");
-    for (std::size_t i = 0; i < s.repeat.walkers.size(); ++i) {
-      const std::string p = "repeat.walkers." + std::to_string(i) + ".waypoints";
-      require(!s.repeat.walkers[i].waypoints.empty(), p, "expected at least 1 waypoint");
-      distinct_points(s.repeat.walkers[i].waypoints, p);
-    }
-    require_pair(
-        s.pass.rms_lateral_drift_m <= s.pass.max_lateral_drift_m, "pass.rms_lateral_drift_m",
-        "pass.max_lateral_drift_m",
-        "expected <= pass.max_lateral_drift_m (" + format_number(s.pass.max_lateral_drift_m) + ")");
-    for (std::size_t i = 0; i < s.lights.size(); ++i) {
-      const LightConfig& l = s.lights[i];
-      const double n = std::hypot(l.direction[0], l.direction[1], l.direction[2]);
-      require(l.type == LightType::kPoint || n > 1e-9, "lights." + std::to_string(i) + ".direction",
-              "expected a non-zero direction for a spot light");
-    }
-  }
-};
-
 }  // namespace
 }  // namespace internal
 
@@ -580,7 +491,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
         apply_override(scenario, o, locations);
     }
   }
-  Validator{scenario, locations, source}.run();
+  check_scenario_fields(scenario, locations, source);
   return scenario;
 }
 

@@ -309,9 +309,17 @@ struct Schema<Scenario> {
 
 }  // namespace minav::engine::internal
 
+#include <map>
 #include <string>
 
 namespace minav::engine::internal {
+
+/// The cross-field checks of a loaded scenario (scenario_checks.cpp). `locations` maps each key
+/// path set by the file or an override to where it was set ("file:line:column" or "--set key");
+/// `source` is the file's name, for keys left at their defaults. Throws minav::InputError.
+void check_scenario_fields(const Scenario& scenario,
+                           const std::map<std::string, std::string>& locations,
+                           const std::string& source);
 
 /// The shortest decimal text that reads back to exactly `value` (std::to_chars).
 [[nodiscard]] std::string format_number(double value);

@@ -83,8 +83,7 @@ TEST(DriveCommand, RefusedRunsKeepTheOutputFile) {
   ASSERT_EQ(run_minav("drive --v 0.2 --seconds 1 --out '" + kept.string() + "'").exit_code, 0);
   const std::string before = slurp(kept);
   ASSERT_FALSE(before.empty());
-  EXPECT_EQ(run_minav("drive --seconds 3600 --dt 1e-5 --out '" + kept.string() + "'").exit_code,
-            2);
+  EXPECT_EQ(run_minav("drive --seconds 3600 --dt 1e-5 --out '" + kept.string() + "'").exit_code, 2);
   EXPECT_EQ(slurp(kept), before);
   const auto probe = dir / "never.tum";
   std::filesystem::remove(probe);

@@ -114,9 +114,10 @@ TEST(ScenarioLoad, LightTypesAreThoseTheRendererDraws) {
             "(expected point or spot)");
   EXPECT_EQ(error_of(std::string(kMinimal) + "lights: [{type: sun}]\n"),
             "scenarios/room.yaml:9:17: lights.0.type: expected one of point, spot, got 'sun'");
-  EXPECT_EQ(error_of(std::string(kMinimal) + "lights: [{type: spot, direction: [0, 0, 0]}]\n"),
-            "scenarios/room.yaml:9:23: lights.0.direction: expected a non-zero direction for a spot "
-            "light");
+  EXPECT_EQ(
+      error_of(std::string(kMinimal) + "lights: [{type: spot, direction: [0, 0, 0]}]\n"),
+      "scenarios/room.yaml:9:23: lights.0.direction: expected a non-zero direction for a spot "
+      "light");
 }
 
 // Values the run refuses are refused while loading, so that `minav validate` refuses them too.
@@ -259,11 +260,10 @@ TEST(ScenarioOverrides, ErrorsNameTheOverride) {
 }
 
 TEST(ScenarioResolved, WritesEveryValueAndLoadsBackEqual) {
-  Scenario s =
-      parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
-                     {parse_override("lights=[{type: spot, direction: [0.1, 0.2, -1]}]"),
-                      parse_override("repeat.start={x: 0.1, y: 0.05, yaw_deg: 2}"),
-                      parse_override("description='a: \"quoted\", # not a comment'")});
+  Scenario s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
+                              {parse_override("lights=[{type: spot, direction: [0.1, 0.2, -1]}]"),
+                               parse_override("repeat.start={x: 0.1, y: 0.05, yaw_deg: 2}"),
+                               parse_override("description='a: \"quoted\", # not a comment'")});
   s.teach.speed_mps = 0.1 + 0.2;  // not a short decimal: must still round-trip exactly
   s.seed = 18446744073709551615ull;
   const std::string text = minav::engine::resolved_scenario_yaml(s);
