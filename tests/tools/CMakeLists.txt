@@ -68,20 +68,15 @@ foreach(_case unknown_key missing_world bad_set)
   set_tests_properties(cli.run.refuses_${_case} PROPERTIES LABELS unit)
 endforeach()
 
-# Bad input found after the world is loaded or the teach has run leaves an earlier run's files.
-add_test(NAME cli.run.refused_run_keeps_the_folder
-  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/kept_run
+# An earlier run's folder: kept as it was by a run refused for bad input found after the world
+# loads or the teach runs, replaced by a run that starts (one that ends early leaves none of the
+# earlier run's files it does not write).
+add_test(NAME cli.run.keeps_or_replaces_an_earlier_run
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/earlier_run
     -DNOT_A_WORLD=${PROJECT_SOURCE_DIR}/tests/tools/data/typo.yaml
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/refused_run_keeps_folder.cmake
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_folder.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.run.refused_run_keeps_the_folder PROPERTIES LABELS unit)
-
-# A run into an earlier run's folder leaves none of the earlier run's files it does not write.
-add_test(NAME cli.run.rerun_replaces_the_folder
-  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rerun
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/rerun_replaces_folder.cmake
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.run.rerun_replaces_the_folder PROPERTIES LABELS unit)
+set_tests_properties(cli.run.keeps_or_replaces_an_earlier_run PROPERTIES LABELS unit)
 
 # minav register: success on an image pair, exit 2 naming the file on unreadable or mismatched input.
 set(_reg_data ${PROJECT_SOURCE_DIR}/tests/data)

@@ -1,0 +1,60 @@
+# What a run does to the folder of an earlier run:
+# - bad input found only once the world is loaded or the teach has run (a world file no importer
+#   reads, a teach with one camera frame) exits 2 and leaves the earlier run's files as they were;
+# - a run that starts replaces them: one that ends early (its teach times out, so it neither maps
+#   nor repeats) leaves none of the earlier run's key images, navigation or drift files beside its
+#   own metrics.json.
+#   -DMINAV=<exe> -DOUT=<run folder> -DNOT_A_WORLD=<a file that is not a mesh>
+set(small scenarios/room.yaml --set camera.width=160 --set camera.height=120
+  "--set" "teach.waypoints=[[1, 1.5], [3, 1.5]]" --no-plots --quiet --out ${OUT})
+set(earlier keyimages/map.yaml keyimages/key_0000.png navigation.csv drift.csv localization.csv
+  teach.tum scenario.resolved.yaml)
+file(REMOVE_RECURSE "${OUT}")
+execute_process(COMMAND ${MINAV} run ${small} RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT (code EQUAL 0 OR code EQUAL 1))
+  message(FATAL_ERROR "the first run exited ${code}:\n${err}")
+endif()
+foreach(f IN LISTS earlier)
+  if(NOT EXISTS "${OUT}/${f}")
+    message(FATAL_ERROR "the first run wrote no ${f}")
+  endif()
+endforeach()
+
+function(digest_folder result)
+  file(GLOB_RECURSE files RELATIVE "${OUT}" "${OUT}/*")
+  list(SORT files)
+  set(text "")
+  foreach(f IN LISTS files)
+    file(SHA256 "${OUT}/${f}" h)
+    string(APPEND text "${f} ${h}\n")
+  endforeach()
+  set(${result} "${text}" PARENT_SCOPE)
+endfunction()
+digest_folder(before)
+foreach(bad "--set|world=${NOT_A_WORLD}"
+            "--set|teach.waypoints=[[1, 1.5], [1.05, 1.5]]|--set|teach.camera_rate_hz=0.2")
+  string(REPLACE "|" ";" extra "${bad}")
+  execute_process(COMMAND ${MINAV} run ${small} ${extra} RESULT_VARIABLE code ERROR_VARIABLE err)
+  if(NOT code EQUAL 2)
+    message(FATAL_ERROR "'${bad}': exit code ${code}, expected 2:\n${err}")
+  endif()
+  digest_folder(after)
+  if(NOT after STREQUAL before)
+    message(FATAL_ERROR "'${bad}' changed the earlier run's files:\nbefore:\n${before}\nafter:\n${after}")
+  endif()
+endforeach()
+
+execute_process(COMMAND ${MINAV} run ${small} --set teach.timeout_s=0.5
+  RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT code EQUAL 1)
+  message(FATAL_ERROR "the timed-out teach exited ${code}, expected 1:\n${err}")
+endif()
+file(READ "${OUT}/metrics.json" metrics)
+if(NOT metrics MATCHES "\"end_reason\": \"teach timeout\"")
+  message(FATAL_ERROR "metrics.json is not the timed-out run's:\n${metrics}")
+endif()
+foreach(f keyimages/map.yaml keyimages/key_0000.png navigation.csv drift.csv localization.csv)
+  if(EXISTS "${OUT}/${f}")
+    message(FATAL_ERROR "${f} of the earlier run is still there")
+  endif()
+endforeach()
