@@ -114,9 +114,6 @@ std::future<void> write_when_idle(std::function<void()> job) {
   });
 }
 
-// Makes the run folder and checks that it takes the run's files before anything runs: a probe
-// file is created there and removed, and no output's name is a folder. Nothing of an earlier
-// run in the folder changes.
 // The files a run writes in its folder (the key images aside).
 std::vector<fs::path> run_files(const engine::RunPaths& out) {
   return {out.metrics(),
@@ -155,6 +152,9 @@ void remove_earlier_outputs(const engine::RunPaths& out) {
     fs::remove(file, error);
 }
 
+// Makes the run folder and checks that it takes the run's files before anything runs: a probe
+// file is created there and removed, and no output's name is a folder. Nothing of an earlier
+// run in the folder changes.
 void check_run_folder(const engine::RunPaths& out) {
   std::error_code error;
   fs::create_directories(out.dir, error);
@@ -218,8 +218,8 @@ int run_scenario(const RunOptions& options) {
             " camera frame before the driver reached the end; the mapping needs at least 2 "
             "(expected a longer teach.waypoints path or a higher teach.camera_rate_hz)"));
   }
-  // The input is good: from here on the run writes its folder (an earlier run's files there
-  // stay as they were until now).
+  // The input is good: from here on the run replaces the folder's files (an earlier run's
+  // stayed as they were until now).
   remove_earlier_outputs(out);
   engine::write_resolved_scenario(out.resolved_scenario(), scenario);
   std::future<void> teach_written =
