@@ -60,7 +60,11 @@ struct Validator {
                       c == '_' || c == '-';
       name_ok = name_ok && ok;
     }
-    require(name_ok, "name", "'" + s.name + "' is not a valid name (expected [A-Za-z0-9_-]+)");
+    // Appended rather than "'" + ... + "'": GCC 12 warns of a restrict overlap in the latter.
+    std::string bad_name = "'";
+    bad_name += printable(s.name);
+    bad_name += "' is not a valid name (expected [A-Za-z0-9_-]+)";
+    require(name_ok, "name", bad_name);
     require(s.teach.waypoints.size() >= 2, "teach.waypoints", "expected at least 2 waypoints");
     distinct_points(s.teach.waypoints, "teach.waypoints");
     const double length = Polyline(s.teach.waypoints).length_m();

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -59,7 +60,7 @@ std::string describe_node(const YAML::Node& node) {
     case YAML::NodeType::Null:
       return "nothing";
     case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+      return "'" + printable(node.Scalar()) + "'";
     case YAML::NodeType::Sequence:
       return "a list";
     case YAML::NodeType::Map:
@@ -79,11 +80,11 @@ double read_number(const YAML::Node& node, const std::string& path, const ReadCo
     fail(ctx, node, path, "expected a number, got " + describe_node(node));
   const std::string& text = node.Scalar();
   if (node.Tag() == "!")
-    fail(ctx, node, path, "expected a number, got the quoted string '" + text + "'");
+    fail(ctx, node, path, "expected a number, got the quoted string '" + printable(text) + "'");
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
-    fail(ctx, node, path, "expected a number, got '" + text + "'");
+    fail(ctx, node, path, "expected a number, got '" + printable(text) + "'");
   }
   return value;
 }
@@ -98,9 +99,9 @@ Int read_integer(const YAML::Node& node, const std::string& path, const ReadCont
   Int value{};
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec == std::errc::result_out_of_range)
-    fail(ctx, node, path, "'" + text + "' is too large");
+    fail(ctx, node, path, "'" + printable(text) + "' is too large");
   if (ec != std::errc() || end != text.data() + text.size()) {
-    fail(ctx, node, path, std::string("expected ") + expected + ", got '" + text + "'");
+    fail(ctx, node, path, std::string("expected ") + expected + ", got '" + printable(text) + "'");
   }
   return value;
 }
@@ -335,6 +336,13 @@ std::string at_mark(const std::string& source, const YAML::Mark& mark) {
 // a second one or text after a flow collection ("[1, 2] junk"), is refused: YAML::Load would
 // drop it silently.
 YAML::Node parse_yaml(std::string_view text, const std::string& source) {
+  // yaml-cpp reads text with NUL bytes as UTF-16 or UTF-32 and reports garbled keys.
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+    throw InputError(
+        where_what(source + ":" + std::to_string(line), "a NUL byte (expected a UTF-8 text file)"));
+  }
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(std::string(text));

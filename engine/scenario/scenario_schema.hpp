@@ -324,6 +324,10 @@ void check_scenario_fields(const Scenario& scenario,
 /// The shortest decimal text that reads back to exactly `value` (std::to_chars).
 [[nodiscard]] std::string format_number(double value);
 
+/// `text` with its control characters as \xNN, for echoing input in a message (a binary file's
+/// bytes then do not reach the terminal).
+[[nodiscard]] std::string printable(const std::string& text);
+
 /// "a.b" from "a" and "b"; "b" when the prefix is empty.
 [[nodiscard]] inline std::string join_path(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;

@@ -138,6 +138,16 @@ TEST(ScenarioLoad, ValuesTheRunCannotTakeAreOutOfRange) {
             "10000)");
 }
 
+// A binary file is refused at its first NUL byte, and control characters of a value are shown as
+// \xNN in the message.
+TEST(ScenarioLoad, BinaryBytesAreNamedNotEchoed) {
+  EXPECT_EQ(error_of(std::string(kMinimal) + std::string("colour: \0red\n", 12)),
+            "scenarios/room.yaml:9: a NUL byte (expected a UTF-8 text file)");
+  EXPECT_EQ(error_of(replace(kMinimal, "speed_mps: 0.08", "speed_mps: \"\x1b[31m\"")),
+            "scenarios/room.yaml:6:14: repeat.speed_mps: expected a number, got the quoted string "
+            "'\\x1b[31m'");
+}
+
 // Text after the scenario, or after an override's value, is not dropped silently.
 TEST(ScenarioLoad, OneDocumentAndOneValueOnly) {
   EXPECT_EQ(error_of(std::string(kMinimal) + "---\nbogus: 1\n"),
