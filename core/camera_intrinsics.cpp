@@ -8,10 +8,20 @@
 #include "core/error.hpp"
 
 namespace minav {
+namespace {
+
+// A value for a message: 1e-300 rather than 0.000000.
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+}  // namespace
 
 CameraIntrinsics CameraIntrinsics::from_hfov(int width, int height, double hfov_deg) {
   if (!(hfov_deg > 0.0 && hfov_deg < 180.0)) {
-    throw InputError("hfov_deg: expected a value in (0, 180), got " + std::to_string(hfov_deg));
+    throw InputError("hfov_deg: expected a value in (0, 180), got " + number(hfov_deg));
   }
   CameraIntrinsics k;
   k.width = width;
@@ -42,15 +52,10 @@ void CameraIntrinsics::validate() const {
     throw InputError("camera: expected a width and height in [1, 8192], got " +
                      std::to_string(width) + " x " + std::to_string(height));
   }
-  const auto number = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", v);
-    return std::string(text);
-  };
-  // Under a pixel the field of view exceeds 179 degrees; a pinhole camera has none of that.
-  if (!(fx >= 1.0 && fx <= 1e6) || !(fy >= 1.0 && fy <= 1e6)) {
-    throw InputError("camera: expected focal lengths fx, fy in [1, 1e6] pixels, got " + number(fx) +
-                     ", " + number(fy));
+  // 0.07 px is a 16 px wide image with a 179 degree field of view, the widest a scenario has.
+  if (!(fx >= 0.01 && fx <= 1e6) || !(fy >= 0.01 && fy <= 1e6)) {
+    throw InputError("camera: expected focal lengths fx, fy in [0.01, 1e6] pixels, got " +
+                     number(fx) + ", " + number(fy));
   }
   if (!(cx >= 0.0 && cx <= width) || !(cy >= 0.0 && cy <= height)) {
     throw InputError(

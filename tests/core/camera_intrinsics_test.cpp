@@ -36,4 +36,19 @@ TEST(CameraIntrinsics, RejectsBadFieldOfView) {
   EXPECT_THROW((void)CameraIntrinsics::from_hfov(0, 480, 60.0), minav::InputError);
 }
 
+// The extremes a scenario allows are cameras; focal lengths and principal points no pinhole
+// camera has (a map file's) are not.
+TEST(CameraIntrinsics, ScenarioExtremesAreValidAbsurdValuesAreNot) {
+  EXPECT_NO_THROW((void)CameraIntrinsics::from_hfov(16, 16, 178.9));
+  EXPECT_NO_THROW((void)CameraIntrinsics::from_hfov(8192, 8192, 1.01));
+  CameraIntrinsics k = CameraIntrinsics::from_hfov(160, 120, 60.0);
+  k.fy = 1e-300;
+  EXPECT_THROW(k.validate(), minav::InputError);
+  k = CameraIntrinsics::from_hfov(160, 120, 60.0);
+  k.cx = 1e308;
+  EXPECT_THROW(k.validate(), minav::InputError);
+  k.cx = -1.0;
+  EXPECT_THROW(k.validate(), minav::InputError);
+}
+
 }  // namespace

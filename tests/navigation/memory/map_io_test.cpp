@@ -117,7 +117,7 @@ TEST(MapIo, RefusesOutOfRangeValuesAtTheirLine) {
   write_text(dir / "map.yaml", std::regex_replace(good, std::regex("cx: [0-9.]+"), "cx: 1e308"));
   expect_refused(dir, {"map.yaml:10:3: camera: expected the principal point", "got 1e+308"});
   write_text(dir / "map.yaml", std::regex_replace(good, std::regex("fy: [0-9.]+"), "fy: 1e-300"));
-  expect_refused(dir, {"camera: expected focal lengths fx, fy in [1, 1e6] pixels"});
+  expect_refused(dir, {"camera: expected focal lengths fx, fy in [0.01, 1e6] pixels"});
   write_text(dir / "map.yaml",
              std::regex_replace(good, std::regex("version: 1\n"), "version: 1\nversion: 1\n"));
   expect_refused(dir, {"map.yaml:4:1: map: duplicate key 'version'"});
