@@ -9,7 +9,7 @@
 #include <cstring>
 // jpeglib.h needs FILE and size_t declared first.
 #include <jpeglib.h>
-// After jpeglib.h: the message codes (JWRN_JPEG_EOF).
+// After jpeglib.h: the message codes (JWRN_HIT_MARKER).
 #include <jerror.h>
 
 #include <algorithm>
@@ -217,10 +217,12 @@ void jpeg_fail(j_common_ptr cinfo) {
   std::longjmp(reinterpret_cast<JpegError*>(cinfo->err)->jump, 1);
 }
 
-// Warnings are not printed. One says the data ended before the image: libjpeg fills the rest
-// with gray, and OpenCV would return that image; a cut file is refused here instead.
+// Warnings are not printed. One says the scan data ended before the image did (the decoder met
+// the end marker libjpeg puts where the data runs out): libjpeg fills the rest with gray, and
+// OpenCV would return that image; a cut file is refused here instead. A file that lacks only its
+// end marker (JWRN_JPEG_EOF alone) has every pixel and is read.
 void jpeg_quiet(j_common_ptr cinfo, int level) {
-  if (level < 0 && cinfo->err->msg_code == JWRN_JPEG_EOF)
+  if (level < 0 && cinfo->err->msg_code == JWRN_HIT_MARKER)
     reinterpret_cast<JpegError*>(cinfo->err)->truncated = true;
 }
 
@@ -389,7 +391,9 @@ bool write_image(const std::filesystem::path& file, const cv::Mat& image, std::s
     try {
       if (!c.imencode(extension, image, bytes, {}))
         return fail("cannot encode an image as '" + extension + "'");
-    } catch (const cv::Exception&) {
+    } catch (const cv::Exception& e) {
+      if (e.err.find("could not find encoder") == std::string::npos)
+        return fail("cannot encode an image as '" + extension + "': " + e.err);
       return fail("no image format has the extension '" + extension +
                   "' (expected .png, or another image format such as .jpg)");
     }

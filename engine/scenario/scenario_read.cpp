@@ -349,6 +349,9 @@ YAML::Node parse_yaml(std::string_view text, const std::string& source) {
   } catch (const YAML::ParserException& e) {
     throw InputError(where_what(at_mark(source, e.mark), "YAML syntax error: " + e.msg));
   }
+  // A bare "---" or "..." at the end starts an empty document, which is valid YAML.
+  while (documents.size() > 1 && documents.back().IsNull())
+    documents.pop_back();
   if (documents.size() > 1) {
     throw InputError(where_what(at_mark(source, documents[1].Mark()),
                                 "text after the scenario (expected one YAML document)"));

@@ -372,6 +372,9 @@ class Loader {
       if (l.type == Light::Type::kSpot) {
         l.inner_cone_deg = al->mAngleInnerCone * 180.0 / 3.14159265358979323846;
         l.outer_cone_deg = al->mAngleOuterCone * 180.0 / 3.14159265358979323846;
+        // glTF allows pi / 2, which assimp's float makes 90.0000025 deg.
+        if (l.outer_cone_deg > 90.0 && l.outer_cone_deg <= 90.0 + 1e-4)
+          l.outer_cone_deg = 90.0;
         if (!(l.outer_cone_deg > 0.0 && l.outer_cone_deg <= 90.0) ||
             !(l.inner_cone_deg >= 0.0 && l.inner_cone_deg <= l.outer_cone_deg)) {
           throw InputError(where + ": spot cone angles inner " + std::to_string(l.inner_cone_deg) +

@@ -112,6 +112,8 @@ KeyImagePose read_pose(const Reader& r, const YAML::Node& node, const std::strin
 void save_map(const KeyImageMap& map, const std::filesystem::path& folder) {
   map.validate();
   std::error_code ec;
+  // A map saved here before: its key images past this map's are removed below.
+  const bool replaces_a_map = std::filesystem::exists(folder / kMapFileName, ec);
   std::filesystem::create_directories(folder, ec);
   if (ec)
     throw InputError(where_what(folder.string(), "cannot create folder: " + ec.message()));
@@ -171,10 +173,13 @@ void save_map(const KeyImageMap& map, const std::filesystem::path& folder) {
   file.close();
   if (!file)
     throw InputError(where_what(yaml_path.string(), "cannot write the map description"));
-  // Key images of a longer map saved here before are not this map's: they go.
-  for (std::size_t k = map.key_images.size();; ++k) {
-    if (!std::filesystem::remove(folder / key_file_name(k), ec))
+  // Key images of a longer map saved here before are not this map's: they go (only where a
+  // map was: other key_NNNN.png files of a folder, e.g. the frames mapped, are not a map's).
+  for (std::size_t k = map.key_images.size(); replaces_a_map; ++k) {
+    const std::filesystem::path stale = folder / key_file_name(k);
+    if (!std::filesystem::exists(std::filesystem::symlink_status(stale, ec)))
       break;
+    std::filesystem::remove(stale, ec);
   }
 }
 

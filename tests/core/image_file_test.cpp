@@ -152,6 +152,11 @@ TEST(ImageFile, BadInputGivesNoImage) {
   std::vector<std::uint8_t> cut;
   ASSERT_TRUE(cv::imencode(".jpg", noise, cut));
   EXPECT_FALSE(decode_image(cut, ImageMode::kColor).empty());
+  // Without only its end marker (the last two bytes) every pixel is there: it is read.
+  std::vector<std::uint8_t> no_end(cut.begin(), cut.end() - 2);
+  EXPECT_EQ(cv::norm(decode_image(no_end, ImageMode::kColor), decode_image(cut, ImageMode::kColor),
+                     cv::NORM_INF),
+            0.0);
   cut.resize(cut.size() * 6 / 10);
   EXPECT_TRUE(decode_image(cut, ImageMode::kColor).empty());
   EXPECT_TRUE(decode_image(cut, ImageMode::kGray).empty());

@@ -75,20 +75,25 @@ TEST(DriveCommand, WritesOneTumLinePerPhysicsStepIdenticallyTwice) {
   EXPECT_LT(poses.back().position_m.x(), 0.0);  // backwards
 }
 
-// A refused command line leaves an existing --out file as it was, and a probe leaves no file.
-TEST(DriveCommand, RefusedRunsKeepTheOutputFile) {
+// A refused command line leaves an existing --out file as it was (before, the writability probe
+// truncated it and the run then ran out of memory), and a symbolic link given as --out stays a
+// link, the trajectory written where it points.
+TEST(DriveCommand, RefusedRunsKeepTheOutputFileAndLinksStay) {
   const auto dir = std::filesystem::temp_directory_path() / "minav_drive_keep";
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto kept = dir / "kept.tum";
   ASSERT_EQ(run_minav("drive --v 0.2 --seconds 1 --out '" + kept.string() + "'").exit_code, 0);
   const std::string before = slurp(kept);
   ASSERT_FALSE(before.empty());
-  EXPECT_EQ(run_minav("drive --seconds 3600 --dt 1e-5 --out '" + kept.string() + "'").exit_code, 2);
+  EXPECT_EQ(run_minav("drive --seconds 3600 --dt 1e-5 --out '" + kept.string() + "'").exit_code,
+            2);
   EXPECT_EQ(slurp(kept), before);
-  const auto probe = dir / "never.tum";
-  std::filesystem::remove(probe);
-  EXPECT_EQ(run_minav("drive --seconds 1 --dt 2 --out '" + probe.string() + "'").exit_code, 2);
-  EXPECT_FALSE(std::filesystem::exists(probe));
+  const auto link = dir / "link.tum";
+  std::filesystem::create_symlink(dir / "target.tum", link);  // to nothing yet
+  ASSERT_EQ(run_minav("drive --v 0.2 --seconds 1 --out '" + link.string() + "'").exit_code, 0);
+  EXPECT_TRUE(std::filesystem::is_symlink(link));
+  EXPECT_EQ(slurp(dir / "target.tum"), before);
 }
 
 TEST(DriveCommand, BadCommandLinesExitWithTwoAndSayWhy) {

@@ -3,7 +3,9 @@
 #   reads, a teach with one camera frame) exits 2 and leaves the earlier run's files as they were;
 # - a run that starts replaces them: one that ends early (its teach times out, so it neither maps
 #   nor repeats) leaves none of the earlier run's key images, navigation or drift files beside its
-#   own metrics.json.
+#   own metrics.json;
+# - a key image's name taken by a folder is refused before anything runs;
+# - a folder that holds no run (no metrics.json, no scenario.resolved.yaml) keeps its own files.
 #   -DMINAV=<exe> -DOUT=<run folder> -DNOT_A_WORLD=<a file that is not a mesh>
 set(small scenarios/room.yaml --set camera.width=160 --set camera.height=120
   "--set" "teach.waypoints=[[1, 1.5], [3, 1.5]]" --no-plots --quiet --out ${OUT})
@@ -58,3 +60,26 @@ foreach(f keyimages/map.yaml keyimages/key_0000.png navigation.csv drift.csv loc
     message(FATAL_ERROR "${f} of the earlier run is still there")
   endif()
 endforeach()
+
+# A key image's name taken by a folder is refused before anything runs.
+file(MAKE_DIRECTORY "${OUT}/keyimages/map.yaml/in_the_way")
+execute_process(COMMAND ${MINAV} run ${small} RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT code EQUAL 2 OR NOT err MATCHES "keyimages/map.yaml: is a folder")
+  message(FATAL_ERROR "a folder named keyimages/map.yaml: exit code ${code}:\n${err}")
+endif()
+if(NOT EXISTS "${OUT}/metrics.json")
+  message(FATAL_ERROR "the refused run removed the earlier run's metrics.json")
+endif()
+
+# A folder that holds no run keeps its own files, even with the names of a run's plots.
+set(other "${OUT}_other")
+file(REMOVE_RECURSE "${other}")
+file(WRITE "${other}/trajectory.png" "the user's own")
+string(REPLACE "${OUT}" "${other}" small_other "${small}")
+execute_process(COMMAND ${MINAV} run ${small_other} RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT (code EQUAL 0 OR code EQUAL 1))
+  message(FATAL_ERROR "the run into a folder of other files exited ${code}:\n${err}")
+endif()
+if(NOT EXISTS "${other}/trajectory.png")
+  message(FATAL_ERROR "a run with --no-plots removed a trajectory.png it did not write")
+endif()

@@ -25,13 +25,6 @@ constexpr double kMinDtS = 1e-5;
 // The most trajectory lines --out writes (at 1/240 s, an hour is 864 000).
 constexpr double kMaxTrajectoryLines = 2e7;
 
-// A value as typed, to the precision a message needs (1e-09, not 0.000000).
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
-
 struct DriveOptions {
   double v_mps = 0.0;
   double w_radps = 0.0;
@@ -70,10 +63,11 @@ void check(const DriveOptions& o) {
 }
 
 // Fails before the simulation runs when the output cannot be written. An existing file keeps
-// its content until the trajectory replaces it; a probe file that did not exist is removed.
+// its content until the trajectory replaces it; a probe file that did not exist is removed (a
+// symbolic link, even one to nothing yet, is left: the trajectory is written where it points).
 void check_writable(const std::string& file) {
   std::error_code ec;
-  const bool existed = std::filesystem::exists(file, ec);
+  const bool existed = std::filesystem::exists(std::filesystem::symlink_status(file, ec));
   {
     std::ofstream probe(file, std::ios::binary | std::ios::app);
     if (!probe)

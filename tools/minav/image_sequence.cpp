@@ -16,7 +16,9 @@ std::vector<std::filesystem::path> list_images(const std::filesystem::path& fold
                                                     ".ppm", ".bmp", ".tif",  ".tiff"};
   std::vector<std::filesystem::path> files;
   std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+  std::filesystem::directory_iterator it(folder, error);
+  for (; !error && it != std::filesystem::directory_iterator(); it.increment(error)) {
+    const std::filesystem::directory_entry& entry = *it;
     std::error_code kind;
     if (!entry.is_regular_file(kind))
       continue;

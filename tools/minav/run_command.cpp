@@ -132,23 +132,32 @@ std::vector<fs::path> run_files(const engine::RunPaths& out) {
           out.dir / "localization_mi.png"};
 }
 
+// The key images' files in keyimages/ (map.yaml and key_*.png); none when it is no folder.
+std::vector<fs::path> key_image_files(const engine::RunPaths& out) {
+  std::vector<fs::path> files;
+  std::error_code error;
+  fs::directory_iterator it(out.keyimages_dir(), error);
+  for (; !error && it != fs::directory_iterator(); it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name == navigation::kMapFileName ||
+        (name.starts_with("key_") && it->path().extension() == ".png"))
+      files.push_back(it->path());
+  }
+  return files;
+}
+
 // Removes what an earlier run left in the folder, once this run's input is known good: a run
 // that ends early (a teach that times out) writes fewer files, and the earlier run's would
-// otherwise sit beside its metrics.json as if they were its own.
+// otherwise sit beside its metrics.json as if they were its own. Only a folder that holds a run
+// (its metrics.json or scenario.resolved.yaml) is cleared: other files of a folder given as
+// --out are not the run's.
 void remove_earlier_outputs(const engine::RunPaths& out) {
   std::error_code error;
+  if (!fs::exists(out.metrics(), error) && !fs::exists(out.resolved_scenario(), error))
+    return;
   for (const fs::path& file : run_files(out))
     fs::remove(file, error);
-  if (!fs::is_directory(out.keyimages_dir(), error))
-    return;
-  std::vector<fs::path> stale;
-  for (const auto& entry : fs::directory_iterator(out.keyimages_dir(), error)) {
-    const std::string name = entry.path().filename().string();
-    if (name == navigation::kMapFileName ||
-        (name.starts_with("key_") && entry.path().extension() == ".png"))
-      stale.push_back(entry.path());
-  }
-  for (const fs::path& file : stale)
+  for (const fs::path& file : key_image_files(out))
     fs::remove(file, error);
 }
 
@@ -167,9 +176,15 @@ void check_run_folder(const engine::RunPaths& out) {
       throw InputError(
           where_what(file.string(), "is a folder (expected a file of the run or none)"));
   }
-  if (fs::exists(out.keyimages_dir(), error) && !fs::is_directory(out.keyimages_dir(), error)) {
-    throw InputError(
-        where_what(out.keyimages_dir().string(), "is a file (expected the key images' folder)"));
+  const fs::file_status keys = fs::symlink_status(out.keyimages_dir(), error);
+  if (fs::exists(keys) && !fs::is_directory(out.keyimages_dir(), error)) {
+    throw InputError(where_what(out.keyimages_dir().string(),
+                                "is not a folder (expected the key images' folder or none)"));
+  }
+  for (const fs::path& file : key_image_files(out)) {
+    if (fs::is_directory(file, error))
+      throw InputError(
+          where_what(file.string(), "is a folder (expected a key image file of the run or none)"));
   }
   const fs::path probe = out.dir / ".minav-write-probe";
   {

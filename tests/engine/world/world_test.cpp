@@ -313,6 +313,10 @@ TEST(WorldLoader, FileLightsThatCannotShineAreLeftOutOrRefused) {
   const std::size_t lights = world::load_world(shipped("room")).lights.size();
   const std::string dark = edited_room("dark", "\"intensity\":3.2", "\"intensity\":-32");
   EXPECT_EQ(world::load_world(dark).lights.size(), lights - 1);
+  // glTF's widest cone, pi / 2, which assimp's float makes a hair over 90 degrees.
+  const std::string widest = edited_room("widest", "\"outerConeAngle\":1.4835298641951802",
+                                         "\"outerConeAngle\":1.5707963267948966");
+  EXPECT_EQ(world::load_world(widest).lights.size(), lights);
   const std::string no_cone = edited_room("no_cone", "\"outerConeAngle\":1.4835298641951802",
                                           "\"outerConeAngle\":0.0000000000000000");
   try {
