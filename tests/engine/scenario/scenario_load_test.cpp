@@ -152,6 +152,9 @@ TEST(ScenarioLoad, BinaryBytesAreNamedNotEchoed) {
 TEST(ScenarioLoad, OneDocumentAndOneValueOnly) {
   EXPECT_EQ(error_of(std::string(kMinimal) + "---\nbogus: 1\n"),
             "scenarios/room.yaml:10:1: text after the scenario (expected one YAML document)");
+  // A bare end marker starts an empty document: valid YAML, and no second scenario.
+  EXPECT_EQ(error_of(std::string(kMinimal) + "---\n"), "(no error)");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "...\n"), "(no error)");
   EXPECT_EQ(error_of(kMinimal, {parse_override("teach.waypoints=[[0, 0], [1, 0]] garbage")}),
             "--set teach.waypoints: cannot read '[[0, 0], [1, 0]] garbage' as one YAML value: text "
             "follows it at column 18");
