@@ -1,27 +1,16 @@
 #include "core/camera_intrinsics.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <string>
 
 #include "core/error.hpp"
 
 namespace minav {
-namespace {
-
-// A value for a message: 1e-300 rather than 0.000000.
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
-
-}  // namespace
 
 CameraIntrinsics CameraIntrinsics::from_hfov(int width, int height, double hfov_deg) {
   if (!(hfov_deg > 0.0 && hfov_deg < 180.0)) {
-    throw InputError("hfov_deg: expected a value in (0, 180), got " + number(hfov_deg));
+    throw InputError("hfov_deg: expected a value in (0, 180), got " + number_text(hfov_deg));
   }
   CameraIntrinsics k;
   k.width = width;
@@ -55,13 +44,13 @@ void CameraIntrinsics::validate() const {
   // 0.07 px is a 16 px wide image with a 179 degree field of view, the widest a scenario has.
   if (!(fx >= 0.01 && fx <= 1e6) || !(fy >= 0.01 && fy <= 1e6)) {
     throw InputError("camera: expected focal lengths fx, fy in [0.01, 1e6] pixels, got " +
-                     number(fx) + ", " + number(fy));
+                     number_text(fx) + ", " + number_text(fy));
   }
   if (!(cx >= 0.0 && cx <= width) || !(cy >= 0.0 && cy <= height)) {
     throw InputError(
         "camera: expected the principal point cx, cy inside the image (0..width, 0..height), "
         "got " +
-        number(cx) + ", " + number(cy));
+        number_text(cx) + ", " + number_text(cy));
   }
 }
 

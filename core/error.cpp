@@ -1,9 +1,17 @@
 #include "core/error.hpp"
 
+#include <cstdio>
+
 namespace minav {
 
 std::string where_what(const std::string& where, const std::string& what) {
   return where.empty() ? what : where + ": " + what;
+}
+
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
 }
 
 namespace {

@@ -18,6 +18,10 @@ class InputError : public std::runtime_error {
 /// key").
 [[nodiscard]] std::string where_what(const std::string& where, const std::string& what);
 
+/// A number for a message, to the precision it needs: six significant digits, "1e-09" rather
+/// than std::to_string's "0.000000".
+[[nodiscard]] std::string number_text(double value);
+
 /// Why `file` cannot be read as a file, or "" when it can: "no such file", "is a folder", "is
 /// not a regular file", or what the system says of the path (a loop of symbolic links, a name
 /// too long). Never throws.

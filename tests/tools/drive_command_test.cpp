@@ -86,8 +86,7 @@ TEST(DriveCommand, RefusedRunsKeepTheOutputFileAndLinksStay) {
   ASSERT_EQ(run_minav("drive --v 0.2 --seconds 1 --out '" + kept.string() + "'").exit_code, 0);
   const std::string before = slurp(kept);
   ASSERT_FALSE(before.empty());
-  EXPECT_EQ(run_minav("drive --seconds 3600 --dt 1e-5 --out '" + kept.string() + "'").exit_code,
-            2);
+  EXPECT_EQ(run_minav("drive --seconds 3600 --dt 1e-5 --out '" + kept.string() + "'").exit_code, 2);
   EXPECT_EQ(slurp(kept), before);
   const auto link = dir / "link.tum";
   std::filesystem::create_symlink(dir / "target.tum", link);  // to nothing yet

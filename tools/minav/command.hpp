@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <functional>
 #include <string>
 
@@ -24,18 +23,11 @@ struct Command {
   std::function<int()> run;
 };
 
-/// A value for a message, to the precision it needs (1e-09, not 0.000000).
-inline std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
-
 /// Throws minav::InputError naming `flag` when `value` is NaN or infinite (CLI11's range checks
 /// let NaN through).
 inline void require_finite(const char* flag, double value) {
   if (!std::isfinite(value)) {
-    throw InputError(where_what(flag, "value " + number(value) + " is not a finite number"));
+    throw InputError(where_what(flag, "value " + number_text(value) + " is not a finite number"));
   }
 }
 

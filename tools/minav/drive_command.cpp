@@ -42,23 +42,23 @@ void check(const DriveOptions& o) {
   require_finite("--dt", o.dt_s);
   require_finite("--encoder-noise", o.encoder_noise);
   if (o.seconds < 0.0 || o.seconds > kMaxSeconds) {
-    throw InputError(
-        where_what("--seconds", "value " + number(o.seconds) + ", expected 0 <= seconds <= 3600"));
+    throw InputError(where_what(
+        "--seconds", "value " + number_text(o.seconds) + ", expected 0 <= seconds <= 3600"));
   }
   if (!(o.dt_s >= kMinDtS) || o.dt_s > 1.0 / 240.0) {
     throw InputError(
-        where_what("--dt", "value " + number(o.dt_s) + ", expected 1e-05 <= dt <= 1/240 s"));
+        where_what("--dt", "value " + number_text(o.dt_s) + ", expected 1e-05 <= dt <= 1/240 s"));
   }
   if (!o.out.empty() && o.seconds / o.dt_s > kMaxTrajectoryLines) {
     throw InputError(where_what(
-        "--dt", "--seconds " + number(o.seconds) + " at a step of " + number(o.dt_s) +
+        "--dt", "--seconds " + number_text(o.seconds) + " at a step of " + number_text(o.dt_s) +
                     " s would write " + std::to_string(std::llround(o.seconds / o.dt_s)) +
                     " trajectory lines to --out (expected at most 20000000: a longer step or a "
                     "shorter time)"));
   }
   if (o.encoder_noise < 0.0 || o.encoder_noise > 0.5) {
-    throw InputError(where_what(
-        "--encoder-noise", "value " + number(o.encoder_noise) + ", expected 0 <= fraction <= 0.5"));
+    throw InputError(where_what("--encoder-noise", "value " + number_text(o.encoder_noise) +
+                                                       ", expected 0 <= fraction <= 0.5"));
   }
 }
 
@@ -86,12 +86,12 @@ int run_drive(const DriveOptions& o) {
   params.time_step_s = o.dt_s;
   params.encoder_noise_fraction = o.encoder_noise;
   if (std::abs(o.v_mps) > params.max_speed_mps) {
-    log::warning("--v " + number(o.v_mps) + " m/s saturates at the robot's " +
-                 number(params.max_speed_mps) + " m/s");
+    log::warning("--v " + number_text(o.v_mps) + " m/s saturates at the robot's " +
+                 number_text(params.max_speed_mps) + " m/s");
   }
   if (std::abs(o.w_radps) > params.max_yaw_rate_radps) {
-    log::warning("--w " + number(o.w_radps) + " rad/s saturates at the robot's " +
-                 number(params.max_yaw_rate_radps) + " rad/s");
+    log::warning("--w " + number_text(o.w_radps) + " rad/s saturates at the robot's " +
+                 number_text(params.max_yaw_rate_radps) + " rad/s");
   }
 
   std::mt19937_64 rng(o.seed);

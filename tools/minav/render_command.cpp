@@ -76,10 +76,10 @@ int run_render(const RenderArgs& a) {
   const auto pose = parse_pose(a.pose);
   // The ranges of the scenario's teach/repeat lighting and emissive_scale.
   if (!(a.lighting >= 0.0 && a.lighting <= 10.0)) {
-    throw InputError("--lighting: expected a value in [0, 10], got " + number(a.lighting));
+    throw InputError("--lighting: expected a value in [0, 10], got " + number_text(a.lighting));
   }
   if (!(a.emissive >= 0.0 && a.emissive <= 100.0)) {
-    throw InputError("--emissive: expected a value in [0, 100], got " + number(a.emissive));
+    throw InputError("--emissive: expected a value in [0, 100], got " + number_text(a.emissive));
   }
   require_finite("--camera-height", a.camera_height_m);
   require_finite("--camera-forward", a.camera_forward_m);
