@@ -60,27 +60,34 @@ inline CLI::Validator seed_value() {
       "SEED");
 }
 
-/// A CLI11 check that a number lies strictly between lo and hi (CLI::Range includes its ends);
-/// the message names the value and the interval, as CLI::Range's does.
-inline CLI::Validator open_interval(double lo, double hi) {
-  const auto text = [](double v) {
-    std::string s = std::to_string(v);
-    s.erase(s.find_last_not_of('0') + 1);
-    if (!s.empty() && s.back() == '.')
-      s.pop_back();
-    return s;
-  };
-  const std::string interval = "(" + text(lo) + ", " + text(hi) + ")";
+/// A CLI11 check that a number lies in an interval, its ends excluded or included as
+/// `open_low` and `open_high` say (CLI::Range includes both, and prints 1e-9 as 0.000000); the
+/// message names the value and the interval.
+inline CLI::Validator interval_check(double lo, double hi, bool open_low, bool open_high) {
+  const std::string interval =
+      (open_low ? "(" : "[") + number_text(lo) + ", " + number_text(hi) + (open_high ? ")" : "]");
   return CLI::Validator(
-      [lo, hi, interval](std::string& input) -> std::string {
+      [=](std::string& input) -> std::string {
         double v = 0.0;
         if (!CLI::detail::lexical_cast(input, v))
           return "Value " + input + " is not a number";
-        if (!(v > lo && v < hi))
+        const bool above = open_low ? v > lo : v >= lo;
+        const bool below = open_high ? v < hi : v <= hi;
+        if (!(above && below))
           return "Value " + input + " not in " + interval;
         return {};
       },
       "FLOAT in " + interval);
+}
+
+/// A number strictly between lo and hi.
+inline CLI::Validator open_interval(double lo, double hi) {
+  return interval_check(lo, hi, true, true);
+}
+
+/// A number above lo and at most hi.
+inline CLI::Validator above_up_to(double lo, double hi) {
+  return interval_check(lo, hi, true, false);
 }
 
 // Each subcommand lives in its own file and registers itself on the root app.

@@ -162,7 +162,7 @@ Command add_render_command(CLI::App& root) {
       ->capture_default_str();
   // The ranges of the scenario's camera fields (README, "Writing a scenario").
   app->add_option("--camera-height", args->camera_height_m, "Camera height above the floor, m")
-      ->check(CLI::Range(1e-9, 3.0))
+      ->check(above_up_to(0.0, 3.0))
       ->capture_default_str();
   app->add_option("--camera-forward", args->camera_forward_m, "Camera ahead of the robot origin, m")
       ->check(CLI::Range(-1.0, 1.0))
@@ -180,10 +180,10 @@ Command add_render_command(CLI::App& root) {
       ->check(CLI::Range(0.0, 255.0))
       ->capture_default_str();
   app->add_option("--gain", args->effects.gain, "Camera gain (off: 1)")
-      ->check(CLI::Range(1e-9, 100.0))
+      ->check(above_up_to(0.0, 100.0))
       ->capture_default_str();
   app->add_option("--exposure", args->effects.exposure, "Exposure factor (off: 1)")
-      ->check(CLI::Range(1e-9, 100.0))
+      ->check(above_up_to(0.0, 100.0))
       ->capture_default_str();
   app->add_option("--vignetting", args->effects.vignetting,
                   "Vignetting strength: brightness 1 - v r^2, r = 1 at a corner (off: 0)")
