@@ -112,6 +112,7 @@ TEST(RenderCommand, OutOfRangeCameraValuesExitTwoNamingTheOption) {
   for (const auto& [args, option] :
        {std::pair<std::string, std::string>{"--pose 1,1,nan", "--pose"},
         {"--pose 1,1,0 --camera-height -1", "--camera-height"},
+        {"--pose 1,1,0 --camera-height 0", "--camera-height: Value 0 not in (0, 3]"},
         {"--pose 1,1,0 --camera-pitch-deg 95", "--camera-pitch-deg"},
         {"--pose 1,1,0 --noise-sigma -3", "--noise-sigma"},
         {"--pose 1,1,0 --gain nan", "--gain"},
