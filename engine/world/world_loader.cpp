@@ -377,8 +377,8 @@ class Loader {
           l.outer_cone_deg = 90.0;
         if (!(l.outer_cone_deg > 0.0 && l.outer_cone_deg <= 90.0) ||
             !(l.inner_cone_deg >= 0.0 && l.inner_cone_deg <= l.outer_cone_deg)) {
-          throw InputError(where + ": spot cone angles inner " + std::to_string(l.inner_cone_deg) +
-                           " and outer " + std::to_string(l.outer_cone_deg) +
+          throw InputError(where + ": spot cone angles inner " + number_text(l.inner_cone_deg) +
+                           " and outer " + number_text(l.outer_cone_deg) +
                            " deg (expected 0 <= inner <= outer, 0 < outer <= 90)");
         }
       }

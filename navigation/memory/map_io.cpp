@@ -226,9 +226,14 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
   try {
     map.parameters.validate();
   } catch (const InputError& e) {
-    const std::string what = e.what();  // "mapping.<key>: <expectation>"
-    const std::string key = what.substr(std::string("mapping.").size(), what.find(':') - 8);
-    r.fail(parameters[key], "parameters." + key, what.substr(what.find(':') + 2));
+    // The message is "mapping.<key>: <expectation>": located at that key of the parameters.
+    const std::string what = e.what();
+    const std::size_t dot = what.find('.');
+    const std::size_t colon = what.find(": ");
+    if (dot == std::string::npos || colon == std::string::npos || colon < dot)
+      r.fail(parameters, "parameters", what);
+    const std::string key = what.substr(dot + 1, colon - dot - 1);
+    r.fail(parameters[key], "parameters." + key, what.substr(colon + 2));
   }
 
   const YAML::Node camera = root["camera"];

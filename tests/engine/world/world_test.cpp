@@ -260,6 +260,16 @@ TEST(WorldLoader, MissingFilesNameTheFile) {
   }
 }
 
+// The InputError load_world gives for `path`, or "(loaded)".
+std::string load_error(const std::string& path) {
+  try {
+    (void)world::load_world(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
 // Vertices the renderer and the physics cannot take, and a texture name that is a folder, are
 // input errors naming the file.
 TEST(WorldLoader, NonFiniteVerticesAndFolderTexturesAreRefused) {
@@ -268,27 +278,17 @@ TEST(WorldLoader, NonFiniteVerticesAndFolderTexturesAreRefused) {
   for (const char* vertex : {"nan 0 0", "1e39 0 0"}) {
     const std::string path = (dir / "bad.obj").string();
     std::ofstream(path) << "v " << vertex << "\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-    try {
-      (void)world::load_world(path);
-      ADD_FAILURE() << vertex;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(path + ": mesh "), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("vertex 0 is not finite"), std::string::npos)
-          << e.what();
-    }
+    const std::string error = load_error(path);
+    EXPECT_NE(error.find(path + ": mesh "), std::string::npos) << error;
+    EXPECT_NE(error.find("vertex 0 is not finite"), std::string::npos) << error;
   }
   std::filesystem::create_directories(dir / "folder.png");
   const std::string path =
       test::write_obj(dir, "m", {ObjQuad{"wall", "w", {0, 0, 0}, {1, 0, 0}, {0, 0, 1}}},
                       {ObjMaterial{"w", {1, 1, 1}, "folder.png"}});
-  try {
-    (void)world::load_world(path);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("folder.png: cannot read texture"), std::string::npos)
-        << e.what();
-    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
-  }
+  const std::string error = load_error(path);
+  EXPECT_NE(error.find("folder.png: cannot read texture"), std::string::npos) << error;
+  EXPECT_NE(error.find("is a folder"), std::string::npos) << error;
 }
 
 // room.glb with the first occurrence of `from` in its JSON replaced by `to` (the same length, so
@@ -319,14 +319,9 @@ TEST(WorldLoader, FileLightsThatCannotShineAreLeftOutOrRefused) {
   EXPECT_EQ(world::load_world(widest).lights.size(), lights);
   const std::string no_cone = edited_room("no_cone", "\"outerConeAngle\":1.4835298641951802",
                                           "\"outerConeAngle\":0.0000000000000000");
-  try {
-    (void)world::load_world(no_cone);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(no_cone + ": light 'ceiling_light_0': spot cone angles"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string error = load_error(no_cone);
+  EXPECT_NE(error.find(no_cone + ": light 'ceiling_light_0': spot cone angles"), std::string::npos)
+      << error;
 }
 
 TEST(WorldLoader, TexturesAreDecodedOnceAndTheFirstBadOneIsNamed) {
