@@ -131,6 +131,14 @@ struct PassConfig {
   bool operator==(const PassConfig&) const = default;
 };
 
+/// Where a value was given, for messages: "file:line:column" of its key, or "--set key.path".
+/// It is not part of the value: scenarios that differ only in where their values came from are
+/// equal.
+struct SourceNote {
+  std::string text;  ///< Empty when unknown (a Scenario built in code).
+  bool operator==(const SourceNote&) const { return true; }
+};
+
 /// A whole experiment: one world, one taught path, one repeat run and its pass thresholds.
 /// Every field has the unit of its name; angles are in degrees where the name says `_deg`.
 struct Scenario {
@@ -145,6 +153,7 @@ struct Scenario {
   PhysicsConfig physics;
   std::vector<LightConfig> lights;
   PassConfig pass;
+  SourceNote world_source;  ///< Where `world` was given (set by the loader).
   bool operator==(const Scenario&) const = default;
 };
 

@@ -503,6 +503,8 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
     }
   }
   check_scenario_fields(scenario, locations, source);
+  if (const auto it = locations.find("world"); it != locations.end())
+    scenario.world_source.text = it->second;
   return scenario;
 }
 
@@ -534,10 +536,11 @@ void check_scenario_files(const Scenario& scenario) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(scenario.world, ec)) {
     const bool exists = std::filesystem::exists(scenario.world, ec);
-    throw InputError(
-        where_what("scenario '" + scenario.name + "'",
-                   "world file " + scenario.world.string() +
-                       (exists ? " is not a file (expected a mesh file)" : " does not exist")));
+    const std::string& where = scenario.world_source.text;
+    throw InputError(where_what(where.empty() ? "scenario '" + scenario.name + "'" : where,
+                                "world: " + scenario.world.string() +
+                                    (exists ? " is not a regular file" : " does not exist") +
+                                    " (expected a mesh file)"));
   }
 }
 

@@ -27,7 +27,10 @@ minav_validate_test(unknown_key 2 ARGS tests/tools/data/typo.yaml
 minav_validate_test(bad_set 2 ARGS scenarios/room.yaml --set repeat.speed_mps=fast
   STDERR "--set repeat.speed_mps: expected a number, got 'fast'")
 minav_validate_test(missing_world 2 ARGS tests/tools/data/missing_world.yaml --check-files
-  STDERR "scenario 'missing_world': world file .*tests/tools/data/nowhere.glb does not exist")
+  STDERR "tests/tools/data/missing_world.yaml:2:1: world: .*tests/tools/data/nowhere.glb does not exist \\(expected a mesh file\\)")
+minav_validate_test(missing_world_set 2
+  ARGS tests/tools/data/missing_world.yaml --check-files --set world=tests/tools/data
+  STDERR "--set world: world: .*tests/tools/data is not a regular file \\(expected a mesh file\\)")
 minav_validate_test(directory 2 ARGS scenarios
   STDERR "scenarios: is a directory \\(expected a scenario YAML file\\)")
 minav_validate_test(fields 0 ARGS --fields STDOUT "\\| `repeat.lost_timeout_s` \\| number")
@@ -53,7 +56,7 @@ foreach(_case unknown_key missing_world bad_set)
     set(_stderr "tests/tools/data/typo.yaml:6:3: unknown key 'sped_mps' in repeat")
   elseif(_case STREQUAL missing_world)
     set(_args tests/tools/data/missing_world.yaml)
-    set(_stderr "world file .*nowhere.glb does not exist")
+    set(_stderr "missing_world.yaml:2:1: world: .*nowhere.glb does not exist")
   else()
     set(_args scenarios/room.yaml --set camera.width=ten)
     set(_stderr "--set camera.width: expected an integer")

@@ -318,7 +318,20 @@ TEST(ScenarioFiles, WorldExistenceIsCheckedSeparately) {
     minav::engine::check_scenario_files(s);
     FAIL() << "expected an error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "scenario 'room': world file /base/worlds/room/room.glb does not exist");
+    EXPECT_STREQ(e.what(),
+                 "scenarios/room.yaml:2:1: world: /base/worlds/room/room.glb does not exist "
+                 "(expected a mesh file)");
+  }
+  // A scenario built in code has no location: the message names it.
+  Scenario built = s;
+  built.world_source = {};
+  try {
+    minav::engine::check_scenario_files(built);
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "scenario 'room': world: /base/worlds/room/room.glb does not exist (expected a "
+                 "mesh file)");
   }
   Scenario here = s;
   here.world = std::filesystem::path(MINAV_SOURCE_DIR) / "CMakeLists.txt";
