@@ -1,4 +1,5 @@
 // Strict loading of scenario files: defaults -> file -> --set overrides, then cross-field checks.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -346,6 +347,12 @@ YAML::Node parse_yaml(std::string_view text, const std::string& source) {
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's message for it is "bad file".
+    throw InputError(
+        where_what(at_mark(source, e.mark),
+                   "YAML collections nested more than " + std::to_string(e.depth()) +
+                       " deep (expected a scenario: its collections nest at most 6 deep)"));
   } catch (const YAML::ParserException& e) {
     throw InputError(where_what(at_mark(source, e.mark), "YAML syntax error: " + e.msg));
   }

@@ -1,5 +1,6 @@
 #include "navigation/memory/map_io.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -196,6 +197,12 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's message for it is "bad file".
+    throw InputError(where_what(
+        file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
+        "YAML collections nested more than " + std::to_string(e.depth()) +
+            " deep (expected a map.yaml)"));
   } catch (const YAML::ParserException& e) {
     throw InputError(where_what(
         file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),

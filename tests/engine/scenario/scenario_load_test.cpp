@@ -200,6 +200,13 @@ TEST(ScenarioLoad, DuplicateKeysAndSyntaxErrorsAreReported) {
             "scenarios/room.yaml:1:1)");
   EXPECT_EQ(error_of("name: [\n").rfind("scenarios/room.yaml:", 0), 0u);
   EXPECT_NE(error_of("name: [\n").find("YAML syntax error"), std::string::npos);
+  // yaml-cpp's own message for collections nested past its limit is "bad file".
+  const std::string deep = "name: " + std::string(600, '[') + std::string(600, ']') + "\n";
+  EXPECT_EQ(error_of(deep).rfind("scenarios/room.yaml:1:", 0), 0u) << error_of(deep);
+  EXPECT_NE(
+      error_of(deep).find(": YAML collections nested more than 500 deep (expected a scenario"),
+      std::string::npos)
+      << error_of(deep);
   EXPECT_EQ(error_of(""), "scenarios/room.yaml: scenario: expected a mapping, got nothing");
 }
 

@@ -191,6 +191,9 @@ TEST(MapIo, RefusesTruncatedOrBrokenYaml) {
   expect_refused(dir, {"map.yaml:"});
   write_text(dir / "map.yaml", std::regex_replace(good, std::regex("version: 1"), "version: 2"));
   expect_refused(dir, {"map.yaml", "version", "expected 1"});
+  // yaml-cpp's own message for collections nested past its limit is "bad file".
+  write_text(dir / "map.yaml", "format: " + std::string(600, '[') + std::string(600, ']') + "\n");
+  expect_refused(dir, {"map.yaml:1:", "YAML collections nested more than 500 deep"});
 }
 
 TEST(MapIo, RefusesToSaveAnInvalidMap) {
