@@ -4,7 +4,8 @@
 # - a run that starts replaces them: one that ends early (its teach times out, so it neither maps
 #   nor repeats) leaves none of the earlier run's key images, navigation or drift files beside its
 #   own metrics.json;
-# - a key image's name taken by a folder is refused before anything runs;
+# - a key image's name taken by a folder is refused before anything runs, and so is a folder
+#   named as the write probe, with the reason;
 # - a folder that holds no run (no metrics.json, no scenario.resolved.yaml) keeps its own files.
 #   -DMINAV=<exe> -DOUT=<run folder> -DNOT_A_WORLD=<a file that is not a mesh>
 set(small scenarios/room.yaml --set camera.width=160 --set camera.height=120
@@ -70,6 +71,16 @@ endif()
 if(NOT EXISTS "${OUT}/metrics.json")
   message(FATAL_ERROR "the refused run removed the earlier run's metrics.json")
 endif()
+
+# The write probe's name taken by a folder: the message says why the folder is not writable.
+file(REMOVE_RECURSE "${OUT}/keyimages/map.yaml")
+file(MAKE_DIRECTORY "${OUT}/.minav-write-probe")
+execute_process(COMMAND ${MINAV} run ${small} RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT code EQUAL 2 OR NOT err MATCHES
+   "cannot write in the run folder \\(\\.minav-write-probe: Is a directory\\)")
+  message(FATAL_ERROR "a folder named .minav-write-probe: exit code ${code}:\n${err}")
+endif()
+file(REMOVE_RECURSE "${OUT}/.minav-write-probe")
 
 # A folder that holds no run keeps its own files, even with the names of a run's plots.
 set(other "${OUT}_other")

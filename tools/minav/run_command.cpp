@@ -5,8 +5,10 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -188,9 +190,14 @@ void check_run_folder(const engine::RunPaths& out) {
   }
   const fs::path probe = out.dir / ".minav-write-probe";
   {
+    errno = 0;
     std::ofstream file(probe, std::ios::binary | std::ios::trunc);
-    if (!file)
-      throw InputError(where_what(out.dir.string(), "cannot write in the run folder"));
+    if (!file) {
+      const int why = errno;
+      throw InputError(where_what(
+          out.dir.string(), "cannot write in the run folder (" + probe.filename().string() + ": " +
+                                (why != 0 ? std::strerror(why) : "cannot be created") + ")"));
+    }
   }
   fs::remove(probe, error);
 }
