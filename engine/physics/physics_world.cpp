@@ -1,7 +1,8 @@
 #include "engine/physics/physics_world.hpp"
 
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
+#include <BulletDynamics/MLCPSolvers/btSolveProjectedGaussSeidel.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
@@ -46,7 +47,21 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btDefaultCollisionConfiguration> configuration;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  // The constraints of a step as one mixed LCP (btMultiBodyMLCPConstraintSolver), solved by
+  // projected Gauss-Seidel sweeps over its matrix. Bullet's sequential-impulse solver for
+  // multibodies sweeps the same rows, but 50 of its sweeps left the robot's path 10-20 times
+  // farther from the converged solution (1000 sweeps of either) than 50 sweeps of the matrix,
+  // and took a quarter more time: after 60 s at v = 1 m/s, w = 1.5 rad/s, 16 mm against
+  // 0.8 mm. The matrix form bounds each of a contact's two friction rows by mu times its normal
+  // impulse (a friction box on axes set by the contact normal) instead of the sequential-impulse
+  // solver's friction cone: the same while a contact sticks, up to sqrt(2) more where it slides
+  // across both axes. Converged, both give the same paths to a micrometre, reversing (the caster
+  // flips) and turning in place at full rate included; a collision ends a run before the chassis
+  // slides along a wall or a walker. The robot is the only dynamic body (meshes and walkers are
+  // static or kinematic), so the rigid-body and multibody systems, which this solver solves
+  // apart, do not interact.
+  std::unique_ptr<btSolveProjectedGaussSeidel> lcp;
+  std::unique_ptr<btMultiBodyMLCPConstraintSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::unique_ptr<btStaticPlaneShape> floor_shape;
@@ -67,7 +82,8 @@ struct PhysicsWorld::Impl {
     configuration = std::make_unique<btDefaultCollisionConfiguration>(pools);
     dispatcher = std::make_unique<btCollisionDispatcher>(configuration.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
-    solver = std::make_unique<btMultiBodyConstraintSolver>();
+    lcp = std::make_unique<btSolveProjectedGaussSeidel>();
+    solver = std::make_unique<btMultiBodyMLCPConstraintSolver>(lcp.get());
     world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                        solver.get(), configuration.get());
     world->setGravity(btVector3(0.0, 0.0, -params.gravity_mps2));

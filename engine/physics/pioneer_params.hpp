@@ -21,8 +21,10 @@ struct PioneerParams {
   double time_step_s = 1.0 / 240.0;
   /// Standard gravity.
   double gravity_mps2 = 9.80665;
-  /// Sequential-impulse iterations per step (estimate: enough for the wheel motors to track
-  /// their targets within a fraction of a percent; Bullet's default 10 leaves visible error).
+  /// Projected Gauss-Seidel sweeps per step over the matrix of the step's constraints
+  /// (estimate: enough for the wheel motors to track their targets within a fraction of a
+  /// percent, and for a minute's path to stay within a millimetre of the converged one; Bullet's
+  /// default 10 leaves visible error).
   int solver_iterations = 50;
 
   // --- Chassis (the multibody base) ------------------------------------------------------------

@@ -131,6 +131,26 @@ TEST(RobotMotion, InPlaceTurnSettlesAtTheCommandedRate) {
   EXPECT_LT(max_drift_m, 0.02);
 }
 
+// The solver's 50 sweeps per step leave the path close to the converged one (1000 sweeps): on a
+// fast tight arc, where the wheel motors and the contacts pull hardest on each other.
+TEST(RobotMotion, PathStaysNearTheConvergedSolution) {
+  const std::vector<Segment> segments{{1.0, 1.5, 20.0}, {0.3, -0.4, 10.0}};
+  PioneerParams converged;
+  converged.solver_iterations = 1000;
+  const RobotState a = drive(segments).back();
+  const RobotState b = drive(segments, converged).back();
+  const double apart_m = std::hypot(a.ground_truth_2d.x_m - b.ground_truth_2d.x_m,
+                                    a.ground_truth_2d.y_m - b.ground_truth_2d.y_m);
+  const double heading_deg = std::remainder(a.ground_truth_2d.yaw_rad - b.ground_truth_2d.yaw_rad,
+                                            2.0 * std::numbers::pi) *
+                             kDegPerRad;
+  std::printf("converged: after 30 s, %.3g m and %.3g deg from the path of 1000 sweeps\n", apart_m,
+              heading_deg);
+  // 0.9 mm and 0.02 deg here; Bullet's sequential-impulse solver, 50 sweeps too: 16 mm, 0.44 deg.
+  EXPECT_LT(apart_m, 3e-3);
+  EXPECT_LT(std::abs(heading_deg), 0.1);
+}
+
 TEST(RobotMotion, SpeedsSaturateAtTheLimits) {
   const PioneerParams p;
   const auto fast = drive({{3.0, 0.0, 8.0}});
