@@ -6,5 +6,6 @@ target_sources(minav_engine PRIVATE
   drive_model.cpp
   odometry.cpp
   pioneer_robot.cpp
-  physics_world.cpp)
+  physics_world.cpp
+  gauss_seidel_lcp.cpp)
 target_link_libraries(minav_engine PRIVATE minav_bullet)

@@ -2,7 +2,6 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
-#include <BulletDynamics/MLCPSolvers/btSolveProjectedGaussSeidel.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
@@ -13,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "engine/physics/internal/bullet_common.hpp"
+#include "engine/physics/internal/gauss_seidel_lcp.hpp"
 #include "engine/physics/internal/pioneer_robot.hpp"
 
 namespace minav::engine {
@@ -48,10 +48,10 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   // The constraints of a step as one mixed LCP (btMultiBodyMLCPConstraintSolver), solved by
-  // projected Gauss-Seidel sweeps over its matrix. Bullet's sequential-impulse solver for
-  // multibodies sweeps the same rows, but 50 of its sweeps left the robot's path 10-20 times
-  // farther from the converged solution (1000 sweeps of either) than 50 sweeps of the matrix,
-  // and took a quarter more time: after 60 s at v = 1 m/s, w = 1.5 rad/s, 16 mm against
+  // projected Gauss-Seidel sweeps over its matrix (GaussSeidelLcp). Bullet's sequential-impulse
+  // solver for multibodies sweeps the same rows, but 50 of its sweeps left the robot's path 10-20
+  // times farther from the converged solution (1000 sweeps of either) than 50 sweeps of the matrix,
+  // and took 70 % more time: after 60 s at v = 1 m/s, w = 1.5 rad/s, 16 mm against
   // 0.8 mm. The matrix form bounds each of a contact's two friction rows by mu times its normal
   // impulse (a friction box on axes set by the contact normal) instead of the sequential-impulse
   // solver's friction cone: the same while a contact sticks, up to sqrt(2) more where it slides
@@ -60,7 +60,7 @@ struct PhysicsWorld::Impl {
   // slides along a wall or a walker. The robot is the only dynamic body (meshes and walkers are
   // static or kinematic), so the rigid-body and multibody systems, which this solver solves
   // apart, do not interact.
-  std::unique_ptr<btSolveProjectedGaussSeidel> lcp;
+  std::unique_ptr<GaussSeidelLcp> lcp;
   std::unique_ptr<btMultiBodyMLCPConstraintSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
@@ -82,7 +82,7 @@ struct PhysicsWorld::Impl {
     configuration = std::make_unique<btDefaultCollisionConfiguration>(pools);
     dispatcher = std::make_unique<btCollisionDispatcher>(configuration.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
-    lcp = std::make_unique<btSolveProjectedGaussSeidel>();
+    lcp = std::make_unique<GaussSeidelLcp>();
     solver = std::make_unique<btMultiBodyMLCPConstraintSolver>(lcp.get());
     world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                        solver.get(), configuration.get());

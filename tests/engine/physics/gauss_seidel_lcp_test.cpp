@@ -1,0 +1,116 @@
+// GaussSeidelLcp against Bullet's btSolveProjectedGaussSeidel: the same method, so the same
+// solution where both converge, on boxed problems with friction rows bounded by their contact's
+// normal impulse.
+#include <gtest/gtest.h>
+
+#include <BulletDynamics/MLCPSolvers/btSolveProjectedGaussSeidel.h>
+
+#include <cmath>
+#include <random>
+
+#include "engine/physics/internal/gauss_seidel_lcp.hpp"
+
+namespace {
+
+using minav::engine::internal::GaussSeidelLcp;
+
+// A contact problem like a step's: `contacts` of a normal row (impulse >= 0) and two friction
+// rows (|impulse| <= mu times the normal's), then `motors` boxed rows; A = J J^T + a regularizing
+// diagonal (symmetric positive definite), b random.
+struct Problem {
+  btMatrixXu A;
+  btVectorXu b, lo, hi;
+  btAlignedObjectArray<int> dependency;
+};
+
+Problem make_problem(int contacts, int motors, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int n = 3 * contacts + motors;
+  Problem p;
+  p.A.resize(n, n);
+  p.b.resize(n);
+  p.lo.resize(n);
+  p.hi.resize(n);
+  p.dependency.resize(n);
+  const int dofs = 10;
+  std::vector<double> J(static_cast<std::size_t>(n * dofs));
+  for (double& v : J)
+    v = normal(rng);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      double s = i == j ? 0.1 : 0.0;
+      for (int k = 0; k < dofs; ++k)
+        s += J[static_cast<std::size_t>(i * dofs + k)] * J[static_cast<std::size_t>(j * dofs + k)];
+      p.A.setElem(i, j, s);
+    }
+    p.b[i] = 3.0 * normal(rng);
+  }
+  for (int c = 0; c < contacts; ++c) {
+    const int r = 3 * c;
+    p.lo[r] = 0.0;
+    p.hi[r] = 1e30;
+    p.dependency[r] = -1;
+    for (int f = 1; f <= 2; ++f) {
+      p.lo[r + f] = -0.5;  // mu = 0.5, times the normal impulse
+      p.hi[r + f] = 0.5;
+      p.dependency[r + f] = r;
+    }
+  }
+  for (int m = 3 * contacts; m < n; ++m) {
+    p.lo[m] = -0.8;
+    p.hi[m] = 0.8;
+    p.dependency[m] = -1;
+  }
+  return p;
+}
+
+TEST(GaussSeidelLcp, ConvergesToBulletsSolution) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Problem p = make_problem(3, 4, seed);
+    const int n = p.A.rows();
+    btVectorXu ours(n), bullets(n);
+    for (int i = 0; i < n; ++i)
+      ours[i] = bullets[i] = 0.0;
+    GaussSeidelLcp solver;
+    btSolveProjectedGaussSeidel reference;
+    ASSERT_TRUE(solver.solveMLCP(p.A, p.b, ours, p.lo, p.hi, p.dependency, 3000));
+    ASSERT_TRUE(reference.solveMLCP(p.A, p.b, bullets, p.lo, p.hi, p.dependency, 3000));
+    for (int i = 0; i < n; ++i) {
+      EXPECT_NEAR(ours[i], bullets[i], 1e-9 * (1.0 + std::abs(bullets[i])))
+          << "seed " << seed << ", row " << i;
+      // Within its bounds, a friction row's scaled by its normal's impulse.
+      const double scale = p.dependency[i] >= 0 ? ours[p.dependency[i]] : 1.0;
+      EXPECT_GE(ours[i], p.lo[i] * scale - 1e-12);
+      EXPECT_LE(ours[i], p.hi[i] * scale + 1e-12);
+    }
+  }
+}
+
+TEST(GaussSeidelLcp, AFewSweepsStayCloseToBulletsFewSweeps) {
+  // The same sweeps with sums in another order: after 50 sweeps from a warm start, the two
+  // iterates differ by rounding only.
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Problem p = make_problem(3, 4, seed);
+    const int n = p.A.rows();
+    btVectorXu ours(n), bullets(n);
+    for (int i = 0; i < n; ++i)
+      ours[i] = bullets[i] = 0.01 * i;
+    GaussSeidelLcp solver;
+    btSolveProjectedGaussSeidel reference;
+    ASSERT_TRUE(solver.solveMLCP(p.A, p.b, ours, p.lo, p.hi, p.dependency, 50));
+    ASSERT_TRUE(reference.solveMLCP(p.A, p.b, bullets, p.lo, p.hi, p.dependency, 50));
+    for (int i = 0; i < n; ++i)
+      EXPECT_NEAR(ours[i], bullets[i], 1e-9 * (1.0 + std::abs(bullets[i]))) << "seed " << seed;
+  }
+}
+
+TEST(GaussSeidelLcp, EmptyProblemIsSolved) {
+  btMatrixXu A(0, 0);
+  btVectorXu b(0), x(0), lo(0), hi(0);
+  btAlignedObjectArray<int> dependency;
+  GaussSeidelLcp solver;
+  EXPECT_TRUE(solver.solveMLCP(A, b, x, lo, hi, dependency, 50));
+}
+
+}  // namespace
