@@ -195,18 +195,18 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
                              ")"));
   }
   YAML::Node root;
+  const auto at = [&file](const YAML::Mark& mark) {
+    return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+  };
   try {
     root = YAML::LoadFile(file);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's message for it is "bad file".
-    throw InputError(where_what(
-        file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-        "YAML collections nested more than " + std::to_string(e.depth()) +
-            " deep (expected a map.yaml)"));
+    throw InputError(where_what(at(e.mark), "YAML collections nested more than " +
+                                                std::to_string(e.depth()) +
+                                                " deep (expected a map.yaml)"));
   } catch (const YAML::ParserException& e) {
-    throw InputError(where_what(
-        file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1),
-        e.msg));
+    throw InputError(where_what(at(e.mark), e.msg));
   } catch (const YAML::Exception& e) {
     throw InputError(where_what(file, e.what()));
   }

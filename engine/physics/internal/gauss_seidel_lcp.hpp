@@ -14,8 +14,9 @@ namespace minav::engine::internal {
 /// sweep's chain of dependent operations short. Bullet's adds each row's products in column
 /// order and divides by the diagonal, so every row waits for the one before it through most of
 /// its sum and a division; here a row sums the impulses of the last sweep first and the one just
-/// solved last, and multiplies by the diagonal's inverse. On the robot's 13 rows that is a sixth
-/// of a physics step less. The sums round differently from Bullet's, not less accurately.
+/// solved last, and multiplies by the diagonal's inverse. On the robot's 13 rows that is about a
+/// quarter of a physics step less (bench_physics). The sums round differently from Bullet's, not
+/// less accurately.
 class GaussSeidelLcp final : public btMLCPSolverInterface {
  public:
   bool solveMLCP(const btMatrixXu& A, const btVectorXu& b, btVectorXu& x, const btVectorXu& lo,

@@ -65,24 +65,33 @@ Problem make_problem(int contacts, int motors, std::uint64_t seed) {
   return p;
 }
 
+// Both solvers' impulses after `sweeps` sweeps from the start x0 * i (row i).
+struct Solutions {
+  btVectorXu ours, bullets;
+};
+Solutions solve_both(const Problem& p, int sweeps, double x0) {
+  const int n = p.A.rows();
+  Solutions s{btVectorXu(n), btVectorXu(n)};
+  for (int i = 0; i < n; ++i)
+    s.ours[i] = s.bullets[i] = x0 * i;
+  GaussSeidelLcp solver;
+  btSolveProjectedGaussSeidel reference;
+  EXPECT_TRUE(solver.solveMLCP(p.A, p.b, s.ours, p.lo, p.hi, p.dependency, sweeps));
+  EXPECT_TRUE(reference.solveMLCP(p.A, p.b, s.bullets, p.lo, p.hi, p.dependency, sweeps));
+  return s;
+}
+
 TEST(GaussSeidelLcp, ConvergesToBulletsSolution) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    Problem p = make_problem(3, 4, seed);
-    const int n = p.A.rows();
-    btVectorXu ours(n), bullets(n);
-    for (int i = 0; i < n; ++i)
-      ours[i] = bullets[i] = 0.0;
-    GaussSeidelLcp solver;
-    btSolveProjectedGaussSeidel reference;
-    ASSERT_TRUE(solver.solveMLCP(p.A, p.b, ours, p.lo, p.hi, p.dependency, 3000));
-    ASSERT_TRUE(reference.solveMLCP(p.A, p.b, bullets, p.lo, p.hi, p.dependency, 3000));
-    for (int i = 0; i < n; ++i) {
-      EXPECT_NEAR(ours[i], bullets[i], 1e-9 * (1.0 + std::abs(bullets[i])))
+    const Problem p = make_problem(3, 4, seed);
+    const Solutions s = solve_both(p, 3000, 0.0);
+    for (int i = 0; i < p.A.rows(); ++i) {
+      EXPECT_NEAR(s.ours[i], s.bullets[i], 1e-9 * (1.0 + std::abs(s.bullets[i])))
           << "seed " << seed << ", row " << i;
       // Within its bounds, a friction row's scaled by its normal's impulse.
-      const double scale = p.dependency[i] >= 0 ? ours[p.dependency[i]] : 1.0;
-      EXPECT_GE(ours[i], p.lo[i] * scale - 1e-12);
-      EXPECT_LE(ours[i], p.hi[i] * scale + 1e-12);
+      const double scale = p.dependency[i] >= 0 ? s.ours[p.dependency[i]] : 1.0;
+      EXPECT_GE(s.ours[i], p.lo[i] * scale - 1e-12);
+      EXPECT_LE(s.ours[i], p.hi[i] * scale + 1e-12);
     }
   }
 }
@@ -91,17 +100,12 @@ TEST(GaussSeidelLcp, AFewSweepsStayCloseToBulletsFewSweeps) {
   // The same sweeps with sums in another order: after 50 sweeps from a warm start, the two
   // iterates differ by rounding only.
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    Problem p = make_problem(3, 4, seed);
-    const int n = p.A.rows();
-    btVectorXu ours(n), bullets(n);
-    for (int i = 0; i < n; ++i)
-      ours[i] = bullets[i] = 0.01 * i;
-    GaussSeidelLcp solver;
-    btSolveProjectedGaussSeidel reference;
-    ASSERT_TRUE(solver.solveMLCP(p.A, p.b, ours, p.lo, p.hi, p.dependency, 50));
-    ASSERT_TRUE(reference.solveMLCP(p.A, p.b, bullets, p.lo, p.hi, p.dependency, 50));
-    for (int i = 0; i < n; ++i)
-      EXPECT_NEAR(ours[i], bullets[i], 1e-9 * (1.0 + std::abs(bullets[i]))) << "seed " << seed;
+    const Problem p = make_problem(3, 4, seed);
+    const Solutions s = solve_both(p, 50, 0.01);
+    for (int i = 0; i < p.A.rows(); ++i) {
+      EXPECT_NEAR(s.ours[i], s.bullets[i], 1e-9 * (1.0 + std::abs(s.bullets[i])))
+          << "seed " << seed << ", row " << i;
+    }
   }
 }
 

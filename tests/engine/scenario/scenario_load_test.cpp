@@ -320,26 +320,24 @@ TEST(ScenarioFiles, OnlyRegularFilesAreRead) {
 }
 
 TEST(ScenarioFiles, WorldExistenceIsCheckedSeparately) {
+  const auto files_error = [](const Scenario& scenario) -> std::string {
+    try {
+      minav::engine::check_scenario_files(scenario);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
   const Scenario s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios");
-  try {
-    minav::engine::check_scenario_files(s);
-    FAIL() << "expected an error";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "scenarios/room.yaml:2:1: world: /base/worlds/room/room.glb does not exist "
-                 "(expected a mesh file)");
-  }
+  EXPECT_EQ(files_error(s),
+            "scenarios/room.yaml:2:1: world: /base/worlds/room/room.glb does not exist (expected a "
+            "mesh file)");
   // A scenario built in code has no location: the message names it.
   Scenario built = s;
   built.world_source = {};
-  try {
-    minav::engine::check_scenario_files(built);
-    FAIL() << "expected an error";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "scenario 'room': world: /base/worlds/room/room.glb does not exist (expected a "
-                 "mesh file)");
-  }
+  EXPECT_EQ(files_error(built),
+            "scenario 'room': world: /base/worlds/room/room.glb does not exist (expected a mesh "
+            "file)");
   Scenario here = s;
   here.world = std::filesystem::path(MINAV_SOURCE_DIR) / "CMakeLists.txt";
   EXPECT_NO_THROW(minav::engine::check_scenario_files(here));
