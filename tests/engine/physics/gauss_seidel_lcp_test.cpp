@@ -81,30 +81,26 @@ Solutions solve_both(const Problem& p, int sweeps, double x0) {
   return s;
 }
 
-TEST(GaussSeidelLcp, ConvergesToBulletsSolution) {
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const Problem p = make_problem(3, 4, seed);
-    const Solutions s = solve_both(p, 3000, 0.0);
-    for (int i = 0; i < p.A.rows(); ++i) {
-      EXPECT_NEAR(s.ours[i], s.bullets[i], 1e-9 * (1.0 + std::abs(s.bullets[i])))
-          << "seed " << seed << ", row " << i;
-      // Within its bounds, a friction row's scaled by its normal's impulse.
-      const double scale = p.dependency[i] >= 0 ? s.ours[p.dependency[i]] : 1.0;
-      EXPECT_GE(s.ours[i], p.lo[i] * scale - 1e-12);
-      EXPECT_LE(s.ours[i], p.hi[i] * scale + 1e-12);
-    }
-  }
-}
-
-TEST(GaussSeidelLcp, AFewSweepsStayCloseToBulletsFewSweeps) {
-  // The same sweeps with sums in another order: after 50 sweeps from a warm start, the two
-  // iterates differ by rounding only.
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const Problem p = make_problem(3, 4, seed);
-    const Solutions s = solve_both(p, 50, 0.01);
-    for (int i = 0; i < p.A.rows(); ++i) {
-      EXPECT_NEAR(s.ours[i], s.bullets[i], 1e-9 * (1.0 + std::abs(s.bullets[i])))
-          << "seed " << seed << ", row " << i;
+// Converged (3000 sweeps from zero) both give the same solution, within its bounds; after 50
+// sweeps from a warm start the two iterates differ by rounding only (the same sweeps, sums in
+// another order).
+TEST(GaussSeidelLcp, MatchesBulletsSweeps) {
+  struct Case {
+    int sweeps;
+    double x0;
+  };
+  for (const Case c : {Case{3000, 0.0}, Case{50, 0.01}}) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      const Problem p = make_problem(3, 4, seed);
+      const Solutions s = solve_both(p, c.sweeps, c.x0);
+      for (int i = 0; i < p.A.rows(); ++i) {
+        EXPECT_NEAR(s.ours[i], s.bullets[i], 1e-9 * (1.0 + std::abs(s.bullets[i])))
+            << c.sweeps << " sweeps, seed " << seed << ", row " << i;
+        // Within its bounds, a friction row's scaled by its normal's impulse.
+        const double scale = p.dependency[i] >= 0 ? s.ours[p.dependency[i]] : 1.0;
+        EXPECT_GE(s.ours[i], p.lo[i] * scale - 1e-12);
+        EXPECT_LE(s.ours[i], p.hi[i] * scale + 1e-12);
+      }
     }
   }
 }
