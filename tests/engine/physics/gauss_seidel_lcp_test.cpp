@@ -6,6 +6,7 @@
 #include <BulletDynamics/MLCPSolvers/btSolveProjectedGaussSeidel.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "engine/physics/internal/gauss_seidel_lcp.hpp"
@@ -100,6 +101,34 @@ TEST(GaussSeidelLcp, MatchesBulletsSweeps) {
         const double scale = p.dependency[i] >= 0 ? s.ours[p.dependency[i]] : 1.0;
         EXPECT_GE(s.ours[i], p.lo[i] * scale - 1e-12);
         EXPECT_LE(s.ours[i], p.hi[i] * scale + 1e-12);
+      }
+    }
+  }
+}
+
+// The copies unrolled for problems of up to 24 rows do the loops' operations in the same order:
+// the same bits, for every size (past 24 both take the loops), friction rows before and after
+// their normal's.
+TEST(GaussSeidelLcp, UnrolledSweepsGiveTheLoopsBits) {
+  for (int n = 1; n <= 26; ++n) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      Problem p = make_problem(n / 3, n % 3, 100 * n + seed);
+      if (seed == 3) {
+        // Each friction row bounded by the row after it instead (read from the last sweep).
+        for (int i = 0; i + 1 < n; ++i)
+          p.dependency[i] = p.dependency[i] >= 0 ? i + 1 : -1;
+      }
+      btVectorXu unrolled(n), loops(n);
+      for (int i = 0; i < n; ++i)
+        unrolled[i] = loops[i] = 0.01 * i;
+      GaussSeidelLcp fast(true);
+      GaussSeidelLcp plain(false);
+      ASSERT_TRUE(fast.solveMLCP(p.A, p.b, unrolled, p.lo, p.hi, p.dependency, 50));
+      ASSERT_TRUE(plain.solveMLCP(p.A, p.b, loops, p.lo, p.hi, p.dependency, 50));
+      for (int i = 0; i < n; ++i) {
+        EXPECT_EQ(std::memcmp(&unrolled[i], &loops[i], sizeof(btScalar)), 0)
+            << n << " rows, seed " << seed << ", row " << i << ": " << unrolled[i] << " against "
+            << loops[i];
       }
     }
   }
