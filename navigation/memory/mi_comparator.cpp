@@ -41,6 +41,9 @@ void MiComparatorOptions::validate() const {
     throw InputError("mi.zoom_step: expected a value in (1, 1.2], got " +
                      std::to_string(zoom_step));
   }
+  if (zoom_neighbours != 1 && zoom_neighbours != 2) {
+    throw InputError("mi.zoom_neighbours: expected 1 or 2, got " + std::to_string(zoom_neighbours));
+  }
   if (track_min_width_px < 16) {
     throw InputError("mi.track_min_width_px: expected at least 16, got " +
                      std::to_string(track_min_width_px));

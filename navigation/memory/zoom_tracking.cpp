@@ -2,6 +2,7 @@
 // the translation registered on the current image magnified about its centre.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "navigation/memory/mi_comparator.hpp"
 #include "navigation/mi/zoom_warp.hpp"
@@ -61,19 +62,30 @@ Translation MiComparator::track_zoom(Key& key, Lane& lane) {
       }
     }
   }
-  // Register at the current zoom estimate and at a zoom_step smaller and larger; the best wins.
+  // Register at the current zoom estimate and at a zoom_step smaller or larger; the best wins.
   // Each neighbour is registered: the translation that maximizes MI moves with the zoom by
   // several pixels per step wherever the scene is not centred on the image (0.06 rad of heading
   // between zoom 1 and 1.24 toward the end wall of the room), so MI at the translation carried
   // over favours the current zoom and kept the estimate at 1 there, with the heading bias the
-  // zoom is meant to remove.
+  // zoom is meant to remove. With zoom_neighbours = 1 a frame registers one neighbour, the
+  // smaller on even frames and the larger on odd ones (the one inside [kMinZoom, kMaxZoom] at a
+  // bound): the estimate moved on a fifth to a quarter of the frames, nearly always down (the key
+  // image is approached), so one step per direction every other frame keeps up with it.
   const RegistrationResult here = register_at(key.zoom, *key.zoomed, options_.coarse);
   double best_mi = here.mi;
   double best_zoom = key.zoom;
   Translation best{here.tx, here.ty};
-  for (const double factor : {1.0 / options_.zoom_step, options_.zoom_step}) {
-    const double zoom = std::clamp(key.zoom * factor, kMinZoom, kMaxZoom);
-    if (zoom == key.zoom)
+  const double smaller = std::clamp(key.zoom / options_.zoom_step, kMinZoom, kMaxZoom);
+  const double larger = std::clamp(key.zoom * options_.zoom_step, kMinZoom, kMaxZoom);
+  bool try_smaller = smaller != key.zoom;
+  bool try_larger = larger != key.zoom;
+  if (options_.zoom_neighbours == 1 && try_smaller && try_larger) {
+    try_smaller = frame_ % 2 == 0;
+    try_larger = !try_smaller;
+  }
+  for (const auto& [zoom, tried] :
+       {std::pair{smaller, try_smaller}, std::pair{larger, try_larger}}) {
+    if (!tried)
       continue;
     const RegistrationResult r = register_at(zoom, Translation{here.tx, here.ty}, zoom_neighbour_);
     if (r.mi > best_mi) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "core/error.hpp"
 #include "navigation/control/omega_law.hpp"
 #include "navigation/memory/mi_comparator.hpp"
 #include "tests/navigation/photo_pairs.hpp"
@@ -36,10 +37,12 @@ ZoomPair zoom_pair(const std::string& photo) {
 }
 
 // The heading step of eq. (25) toward the key image after `frames` frames of the same view (the
-// zoom estimate moves by zoom_step per frame).
-double heading_step(const ZoomPair& p, bool compensate, int frames) {
+// zoom estimate moves by zoom_step per frame at most), registering `neighbours` neighbouring
+// zooms per frame.
+double heading_step(const ZoomPair& p, bool compensate, int frames, int neighbours = 1) {
   MiComparatorOptions options;
   options.zoom_compensation = compensate;
+  options.zoom_neighbours = neighbours;
   const CameraIntrinsics camera = CameraIntrinsics::from_hfov(640, 480, 60.0);
   MiComparator comparator(camera, options);
   comparator.add_reference(p.key);
@@ -57,16 +60,21 @@ double heading_step(const ZoomPair& p, bool compensate, int frames) {
 TEST(ZoomHeading, CompensationRemovesTheBiasOfOneSidedTexture) {
   // Measured: coffee 0.023 rad -> 0.0005, astronaut 0.042 -> 0.0003; the right part of the
   // rocket photo is about symmetric (0.0018 -> 0), so it only has to stay unbiased.
+  // Both with one neighbouring zoom per frame (the default) and with both.
   for (const std::string& photo : test::photo_names()) {
     const ZoomPair p = zoom_pair(photo);
     const double biased = heading_step(p, false, 12);
-    const double compensated = heading_step(p, true, 12);
-    if (photo != "photo_rocket.png") {
-      // Without it the one-sided texture expands to the right: a heading error of a degree or two.
-      EXPECT_GT(std::abs(biased), 0.015) << photo;
-      EXPECT_LT(std::abs(compensated), 0.1 * std::abs(biased)) << photo;
+    for (const int neighbours : {1, 2}) {
+      const double compensated = heading_step(p, true, 12, neighbours);
+      if (photo != "photo_rocket.png") {
+        // Without it the one-sided texture expands to the right: a heading error of a degree or
+        // two.
+        EXPECT_GT(std::abs(biased), 0.015) << photo;
+        EXPECT_LT(std::abs(compensated), 0.1 * std::abs(biased)) << photo << ", " << neighbours;
+      }
+      EXPECT_LT(std::abs(compensated), 0.002)
+          << photo << ", " << neighbours;  // a tenth of a degree
     }
-    EXPECT_LT(std::abs(compensated), 0.002) << photo;  // a tenth of a degree
   }
 }
 
@@ -78,6 +86,15 @@ TEST(ZoomHeading, NoZoomLeavesTheHeadingAsItWas) {
   // The zoom path registers again (from another start), so the translation may differ in its
   // last digits: 1e-5 rad is 0.0006 degrees.
   EXPECT_NEAR(heading_step(same, true, 5), heading_step(same, false, 5), 1e-5);
+}
+
+TEST(ZoomHeading, NeighboursPerFrameAreOneOrTwo) {
+  const CameraIntrinsics camera = CameraIntrinsics::from_hfov(640, 480, 60.0);
+  for (const int neighbours : {0, 3}) {
+    MiComparatorOptions options;
+    options.zoom_neighbours = neighbours;
+    EXPECT_THROW(MiComparator(camera, options), InputError) << neighbours;
+  }
 }
 
 }  // namespace
