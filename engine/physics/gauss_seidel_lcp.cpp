@@ -39,42 +39,33 @@ struct Rows {
   const btScalar* inverse_diagonal;
 };
 
-// The sweeps for any n. Each row sums the impulses of the rows after it first (the last sweep's),
-// then those before it in the order this sweep solved them: the impulse just solved comes last,
-// so the next row waits for it only through its last product.
-void sweeps_any(const Rows& p, int n, btScalar* x, int iterations) {
-  for (int k = 0; k < iterations; ++k) {
-    for (int i = 0; i < n; ++i) {
-      const btScalar* row = p.A + static_cast<std::ptrdiff_t>(i) * n;
-      btScalar sum = 0.0;
-      for (int j = n - 1; j > i; --j)
-        sum += row[j] * x[j];
-      for (int j = 0; j < i; ++j)
-        sum += row[j] * x[j];
-      x[i] = solved_row(p.b[i], sum, p.inverse_diagonal[i], p.lo[i], p.hi[i],
-                        bound_scale(p.dependency[i], x));
-    }
-  }
-}
-
-// The same sweeps, the same operations in the same order, for N rows known at compile time: the
-// loops over the rows are unrolled, so the impulses stay in registers from one row to the next
-// instead of going through memory (a store and a load on the chain of dependent operations
-// between two rows). The friction rows' bounds read their normal's impulse by a runtime index,
-// from a copy kept in memory.
+// The sweeps. Each row sums the impulses of the rows after it first (the last sweep's), then
+// those before it in the order this sweep solved them: the impulse just solved comes last, so the
+// next row waits for it only through its last product. N = 0 solves n rows in place. N > 0 is
+// the same operations in the same order for N rows known at compile time: the loops over the
+// rows are unrolled, so the impulses stay in registers from one row to the next instead of going
+// through memory (a store and a load on the chain of dependent operations between two rows);
+// the friction rows' bounds read their normal's impulse by a runtime index, from a copy kept in
+// memory.
 template <int N>
-void sweeps_fixed(const Rows& p, btScalar* xs, int iterations) {
-  btScalar x[N];
-  btScalar copy[N];
-  for (int i = 0; i < N; ++i)
-    x[i] = copy[i] = xs[i];
+void sweeps(const Rows& p, int n, btScalar* xs, int iterations) {
+  constexpr int kLocal = N > 0 ? N : 1;
+  btScalar local[kLocal];
+  btScalar local_copy[kLocal];
+  const int rows = N > 0 ? N : n;
+  btScalar* x = N > 0 ? local : xs;
+  btScalar* copy = N > 0 ? local_copy : xs;
+  if constexpr (N > 0) {
+    for (int i = 0; i < N; ++i)
+      x[i] = copy[i] = xs[i];
+  }
   for (int k = 0; k < iterations; ++k) {
 #pragma GCC unroll 24
-    for (int i = 0; i < N; ++i) {
-      const btScalar* row = p.A + static_cast<std::ptrdiff_t>(i) * N;
+    for (int i = 0; i < rows; ++i) {
+      const btScalar* row = p.A + static_cast<std::ptrdiff_t>(i) * rows;
       btScalar sum = 0.0;
 #pragma GCC unroll 24
-      for (int j = N - 1; j > i; --j)
+      for (int j = rows - 1; j > i; --j)
         sum += row[j] * x[j];
 #pragma GCC unroll 24
       for (int j = 0; j < i; ++j)
@@ -83,16 +74,18 @@ void sweeps_fixed(const Rows& p, btScalar* xs, int iterations) {
                                   bound_scale(p.dependency[i], copy));
     }
   }
-  for (int i = 0; i < N; ++i)
-    xs[i] = x[i];
+  if constexpr (N > 0) {
+    for (int i = 0; i < N; ++i)
+      xs[i] = x[i];
+  }
 }
 
 constexpr int kMaxFixedRows = 24;
-using FixedSweeps = void (*)(const Rows&, btScalar*, int);
+using FixedSweeps = void (*)(const Rows&, int, btScalar*, int);
 
 template <std::size_t... I>
 constexpr std::array<FixedSweeps, sizeof...(I)> fixed_table(std::index_sequence<I...> /*n - 1*/) {
-  return {&sweeps_fixed<static_cast<int>(I) + 1>...};
+  return {&sweeps<static_cast<int>(I) + 1>...};
 }
 constexpr std::array<FixedSweeps, kMaxFixedRows> kFixedSweeps =
     fixed_table(std::make_index_sequence<kMaxFixedRows>{});
@@ -112,9 +105,9 @@ bool GaussSeidelLcp::solveMLCP(const btMatrixXu& A, const btVectorXu& b, btVecto
   const Rows rows{&A(0, 0), &b[0], &lo[0], &hi[0], &limit_dependency[0], inverse_diagonal_.data()};
   btScalar* xs = x.getBufferPointerWritable();
   if (unrolled_ && n <= kMaxFixedRows)
-    kFixedSweeps[static_cast<std::size_t>(n - 1)](rows, xs, iterations);
+    kFixedSweeps[static_cast<std::size_t>(n - 1)](rows, n, xs, iterations);
   else
-    sweeps_any(rows, n, xs, iterations);
+    sweeps<0>(rows, n, xs, iterations);
   return true;
 }
 
