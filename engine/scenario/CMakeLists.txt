@@ -5,6 +5,7 @@ target_sources(minav_engine PRIVATE
   scenario_read.cpp
   scenario_checks.cpp
   scenario_write.cpp
+  yaml_document.cpp
   polyline.cpp
   drift.cpp
   teach_driver.cpp

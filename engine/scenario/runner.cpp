@@ -451,7 +451,7 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
   sim.prepare_renderer();
   result.profile.setup_s = seconds_since(start);
 
-  const Pose2Config& start_pose = scenario.repeat.start;
+  const Pose2Config start_pose = repeat_start_pose(scenario.repeat);
   sim.physics->spawn_robot(start_pose.x, start_pose.y, radians(start_pose.yaw_deg));
 
   PhaseRecorder recorder(RunPhase::kRepeat, result, scenario.physics.dt_s);

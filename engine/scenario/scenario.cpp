@@ -29,4 +29,14 @@ Pose2Config teach_start_pose(const TeachConfig& teach) {
   return pose;
 }
 
+Pose2Config repeat_start_pose(const RepeatConfig& repeat) {
+  const double yaw = repeat.start.yaw_deg * std::numbers::pi / 180.0;
+  const StartOffsetConfig& o = repeat.start_offset;
+  Pose2Config pose = repeat.start;
+  pose.x += o.forward_m * std::cos(yaw) - o.lateral_m * std::sin(yaw);
+  pose.y += o.forward_m * std::sin(yaw) + o.lateral_m * std::cos(yaw);
+  pose.yaw_deg += o.yaw_deg;
+  return pose;
+}
+
 }  // namespace minav::engine

@@ -62,9 +62,19 @@ struct WalkerConfig {
   bool operator==(const WalkerConfig&) const = default;
 };
 
+/// An offset of the repeat's start from `repeat.start`, in the frame of that pose (forward along
+/// its heading, lateral to its left): a start error that means the same in every scenario.
+struct StartOffsetConfig {
+  double forward_m = 0.0;  ///< Along the start heading.
+  double lateral_m = 0.0;  ///< To the left of the start heading.
+  double yaw_deg = 0.0;    ///< Added to the start heading (positive: to the left).
+  bool operator==(const StartOffsetConfig&) const = default;
+};
+
 /// The repeat phase: the navigation stack drives the robot from `start` along the memory.
 struct RepeatConfig {
   Pose2Config start;                  ///< Start pose; default: the taught start and heading.
+  StartOffsetConfig start_offset;     ///< Moves the start pose in its own frame.
   double speed_mps = 0.08;            ///< Forward speed on straight stretches (paper: 0.08).
   double turn_speed_mps = 0.05;       ///< Forward speed while turning (paper: 0.05).
   double camera_rate_hz = 5.0;        ///< Navigator rate = camera rate (paper: 5 Hz).
@@ -162,5 +172,8 @@ struct Scenario {
 
 /// The pose where the teach phase starts: the first waypoint, heading to the second.
 [[nodiscard]] Pose2Config teach_start_pose(const TeachConfig& teach);
+
+/// The pose where the repeat phase starts: `start` moved by `start_offset`.
+[[nodiscard]] Pose2Config repeat_start_pose(const RepeatConfig& repeat);
 
 }  // namespace minav::engine

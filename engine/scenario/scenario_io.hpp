@@ -14,6 +14,11 @@ namespace minav::engine {
 struct ScenarioOverride {
   std::string path;
   std::string value;
+  /// Where the override was given, for messages (e.g. "sweeps/s.yaml:7:3"); empty: `--set
+  /// key.path`.
+  std::string source;
+  /// Where relative paths in the value start; empty: the working directory.
+  std::filesystem::path base_dir;
   bool operator==(const ScenarioOverride&) const = default;
 };
 

@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "engine/scenario/scenario_io.hpp"
 #include "engine/scenario/scenario_schema.hpp"
+#include "engine/scenario/yaml_document.hpp"
 
 namespace minav::engine {
 namespace internal {
@@ -329,43 +330,6 @@ void read_struct(const YAML::Node& node, T& out, const std::string& path, const 
   Schema<T>::describe(reader, out);
 }
 
-std::string at_mark(const std::string& source, const YAML::Mark& mark) {
-  return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
-}
-
-// The one YAML document of `text` (a null node when it has none). What follows the document,
-// a second one or text after a flow collection ("[1, 2] junk"), is refused: YAML::Load would
-// drop it silently.
-YAML::Node parse_yaml(std::string_view text, const std::string& source) {
-  // yaml-cpp reads text with NUL bytes as UTF-16 or UTF-32 and reports garbled keys.
-  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
-    const auto line =
-        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
-    throw InputError(
-        where_what(source + ":" + std::to_string(line), "a NUL byte (expected a UTF-8 text file)"));
-  }
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(std::string(text));
-  } catch (const YAML::DeepRecursion& e) {
-    // yaml-cpp's message for it is "bad file".
-    throw InputError(
-        where_what(at_mark(source, e.mark),
-                   "YAML collections nested more than " + std::to_string(e.depth()) +
-                       " deep (expected a scenario: its collections nest at most 6 deep)"));
-  } catch (const YAML::ParserException& e) {
-    throw InputError(where_what(at_mark(source, e.mark), "YAML syntax error: " + e.msg));
-  }
-  // A bare "---" or "..." at the end starts an empty document, which is valid YAML.
-  while (documents.size() > 1 && documents.back().IsNull())
-    documents.pop_back();
-  if (documents.size() > 1) {
-    throw InputError(where_what(at_mark(source, documents[1].Mark()),
-                                "text after the scenario (expected one YAML document)"));
-  }
-  return documents.empty() ? YAML::Node() : documents[0];
-}
-
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> parts;
   std::string part;
@@ -442,7 +406,8 @@ struct OverrideApplier {
 
 void apply_override(Scenario& scenario, const ScenarioOverride& o,
                     std::map<std::string, std::string>& locations) {
-  ReadContext ctx{"--set " + o.path, true, std::filesystem::current_path(), &locations};
+  ReadContext ctx{o.source.empty() ? "--set " + o.path : o.source, true,
+                  o.base_dir.empty() ? std::filesystem::current_path() : o.base_dir, &locations};
   const std::vector<std::string> parts = split_path(o.path);
   for (const std::string& p : parts) {
     if (p.empty())
@@ -483,7 +448,7 @@ ScenarioOverride parse_override(std::string_view text) {
   if (eq == std::string_view::npos || eq == 0) {
     throw InputError(where_what("--set " + std::string(text), "expected key.path=value"));
   }
-  return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+  return {std::string(text.substr(0, eq)), std::string(text.substr(eq + 1)), {}, {}};
 }
 
 Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
@@ -492,7 +457,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
   using namespace internal;
   std::map<std::string, std::string> locations;
   const ReadContext ctx{source, false, base_dir, &locations};
-  const YAML::Node root = parse_yaml(yaml_text, source);
+  const YAML::Node root = parse_yaml_document(yaml_text, source, "a scenario", 6);
   Scenario scenario;
   read_struct(root, scenario, "", ctx);
 
@@ -517,26 +482,12 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
 
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<ScenarioOverride>& overrides) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw InputError(where_what(file.string(), "is a directory (expected a scenario YAML file)"));
-  if (const std::string why = unreadable_file_reason(file); !why.empty())
-    throw InputError(where_what(file.string(), why + " (expected a scenario YAML file)"));
   // A scenario is a few kilobytes; the bound keeps a wrong file (an image, a log) from being read
   // whole into memory.
   constexpr std::uintmax_t kMaxScenarioBytes = std::uintmax_t{64} << 20;
-  if (const std::uintmax_t size = std::filesystem::file_size(file, ec);
-      !ec && size > kMaxScenarioBytes) {
-    throw InputError(where_what(file.string(), std::to_string(size) +
-                                                   " bytes (expected a scenario YAML file of at "
-                                                   "most 64 MB)"));
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw InputError(where_what(file.string(), "cannot open the scenario file"));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file.string(), file.parent_path(), overrides);
+  const std::string text =
+      internal::read_text_file(file.string(), "a scenario YAML file", kMaxScenarioBytes);
+  return parse_scenario(text, file.string(), file.parent_path(), overrides);
 }
 
 void check_scenario_files(const Scenario& scenario) {

@@ -169,12 +169,27 @@ struct Schema<WalkerConfig> {
 };
 
 template <>
+struct Schema<StartOffsetConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class O>
+  static void describe(V& v, O& o) {
+    v.field("forward_m", o.forward_m, doc("along the start heading [m]").at_least(-10).at_most(10));
+    v.field("lateral_m", o.lateral_m,
+            doc("to the left of the start heading [m]").at_least(-10).at_most(10));
+    v.field("yaw_deg", o.yaw_deg,
+            doc("added to the start heading, positive to the left").at_least(-180).at_most(180));
+  }
+};
+
+template <>
 struct Schema<RepeatConfig> {
   static constexpr bool kIsMapping = true;
   template <class V, class R>
   static void describe(V& v, R& r) {
     v.field("start", r.start,
             doc("start pose {x, y, yaw_deg}; default: the taught start, heading to waypoint 2"));
+    v.field("start_offset", r.start_offset,
+            doc("moves the start pose in its own frame {forward_m, lateral_m, yaw_deg}"));
     v.field("speed_mps", r.speed_mps,
             doc("forward speed [m/s] (paper: 0.08)").above(0).at_most(1.5));
     v.field("turn_speed_mps", r.turn_speed_mps,

@@ -60,10 +60,33 @@ TEST(ScenarioLoad, MinimalFileGetsDefaultsAndFileValues) {
   EXPECT_EQ(s.repeat.start.yaw_deg, 0.0);
 }
 
+TEST(ScenarioLoad, StartOffsetMovesTheStartInItsOwnFrame) {
+  // The taught start is (0, 0) heading +x; a start given at heading 90 deg turns the offset's
+  // forward into +y and its left into -x.
+  Scenario s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
+                              {parse_override("repeat.start_offset.lateral_m=0.05"),
+                               parse_override("repeat.start_offset.yaw_deg=-3")});
+  minav::engine::Pose2Config p = minav::engine::repeat_start_pose(s.repeat);
+  EXPECT_DOUBLE_EQ(p.x, 0.0);
+  EXPECT_DOUBLE_EQ(p.y, 0.05);
+  EXPECT_DOUBLE_EQ(p.yaw_deg, -3.0);
+  s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
+                     {parse_override("repeat.start={x: 1, y: 2, yaw_deg: 90}"),
+                      parse_override("repeat.start_offset={forward_m: 0.5, lateral_m: 0.1}")});
+  p = minav::engine::repeat_start_pose(s.repeat);
+  EXPECT_NEAR(p.x, 1.0 - 0.1, 1e-12);
+  EXPECT_NEAR(p.y, 2.0 + 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(p.yaw_deg, 90.0);
+  // Without an offset the start is repeat.start as it was.
+  s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios");
+  EXPECT_EQ(minav::engine::repeat_start_pose(s.repeat), s.repeat.start);
+}
+
 TEST(ScenarioLoad, UnknownKeyNamesLineColumnSectionAndKnownKeys) {
   const std::string text = replace(kMinimal, "  speed_mps: 0.08", "  sped_mps: 0.08");
   EXPECT_EQ(error_of(text),
             "scenarios/room.yaml:6:3: unknown key 'sped_mps' in repeat (expected one of: start, "
+            "start_offset, "
             "speed_mps, turn_speed_mps, camera_rate_hz, lighting, emissive_scale, timeout_s, "
             "lost_timeout_s, command_delay_frames, walkers)");
 }
@@ -254,12 +277,11 @@ TEST(ScenarioOverrides, ErrorsNameTheOverride) {
   // scenario key).
   EXPECT_EQ(error_of(kMinimal, {parse_override("navigation.bins=65")}),
             "--set navigation.bins: 65 is out of range (expected >= 2 and <= 64)");
-  EXPECT_EQ(
-      error_of(kMinimal, {parse_override("repeat.sped_mps=1")})
-          .rfind(
-              "--set repeat.sped_mps: unknown key 'sped_mps' in repeat (expected one of: start, ",
-              0),
-      0u);
+  EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.sped_mps=1")})
+                .rfind("--set repeat.sped_mps: unknown key 'sped_mps' in repeat (expected one of: "
+                       "start, start_offset, ",
+                       0),
+            0u);
   EXPECT_EQ(error_of(kMinimal, {parse_override("camera.width.x=1")}),
             "--set camera.width.x: 'camera.width' is a value, not a mapping; cannot set 'x' in it");
   EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.walkers.3.loop=true")}),

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <string_view>
+
+namespace minav::engine::internal {
+
+/// "source:line:column" of a YAML mark (1-based).
+[[nodiscard]] std::string at_mark(const std::string& source, const YAML::Mark& mark);
+
+/// The one YAML document of `text` (a null node when it has none), for strict loaders. A NUL
+/// byte, a syntax error, collections nested past yaml-cpp's limit and text after the document (a
+/// second one, or text after a flow collection: YAML::Load would drop it silently) throw
+/// minav::InputError naming `source:line:column`; `kind` names what the file should hold ("a
+/// scenario", "a sweep") and `nesting` how deep its collections nest, for the messages.
+[[nodiscard]] YAML::Node parse_yaml_document(std::string_view text, const std::string& source,
+                                             const std::string& kind, int nesting);
+
+/// Reads a text file of at most `max_bytes` for a strict loader; throws minav::InputError naming
+/// the file when it is a folder, unreadable or too large (`expected` says what it should be).
+[[nodiscard]] std::string read_text_file(const std::string& file, const std::string& expected,
+                                         std::uintmax_t max_bytes);
+
+}  // namespace minav::engine::internal
