@@ -1,5 +1,6 @@
 minav_add_test(engine_io_test SOURCES io/tum_test.cpp LIBS minav_engine)
 add_subdirectory(physics)
 add_subdirectory(scenario)
+add_subdirectory(sweep)
 add_subdirectory(render)
 add_subdirectory(world)
