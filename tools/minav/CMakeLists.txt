@@ -11,6 +11,10 @@ add_executable(minav
   render_command.cpp
   run_clients.cpp
   run_command.cpp
+  sweep_command.cpp
+  sweep_local.cpp
+  sweep_slurm.cpp
+  sweep_supervisor.cpp
   validate_command.cpp)
 target_compile_definitions(minav PRIVATE MINAV_PLOT_DIR="${PROJECT_SOURCE_DIR}/tools/plot")
 target_include_directories(minav PRIVATE ${PROJECT_SOURCE_DIR})

@@ -98,5 +98,6 @@ Command add_map_command(CLI::App& root);
 Command add_localize_command(CLI::App& root);
 Command add_run_command(CLI::App& root);
 Command add_validate_command(CLI::App& root);
+Command add_sweep_command(CLI::App& root);
 
 }  // namespace minav::cli

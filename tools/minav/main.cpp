@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
   commands.push_back(add_localize_command(root));
   commands.push_back(add_run_command(root));
   commands.push_back(add_validate_command(root));
+  commands.push_back(add_sweep_command(root));
 
   // CLI11 answers a mistyped command with "A subcommand is required"; name it and the commands.
   if (argc > 1 && argv[1][0] != '-') {
