@@ -23,7 +23,7 @@ endfunction()
 minav_validate_test(resolved 0 ARGS scenarios/room.yaml --set camera.width=160
   STDOUT "width: 160\n.*dt_s: 0.004166666666666667")
 minav_validate_test(unknown_key 2 ARGS tests/tools/data/typo.yaml
-  STDERR "tests/tools/data/typo.yaml:6:3: unknown key 'sped_mps' in repeat \\(expected one of: start, speed_mps")
+  STDERR "tests/tools/data/typo.yaml:6:3: unknown key 'sped_mps' in repeat \\(expected one of: start, start_offset, speed_mps")
 minav_validate_test(bad_set 2 ARGS scenarios/room.yaml --set repeat.speed_mps=fast
   STDERR "--set repeat.speed_mps: expected a number, got 'fast'")
 minav_validate_test(missing_world 2 ARGS tests/tools/data/missing_world.yaml --check-files
@@ -141,7 +141,7 @@ endforeach()
 add_test(NAME cli.unknown_command
   COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DSUBCOMMAND=rnu "-DARGS=scenarios/room.yaml"
     -DEXPECT_CODE=2
-    "-DEXPECT_STDERR=unknown command 'rnu' \\(expected one of: drive, render, register, map, localize, run, validate\\)"
+    "-DEXPECT_STDERR=unknown command 'rnu' \\(expected one of: drive, render, register, map, localize, run, validate, sweep\\)"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.unknown_command PROPERTIES LABELS unit)
@@ -176,3 +176,52 @@ add_test(NAME cli.startup.no_renderer_library
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/startup_libraries
     -P ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries.cmake)
 set_tests_properties(cli.startup.no_renderer_library PROPERTIES LABELS unit)
+
+# minav sweep: bad input refused with exit 2 before anything is written or run.
+set(_sweep_out ${CMAKE_CURRENT_BINARY_DIR}/refused_sweeps)
+foreach(_case typo bad_axis no_file)
+  if(_case STREQUAL typo)
+    set(_args tests/tools/data/sweep_typo.yaml)
+    set(_stderr "tests/tools/data/sweep_typo.yaml:5:1: unknown key 'pas' in the top level \\(expected one of: name, description, scenarios")
+  elseif(_case STREQUAL bad_axis)
+    set(_args tests/tools/data/sweep_bad_axis.yaml)
+    set(_stderr "sweep_bad_axis.yaml:5:32: '0' is not an item of repeat.walkers \\(it has 0 items\\) \\(in the sweep's task .*room.yaml, repeat.lighting=0.6, repeat.walkers.0.speed_mps=0.5\\)")
+  else()
+    set(_args tests/tools/data/no_such_sweep.yaml)
+    set(_stderr "tests/tools/data/no_such_sweep.yaml: no such file \\(expected a sweep YAML file\\)")
+  endif()
+  list(APPEND _args --out ${_sweep_out}/${_case})
+  list(JOIN _args "|" _joined)
+  add_test(NAME cli.sweep.refuses_${_case}
+    COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DSUBCOMMAND=sweep "-DARGS=${_joined}"
+      -DEXPECT_CODE=2 "-DEXPECT_STDERR=${_stderr}" -DEXPECT_ABSENT=${_sweep_out}/${_case}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.sweep.refuses_${_case} PROPERTIES LABELS unit)
+endforeach()
+add_test(NAME cli.sweep.task_of_no_folder
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DSUBCOMMAND=sweep
+    "-DARGS=task|${_sweep_out}/none|0" -DEXPECT_CODE=2
+    "-DEXPECT_STDERR=none/sweep.json: no such file \\(expected the manifest of a sweep folder"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
+set_tests_properties(cli.sweep.task_of_no_folder PROPERTIES LABELS unit)
+
+# minav sweep end to end on this machine: determinism across --jobs and task order, the report
+# against metrics.json, --resume, crashed / hung / refused tasks, Ctrl-C.
+add_test(NAME cli.sweep.local
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_local.sh $<TARGET_FILE:minav> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/sweep_local)
+set_tests_properties(cli.sweep.local PROPERTIES LABELS sweep TIMEOUT 600)
+
+# The report page in headless Chromium: it loads without errors and shows its tables.
+add_test(NAME cli.sweep.report_page
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_page.sh $<TARGET_FILE:minav> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/sweep_page)
+set_tests_properties(cli.sweep.report_page PROPERTIES LABELS sweep TIMEOUT 300)
+
+# minav sweep --backend slurm on a private single-node cluster started by the test itself; its
+# merged result equals the local backend's.
+add_test(NAME cli.sweep.slurm
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm.sh $<TARGET_FILE:minav> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm)
+set_tests_properties(cli.sweep.slurm PROPERTIES LABELS "sweep;slurm" TIMEOUT 600)
