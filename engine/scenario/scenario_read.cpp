@@ -58,19 +58,7 @@ struct ReadContext {
 }
 
 std::string describe_node(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-      return "nothing";
-    case YAML::NodeType::Scalar:
-      return "'" + printable(node.Scalar()) + "'";
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a mapping";
-    case YAML::NodeType::Undefined:
-      break;
-  }
-  return "nothing";
+  return describe_yaml_node(node);
 }
 
 std::string section_name(const std::string& path) {

@@ -11,8 +11,29 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "engine/scenario/scenario_schema.hpp"
 
 namespace minav::engine::internal {
+
+std::string describe_yaml_node(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar: {
+      std::string text(1, '\'');
+      text += printable(node.Scalar());
+      text += '\'';
+      return text;
+    }
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "nothing";
+}
 
 std::string at_mark(const std::string& source, const YAML::Mark& mark) {
   return source + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);

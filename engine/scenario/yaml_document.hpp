@@ -7,6 +7,10 @@
 
 namespace minav::engine::internal {
 
+/// What a node is, for messages: "nothing", "'text'" (control characters as \xNN), "a list",
+/// "a mapping".
+[[nodiscard]] std::string describe_yaml_node(const YAML::Node& node);
+
 /// "source:line:column" of a YAML mark (1-based).
 [[nodiscard]] std::string at_mark(const std::string& source, const YAML::Mark& mark);
 

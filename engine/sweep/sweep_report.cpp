@@ -17,15 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-std::string read_whole(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    return {};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos)
     return s;
@@ -91,7 +82,7 @@ std::string task_result_json(const TaskResult& r) {
 }
 
 std::optional<TaskResult> read_task_result(const fs::path& file) {
-  const std::string text = read_whole(file);
+  const std::string text = file_text_or_empty(file);
   if (text.empty())
     return std::nullopt;
   try {
@@ -120,7 +111,7 @@ bool task_is_complete(const SweepPaths& paths, const SweepTask& task) {
   std::error_code ec;
   if (!fs::is_regular_file(run / "metrics.json", ec))
     return false;
-  return content_hash(read_whole(run / "scenario.resolved.yaml")) == task.hash;
+  return content_hash(file_text_or_empty(run / "scenario.resolved.yaml")) == task.hash;
 }
 
 Interval wilson_interval(int successes, int trials, double z) {
@@ -211,7 +202,7 @@ SweepSummary summarize_sweep(const SweepPaths& paths) {
         row.result.status == TaskStatus::kPassed || row.result.status == TaskStatus::kFailed;
     if (completed) {
       try {
-        const Json m = Json::parse(read_whole(paths.run_dir(task.id) / "metrics.json"));
+        const Json m = Json::parse(file_text_or_empty(paths.run_dir(task.id) / "metrics.json"));
         row.have_metrics = true;
         row.passed = m.at("passed").get<bool>();
         row.end_reason = m.at("end_reason").get<std::string>();

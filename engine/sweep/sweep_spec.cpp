@@ -33,18 +33,7 @@ struct Reader {
     throw InputError(where_what(where(node), path.empty() ? what : path + ": " + what));
   }
 
-  static std::string describe(const YAML::Node& node) {
-    switch (node.Type()) {
-      case YAML::NodeType::Scalar:
-        return "'" + printable(node.Scalar()) + "'";
-      case YAML::NodeType::Sequence:
-        return "a list";
-      case YAML::NodeType::Map:
-        return "a mapping";
-      default:
-        return "nothing";
-    }
-  }
+  static std::string describe(const YAML::Node& node) { return internal::describe_yaml_node(node); }
 
   // The entries of a mapping in file order, refusing unknown and duplicate keys.
   std::vector<std::pair<YAML::Node, YAML::Node>> entries(

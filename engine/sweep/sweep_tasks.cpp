@@ -28,15 +28,6 @@ bool id_char(char c) {
          c == '_' || c == '=' || c == '+' || c == '-';
 }
 
-std::string read_whole(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    return {};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // The names the ids give the axes: their key paths, or, when an id would be longer than
 // `max_length` with them, the shortest ends of the paths that tell the axes apart
 // ("lateral_m" for repeat.start_offset.lateral_m).
@@ -64,6 +55,15 @@ std::vector<std::string> axis_names(const std::vector<std::string>& paths, std::
 }
 
 }  // namespace
+
+std::string file_text_or_empty(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    return {};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 std::string content_hash(std::string_view text) {
   std::uint64_t h = 14695981039346656037ULL;
@@ -267,7 +267,7 @@ void write_sweep_manifest(const SweepPaths& paths, const SweepManifest& manifest
                          {"overrides", overrides},
                          {"hash", t.hash}});
     const fs::path file = paths.task_file(t.id);
-    if (read_whole(file) != t.resolved_yaml)
+    if (file_text_or_empty(file) != t.resolved_yaml)
       write_file_atomically(file, t.resolved_yaml);
   }
   j["tasks"] = tasks;
@@ -282,7 +282,7 @@ SweepManifest read_sweep_manifest(const SweepPaths& paths) {
                                              "by minav sweep)"));
   SweepManifest m;
   try {
-    const Json j = Json::parse(read_whole(file));
+    const Json j = Json::parse(file_text_or_empty(file));
     m.name = j.at("name").get<std::string>();
     m.description = j.at("description").get<std::string>();
     m.sweep_file = j.at("sweep_file").get<std::string>();
@@ -305,7 +305,7 @@ SweepManifest read_sweep_manifest(const SweepPaths& paths) {
           task.id.find_first_of("/\\") != std::string::npos || task.id[0] == '.')
         throw InputError(where_what(
             where, "task " + std::to_string(m.tasks.size()) + " has a wrong index or id"));
-      task.resolved_yaml = read_whole(paths.task_file(task.id));
+      task.resolved_yaml = file_text_or_empty(paths.task_file(task.id));
       m.tasks.push_back(std::move(task));
     }
   } catch (const nlohmann::json::exception& e) {

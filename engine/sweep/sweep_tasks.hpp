@@ -74,6 +74,9 @@ struct SweepPaths {
   }
 };
 
+/// The whole content of a file, or "" when it cannot be read (a result not written yet).
+[[nodiscard]] std::string file_text_or_empty(const std::filesystem::path& file);
+
 /// Writes `text` to `file` atomically: a temporary name in the same folder, then a rename, so
 /// that a reader (or a task on another node) sees the old file or the whole new one. Throws
 /// minav::InputError naming the file.

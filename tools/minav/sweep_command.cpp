@@ -46,12 +46,11 @@ struct SweepOptions {
   bool force = false;
 };
 
-// One run keeps about 1.7 of this machine's cores busy (its render, navigation and mapping
-// threads); two at once on two cores gain little and each takes longer, so the default is one
-// run per two cores.
+// One run at a time leaves part of the cores idle (its threads wait on each other), so one run
+// per core keeps them busier; more runs than cores only share them out
+// (tools/bench/bench_sweep.sh measures it).
 int default_jobs() {
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  return static_cast<int>(std::max(1u, cores / 2));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 void print_summary(const engine::SweepSummary& s, const fs::path& dir) {
@@ -197,7 +196,7 @@ Command add_sweep_command(CLI::App& root) {
       "sweep", "Run many scenarios, seeds and overrides (locally or on Slurm) into one report");
   auto o = std::make_shared<SweepOptions>();
   app->add_option("sweep", o->file, "sweep file (YAML)")->check(not_an_option());
-  app->add_option("--jobs,-j", o->jobs, "runs at once (local backend; default: cores / 2)")
+  app->add_option("--jobs,-j", o->jobs, "runs at once (local backend; default: the number of cores)")
       ->check(CLI::Range(1, 256));
   app->add_option("--out", o->out, "sweep folder (default: runs/sweeps/<name>)")
       ->check(not_an_option());
