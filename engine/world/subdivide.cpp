@@ -5,9 +5,9 @@
 
 namespace minav::world::internal {
 
-void subdivide_long_edges(Mesh& mesh, double max_edge_m) {
+bool subdivide_long_edges(Mesh& mesh, double max_edge_m, std::size_t max_triangles) {
   if (!(max_edge_m > 0.0))
-    return;
+    return true;
   const float max2 = static_cast<float>(max_edge_m * max_edge_m);
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
   auto too_long = [&](std::uint32_t a, std::uint32_t b) {
@@ -26,6 +26,9 @@ void subdivide_long_edges(Mesh& mesh, double max_edge_m) {
   };
   bool changed = true;
   for (int round = 0; changed && round < 16; ++round) {
+    // A round at most quadruples the triangles.
+    if (mesh.indices.size() / 3 > max_triangles / 4)
+      return false;
     changed = false;
     std::vector<std::uint32_t> out;
     out.reserve(mesh.indices.size());
@@ -64,6 +67,7 @@ void subdivide_long_edges(Mesh& mesh, double max_edge_m) {
     }
     mesh.indices = std::move(out);
   }
+  return !changed;
 }
 
 }  // namespace minav::world::internal

@@ -70,6 +70,11 @@ enum class UpAxis { kY, kZ };
 /// Options of load_world().
 struct WorldOptions {
   UpAxis up_axis = UpAxis::kY;
+  /// Metres per file unit (0.001 for a file in millimetres).
+  double scale = 1.0;
+  /// Draw every surface from both sides; otherwise glTF's doubleSided flags decide, and other
+  /// formats are drawn from both sides.
+  bool two_sided = false;
   /// When non-empty, these lights replace the file's lights (a scenario's `lights` list).
   std::vector<Light> lights;
   /// Multiplies every light intensity read from the file (for worlds exported with other units).

@@ -56,13 +56,15 @@ Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
   return e;
 }
 
-// The file's frame to the world frame (x forward, y left, z up). glTF's y-up maps as
-// (x, y, z)_file -> (x, -z, y)_world, the same as Blender's glTF importer.
-Eigen::Matrix4d up_axis_transform(UpAxis up) {
+// The file's frame to the world frame (x forward, y left, z up, metres). A y-up file maps as
+// (x, y, z)_file -> (x, -z, y)_world, the same as Blender's glTF importer; then the file's
+// units are scaled to metres.
+Eigen::Matrix4d file_to_world(UpAxis up, double scale) {
   Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
   if (up == UpAxis::kY) {
     t.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
   }
+  t.topLeftCorner<3, 3>() *= scale;
   return t;
 }
 
@@ -96,7 +98,7 @@ class Loader {
     decode_textures();
     load_materials();
     buckets_.resize(world_.materials.size());
-    visit(scene->mRootNode, up_axis_transform(options_.up_axis));
+    visit(scene->mRootNode, file_to_world(options_.up_axis, options_.scale));
     for (std::size_t m = 0; m < buckets_.size(); ++m) {
       if (buckets_[m].indices.empty())
         continue;
@@ -104,7 +106,12 @@ class Loader {
       buckets_[m].name = world_.materials[m].name;
       // Unlit surfaces (black base colour: emissive windows, skies) need no lighting vertices.
       if (world_.materials[m].base_color.maxCoeff() > 0.0f) {
-        internal::subdivide_long_edges(buckets_[m], options_.max_render_edge_m);
+        if (!internal::subdivide_long_edges(buckets_[m], options_.max_render_edge_m)) {
+          log::warning(path_ + ": material '" + world_.materials[m].name + "': edges longer than " +
+                       number_text(options_.max_render_edge_m) + " m remain after splitting to " +
+                       std::to_string(buckets_[m].indices.size() / 3) +
+                       " triangles; its lighting is coarser (is the world's scale right?)");
+        }
       }
       world_.meshes.push_back(std::move(buckets_[m]));
     }
@@ -239,8 +246,8 @@ class Loader {
       // glTF materials are single-sided unless marked doubleSided. Other formats have no such
       // flag that assimp reports reliably: their triangles are drawn from both sides.
       int two_sided = 0;
-      m.double_sided =
-          !gltf_ || (am->Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS && two_sided != 0);
+      m.double_sided = options_.two_sided || !gltf_ ||
+                       (am->Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS && two_sided != 0);
       world_.materials.push_back(std::move(m));
     }
   }
@@ -329,7 +336,7 @@ class Loader {
     for (const aiNode* n = node; n != nullptr; n = n->mParent) {
       t = to_eigen(n->mTransformation) * t;
     }
-    return up_axis_transform(options_.up_axis) * t;
+    return file_to_world(options_.up_axis, options_.scale) * t;
   }
 
   void load_lights() {
@@ -346,7 +353,7 @@ class Loader {
       }
       const aiNode* node = scene_->mRootNode->FindNode(al->mName);
       const Eigen::Matrix4d t =
-          node != nullptr ? node_transform(node) : up_axis_transform(options_.up_axis);
+          node != nullptr ? node_transform(node) : file_to_world(options_.up_axis, options_.scale);
       Light l;
       l.name = al->mName.C_Str();
       l.type = al->mType == aiLightSource_SPOT ? Light::Type::kSpot : Light::Type::kPoint;

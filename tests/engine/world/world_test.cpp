@@ -14,6 +14,7 @@
 #include "engine/render/camera.hpp"
 #include "engine/render/image_stats.hpp"
 #include "engine/render/renderer.hpp"
+#include "engine/world/subdivide.hpp"
 #include "engine/world/walker.hpp"
 #include "tests/engine/render/obj_scene.hpp"
 
@@ -412,6 +413,29 @@ TEST(Walker, InvalidSpecsAreRejected) {
   world::add_walker(w, s);
   ASSERT_EQ(w.walkers.size(), 1u);
   EXPECT_FALSE(w.walkers[0].meshes.empty());
+}
+
+}  // namespace
+
+namespace {
+
+// A world in the wrong units (millimetres read as metres) must not be split without end.
+TEST(Subdivide, StopsAtItsTriangleBudget) {
+  minav::world::Mesh mesh;
+  mesh.positions = {{0, 0, 0}, {5000, 0, 0}, {5000, 0, 2500}, {0, 0, 2500}};
+  mesh.normals.assign(4, Eigen::Vector3f(0, -1, 0));
+  mesh.uvs.assign(4, Eigen::Vector2f(0, 0));
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  EXPECT_FALSE(minav::world::internal::subdivide_long_edges(mesh, 0.75, 10000));
+  EXPECT_LE(mesh.indices.size() / 3, 10000u);
+  EXPECT_GT(mesh.indices.size() / 3, 10000u / 16);
+  // A room-sized quad is split until no edge is longer than 0.75 m.
+  minav::world::Mesh small;
+  small.positions = {{0, 0, 0}, {3, 0, 0}, {3, 0, 2.5}, {0, 0, 2.5}};
+  small.normals.assign(4, Eigen::Vector3f(0, -1, 0));
+  small.uvs.assign(4, Eigen::Vector2f(0, 0));
+  small.indices = {0, 1, 2, 0, 2, 3};
+  EXPECT_TRUE(minav::world::internal::subdivide_long_edges(small, 0.75));
 }
 
 }  // namespace
