@@ -8,6 +8,7 @@ target_sources(minav_engine PRIVATE
   yaml_document.cpp
   polyline.cpp
   drift.cpp
+  frame_stats.cpp
   teach_driver.cpp
   run_outputs.cpp
   run_plan.cpp

@@ -38,6 +38,8 @@ const char* to_string(RunEventKind kind) {
       return "collision";
     case RunEventKind::kEnd:
       return "end";
+    case RunEventKind::kWarning:
+      return "warning";
   }
   return "end";
 }
@@ -127,6 +129,13 @@ std::string metrics_json_text(const RunMetrics& m) {
                         {"outside_phases", std::max(0.0, total.wall_time_s - phases_s)}};
   j["collisions"] = m.collisions;
   j["lost_frames"] = m.lost_frames;
+  const auto images = [](const FrameStats& s) {
+    return Json{{"frames", s.frames},
+                {"saturated_fraction", s.saturated_fraction()},
+                {"black_fraction", s.black_fraction()},
+                {"flat_fraction", s.flat_fraction()}};
+  };
+  j["images"] = Json{{"teach", images(m.teach_images)}, {"repeat", images(m.repeat_images)}};
   j["thresholds"] = Json{{"max_lateral_drift_m", m.thresholds.max_lateral_drift_m},
                          {"rms_lateral_drift_m", m.thresholds.rms_lateral_drift_m},
                          {"reach_end", m.thresholds.reach_end},

@@ -9,6 +9,7 @@
 
 #include "engine/physics/odometry.hpp"
 #include "engine/scenario/drift.hpp"
+#include "engine/scenario/frame_stats.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "engine/scenario/teach_driver.hpp"
 
@@ -65,7 +66,9 @@ struct RunMetrics {
   double run_cpu_time_s = 0.0;
   int collisions = 0;
   int lost_frames = 0;
-  PassConfig thresholds;  ///< The pass block used.
+  FrameStats teach_images;   ///< What the teach's camera frames were like.
+  FrameStats repeat_images;  ///< The same for the repeat's.
+  PassConfig thresholds;     ///< The pass block used.
 };
 
 /// metrics.json as text (2-space indented JSON object, keys in the documented order).
@@ -82,6 +85,7 @@ enum class RunEventKind {
   kRecovered,  ///< repeat: no longer lost
   kCollision,  ///< teach or repeat: the robot touched something (detail: what)
   kEnd,        ///< end of a phase (detail: finished | timeout | collision | lost)
+  kWarning,    ///< the run may not mean what it should (detail: what was seen, likely causes)
 };
 [[nodiscard]] const char* to_string(RunEventKind kind);
 

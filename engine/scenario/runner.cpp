@@ -125,14 +125,22 @@ struct SimulationScene::Impl {
   std::unique_ptr<render::Renderer> renderer_;
 };
 
-SimulationScene::SimulationScene(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
+world::WorldOptions world_options(const Scenario& scenario) {
   world::WorldOptions options;
   for (const LightConfig& light : scenario.lights)
     options.lights.push_back(to_world_light(light));
   for (std::size_t i = 0; i < scenario.repeat.walkers.size(); ++i)
     options.walkers.push_back(to_walker_spec(scenario.repeat.walkers[i], i));
+  options.up_axis =
+      scenario.world.up_axis == WorldUpAxis::kZ ? world::UpAxis::kZ : world::UpAxis::kY;
+  options.scale = scenario.world.scale;
+  options.two_sided = scenario.world.two_sided;
+  return options;
+}
+
+SimulationScene::SimulationScene(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
-  s.world = world::load_world(scenario.world.string(), options);
+  s.world = world::load_world(scenario.world.file.string(), world_options(scenario));
   const world::CollisionMesh& collision = s.world.collision;
   s.collision_triangles.resize(collision.triangle_count());
   for (std::size_t t = 0; t < s.collision_triangles.size(); ++t) {
@@ -176,7 +184,7 @@ struct SimulatedWorld {
     physics = std::make_unique<PhysicsWorld>(params, rng);
     if (!scene.collision_triangles.empty()) {
       physics->add_static_mesh(world.collision.vertices, scene.collision_triangles,
-                               scenario.world.string());
+                               scenario.world.file.string());
     }
     if (walkers) {
       for (const world::Walker& walker : world.walkers) {
@@ -413,6 +421,7 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
         ScopedTimer timer(result.profile.render_s);
         image = &sim.render(frame.t_s, frame.robot);
       }
+      result.images.add(*image);
       {
         ScopedTimer timer(result.profile.client_s);
         sink.on_teach_frame(result.frames, frame.t_s, *image, frame.robot);
@@ -505,6 +514,7 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
         ScopedTimer timer(result.profile.render_s);
         image = &sim.render(t, physics.ground_truth());
       }
+      result.images.add(*image);
       ControllerOutput output;
       {
         ScopedTimer timer(result.profile.client_s);

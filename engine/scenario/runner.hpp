@@ -14,9 +14,11 @@
 #include <vector>
 
 #include "engine/io/tum.hpp"
+#include "engine/scenario/frame_stats.hpp"
 #include "engine/scenario/run_outputs.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "engine/scenario/teach_driver.hpp"
+#include "engine/world/world.hpp"
 
 namespace minav::engine {
 
@@ -57,6 +59,7 @@ struct PhaseResult {
   int lost_frames = 0;           ///< Frames the controller reported lost (repeat).
   std::vector<RunEvent> events;  ///< Collisions and the end of the phase.
   std::vector<WalkerSample> walkers;  ///< Walker positions, every trajectory period (repeat).
+  FrameStats images;                  ///< What the camera frames were like.
 };
 
 /// Reports progress: phase, frames so far, simulated and wall time of the phase.
@@ -64,6 +67,10 @@ using ProgressCallback = std::function<void(RunPhase, int frames, double sim_s, 
 
 /// Trajectories are recorded at this period of simulated time (and at the end of a phase).
 inline constexpr double kTrajectoryPeriodS = 0.05;
+
+/// How the scenario's world file is read: its up axis, scale and two-sidedness, the scenario's
+/// lights (when it gives any) and its walkers.
+[[nodiscard]] world::WorldOptions world_options(const Scenario& scenario);
 
 /// What the phases of one run share: the world loaded with assimp (with the repeat's walkers), its
 /// collision triangles and the off-screen renderer (textures, baked lighting, compiled shaders:

@@ -15,6 +15,10 @@ const char* to_string(LightType type) {
   return "point";
 }
 
+const char* to_string(WorldUpAxis axis) {
+  return axis == WorldUpAxis::kZ ? "z" : "y";
+}
+
 Pose2Config teach_start_pose(const TeachConfig& teach) {
   Pose2Config pose;
   if (teach.waypoints.empty())

@@ -117,6 +117,20 @@ struct PhysicsConfig {
   bool operator==(const PhysicsConfig&) const = default;
 };
 
+/// Which axis of a world file points up (glTF 2.0 is Y up by its specification).
+enum class WorldUpAxis { kY, kZ };
+
+/// The world's mesh file and how to read it: written as a path, or as a mapping when the file is
+/// not Y up in metres (most OBJ, STL and Collada files from CAD and robotics tools are Z up, many
+/// in millimetres).
+struct WorldFileConfig {
+  std::filesystem::path file;             ///< Required; absolute after loading.
+  WorldUpAxis up_axis = WorldUpAxis::kY;  ///< The file's up axis.
+  double scale = 1.0;                     ///< Metres per file unit (0.001: millimetres).
+  bool two_sided = false;                 ///< Draw every surface from both sides.
+  bool operator==(const WorldFileConfig&) const = default;
+};
+
 /// The kind of a light source.
 /// The renderer draws point and spot lights only, so a scenario has no directional ones.
 enum class LightType { kPoint, kSpot };
@@ -152,10 +166,10 @@ struct SourceNote {
 /// A whole experiment: one world, one taught path, one repeat run and its pass thresholds.
 /// Every field has the unit of its name; angles are in degrees where the name says `_deg`.
 struct Scenario {
-  std::string name;             ///< Required; [A-Za-z0-9_-]+, names the output folder.
-  std::string description;      ///< Free text.
-  std::filesystem::path world;  ///< Required; absolute after loading (file-relative in YAML).
-  std::uint64_t seed = 1;       ///< Seed of the run's one RNG.
+  std::string name;         ///< Required; [A-Za-z0-9_-]+, names the output folder.
+  std::string description;  ///< Free text.
+  WorldFileConfig world;    ///< Required; the path is file-relative in YAML.
+  std::uint64_t seed = 1;   ///< Seed of the run's one RNG.
   CameraConfig camera;
   TeachConfig teach;
   RepeatConfig repeat;
@@ -169,6 +183,8 @@ struct Scenario {
 
 /// The name of a light type as written in scenario files ("point", "spot").
 [[nodiscard]] const char* to_string(LightType type);
+/// The name of an up axis as written in scenario files ("y", "z").
+[[nodiscard]] const char* to_string(WorldUpAxis axis);
 
 /// The pose where the teach phase starts: the first waypoint, heading to the second.
 [[nodiscard]] Pose2Config teach_start_pose(const TeachConfig& teach);

@@ -1,5 +1,6 @@
 // Cross-field checks of a loaded scenario (after every override), each located at the field
 // concerned: in the file, or at the --set that gave its value.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -54,6 +55,12 @@ struct Validator {
     }
   }
   void run() const {
+    std::string extension = s.world.file.extension().string();
+    for (char& c : extension)
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    require(!(s.world.up_axis == WorldUpAxis::kZ && (extension == ".glb" || extension == ".gltf")),
+            "world.up_axis",
+            "a glTF file is y up by its specification (expected y, or no up_axis)");
     bool name_ok = !s.name.empty();
     for (char c : s.name) {
       const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||

@@ -201,6 +201,19 @@ void read_leaf(const YAML::Node& node, LightType& out, const Spec&, const std::s
   fail(ctx, node, path, "expected one of point, spot, got " + describe_node(node));
 }
 
+void read_leaf(const YAML::Node& node, WorldUpAxis& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  if (node.IsScalar()) {
+    for (WorldUpAxis a : {WorldUpAxis::kY, WorldUpAxis::kZ}) {
+      if (node.Scalar() == to_string(a)) {
+        out = a;
+        return;
+      }
+    }
+  }
+  fail(ctx, node, path, "expected one of y, z, got " + describe_node(node));
+}
+
 template <class T>
 void read_value(const YAML::Node& node, T& out, const Spec& spec, const std::string& path,
                 const ReadContext& ctx);
@@ -286,8 +299,29 @@ struct FieldReader {
   }
 };
 
+/// Reads a scalar into the one field named `name` of a struct (a mapping's shorthand).
+struct ShorthandReader {
+  const char* name;
+  const YAML::Node& node;
+  const std::string& path;
+  const ReadContext& ctx;
+  template <class M>
+  void field(const char* key, M& member, const Spec& spec) {
+    if (std::string_view(key) == name)
+      read_value(node, member, spec, join_path(path, key), ctx);
+  }
+};
+
 template <class T>
 void read_struct(const YAML::Node& node, T& out, const std::string& path, const ReadContext& ctx) {
+  if constexpr (requires { Schema<T>::kShorthand; }) {
+    if (node.IsScalar()) {
+      out = T{};
+      ShorthandReader reader{Schema<T>::kShorthand, node, path, ctx};
+      Schema<T>::describe(reader, out);
+      return;
+    }
+  }
   if (!node.IsMap()) {
     fail(ctx, node, path.empty() ? "scenario" : path,
          "expected a mapping, got " + describe_node(node));
@@ -392,8 +426,24 @@ struct OverrideApplier {
   }
 };
 
+bool starts_with_path(const std::string& path, const std::string& prefix) {
+  return path == prefix || path.rfind(prefix + ".", 0) == 0;
+}
+
+// `repeat.start=taught`: the taught start, whatever the file gives (a sweep over start offsets
+// about the taught path).
+bool is_taught_start(const ScenarioOverride& o) {
+  return o.path == "repeat.start" && o.value == "taught";
+}
+
 void apply_override(Scenario& scenario, const ScenarioOverride& o,
                     std::map<std::string, std::string>& locations) {
+  if (is_taught_start(o)) {
+    for (auto it = locations.begin(); it != locations.end();) {
+      it = starts_with_path(it->first, "repeat.start") ? locations.erase(it) : std::next(it);
+    }
+    return;
+  }
   ReadContext ctx{o.source.empty() ? "--set " + o.path : o.source, true,
                   o.base_dir.empty() ? std::filesystem::current_path() : o.base_dir, &locations};
   const std::vector<std::string> parts = split_path(o.path);
@@ -422,10 +472,6 @@ void apply_override(Scenario& scenario, const ScenarioOverride& o,
         where_what(ctx.source, "unknown key '" + parts[0] +
                                    "' in the top level (expected one of: " + known.joined() + ")"));
   }
-}
-
-bool starts_with_path(const std::string& path, const std::string& prefix) {
-  return path == prefix || path.rfind(prefix + ".", 0) == 0;
 }
 
 }  // namespace
@@ -458,7 +504,9 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
   if (!start_given && scenario.teach.waypoints.size() >= 2) {
     scenario.repeat.start = teach_start_pose(scenario.teach);
     for (const ScenarioOverride& o : overrides) {
-      if (starts_with_path(o.path, "repeat.start"))
+      if (is_taught_start(o))
+        scenario.repeat.start = teach_start_pose(scenario.teach);
+      else if (starts_with_path(o.path, "repeat.start"))
         apply_override(scenario, o, locations);
     }
   }
@@ -480,11 +528,11 @@ Scenario load_scenario(const std::filesystem::path& file,
 
 void check_scenario_files(const Scenario& scenario) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(scenario.world, ec)) {
-    const bool exists = std::filesystem::exists(scenario.world, ec);
+  if (!std::filesystem::is_regular_file(scenario.world.file, ec)) {
+    const bool exists = std::filesystem::exists(scenario.world.file, ec);
     const std::string& where = scenario.world_source.text;
     throw InputError(where_what(where.empty() ? "scenario '" + scenario.name + "'" : where,
-                                "world: " + scenario.world.string() +
+                                "world: " + scenario.world.file.string() +
                                     (exists ? " is not a regular file" : " does not exist") +
                                     " (expected a mesh file)"));
   }

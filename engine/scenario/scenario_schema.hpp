@@ -187,7 +187,8 @@ struct Schema<RepeatConfig> {
   template <class V, class R>
   static void describe(V& v, R& r) {
     v.field("start", r.start,
-            doc("start pose {x, y, yaw_deg}; default: the taught start, heading to waypoint 2"));
+            doc("start pose {x, y, yaw_deg}; default (or --set repeat.start=taught): the taught "
+                "start, heading to waypoint 2"));
     v.field("start_offset", r.start_offset,
             doc("moves the start pose in its own frame {forward_m, lateral_m, yaw_deg}"));
     v.field("speed_mps", r.speed_mps,
@@ -301,6 +302,25 @@ struct Schema<PassConfig> {
 };
 
 template <>
+struct Schema<WorldFileConfig> {
+  static constexpr bool kIsMapping = true;
+  /// A scalar in the file's place is the file alone, the other fields at their defaults.
+  static constexpr const char* kShorthand = "file";
+  template <class V, class W>
+  static void describe(V& v, W& w) {
+    v.field(
+        "file", w.file,
+        doc("the mesh file (any assimp-readable format), relative to the scenario file").needed());
+    v.field("up_axis", w.up_axis, doc("the file's up axis (glTF files are y up by specification)"));
+    v.field("scale", w.scale,
+            doc("metres per file unit (0.001: a file in millimetres)").above(0).at_most(1000));
+    v.field("two_sided", w.two_sided,
+            doc("draw every surface from both sides (else glTF's doubleSided flags; other "
+                "formats are drawn from both sides)"));
+  }
+};
+
+template <>
 struct Schema<Scenario> {
   static constexpr bool kIsMapping = true;
   template <class V, class S>
@@ -308,8 +328,8 @@ struct Schema<Scenario> {
     v.field("name", s.name, doc("scenario name, [A-Za-z0-9_-]+; names the output folder").needed());
     v.field("description", s.description, doc("free text"));
     v.field("world", s.world,
-            doc("world mesh (any assimp-readable file), relative to the scenario file; checked "
-                "when a run starts")
+            doc("world mesh: a path (relative to the scenario file), or {file, up_axis, scale, "
+                "two_sided}; checked when a run starts")
                 .needed());
     v.field("seed", s.seed, doc("seed of the run's one RNG"));
     v.field("camera", s.camera, doc("camera"));

@@ -75,6 +75,9 @@ void write_value(YAML::Emitter& out, const std::filesystem::path& v) {
 void write_value(YAML::Emitter& out, LightType v) {
   out << to_string(v);
 }
+void write_value(YAML::Emitter& out, WorldUpAxis v) {
+  out << to_string(v);
+}
 void write_value(YAML::Emitter& out, const Point2& p) {
   out << YAML::Flow << YAML::BeginSeq << format_number(p.x) << format_number(p.y) << YAML::EndSeq;
 }
@@ -99,9 +102,16 @@ struct FieldWriter {
 
 template <class T>
 void write_any(YAML::Emitter& out, const T& value) {
+  if constexpr (std::is_same_v<T, WorldFileConfig>) {
+    // A world file read as it is stays a path, as most scenarios write it.
+    if (value == WorldFileConfig{value.file, WorldUpAxis::kY, 1.0, false}) {
+      write_value(out, value.file);
+      return;
+    }
+  }
   if constexpr (kIsMapping<T>) {
-    // Small mappings (a pose) on one line; the others as blocks.
-    if constexpr (std::is_same_v<T, Pose2Config>)
+    // Small mappings (a pose, a world file) on one line; the others as blocks.
+    if constexpr (std::is_same_v<T, Pose2Config> || std::is_same_v<T, WorldFileConfig>)
       out << YAML::Flow;
     out << YAML::BeginMap;
     FieldWriter writer{out};
@@ -141,6 +151,9 @@ std::string type_name(const std::filesystem::path&) {
 std::string type_name(LightType) {
   return "point | spot";
 }
+std::string type_name(WorldUpAxis) {
+  return "y | z";
+}
 std::string type_name(const std::array<double, 3>&) {
   return "[x, y, z]";
 }
@@ -166,6 +179,9 @@ std::string default_text(const std::filesystem::path& v) {
 std::string default_text(LightType v) {
   return to_string(v);
 }
+std::string default_text(WorldUpAxis v) {
+  return to_string(v);
+}
 std::string default_text(const std::array<double, 3>& a) {
   return "[" + format_number(a[0]) + ", " + format_number(a[1]) + ", " + format_number(a[2]) + "]";
 }
@@ -181,7 +197,11 @@ struct DocCollector {
     const std::string range = range_text(spec);
     std::string type;
     std::string def = spec.required ? "required" : "";
-    if constexpr (kIsMapping<M>) {
+    if constexpr (requires { Schema<M>::kShorthand; }) {
+      type = "path or mapping";
+      if (def.empty())
+        def = "-";
+    } else if constexpr (kIsMapping<M>) {
       type = "mapping";
       if (def.empty())
         def = "-";

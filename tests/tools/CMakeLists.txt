@@ -225,3 +225,9 @@ add_test(NAME cli.sweep.slurm
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm.sh $<TARGET_FILE:minav> ${PROJECT_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm)
 set_tests_properties(cli.sweep.slurm PROPERTIES LABELS "sweep;slurm" TIMEOUT 600)
+
+# World files Z up or in millimetres, declared in the scenario: the same world, the same run.
+minav_add_test(tools_world_import_test SOURCES world_import_test.cpp
+  LIBS minav_engine minav_image_io opencv_core)
+target_compile_definitions(tools_world_import_test PRIVATE MINAV_EXE="$<TARGET_FILE:minav>")
+add_dependencies(tools_world_import_test minav)

@@ -206,6 +206,50 @@ void append(std::vector<engine::RunEvent>& to, const std::vector<engine::RunEven
   to.insert(to.end(), from.begin(), from.end());
 }
 
+// What makes a scene unfit for appearance-based navigation, for the warnings below.
+constexpr const char* kLikelyCauses =
+    "likely causes: the mesh's up axis or scale (world: {file, up_axis, scale}), no light "
+    "reaching the camera (lights), or the camera inside geometry (teach.waypoints, "
+    "camera.height_m)";
+
+// Warnings about teach frames that cannot carry a path: mostly flat views, or a key image on
+// almost every frame (MI between consecutive frames near zero). Each goes to stderr and to
+// events.csv.
+std::vector<engine::RunEvent> teach_warnings(const engine::PhaseResult& teach, int key_images,
+                                             bool mapped) {
+  std::vector<std::string> texts;
+  const engine::FrameStats& images = teach.images;
+  if (images.frames > 0 && images.flat_fraction() >= 0.5) {
+    texts.push_back(std::to_string(images.flat_frames) + " of " + std::to_string(images.frames) +
+                    " teach frames are nearly flat (two gray levels hold 90 % of their pixels); " +
+                    kLikelyCauses);
+  }
+  if (mapped && teach.frames >= 20 && key_images >= teach.frames / 2) {
+    texts.push_back(
+        std::to_string(key_images) + " key images from " + std::to_string(teach.frames) +
+        " teach frames (consecutive frames share almost no information); " + kLikelyCauses);
+  }
+  if (images.frames > 0 && images.saturated_fraction() >= 0.3) {
+    texts.push_back("on average " +
+                    std::to_string(static_cast<int>(100 * images.saturated_fraction())) +
+                    " % of the teach frames' pixels are at 255 (overexposed: lower the lights or "
+                    "teach.lighting)");
+  }
+  std::vector<engine::RunEvent> events;
+  const double end_s = teach.ground_truth.empty() ? 0.0 : teach.ground_truth.back().t_s;
+  for (const std::string& text : texts) {
+    std::fprintf(stderr, "minav run: warning: %s\n", text.c_str());
+    engine::RunEvent e;
+    e.t_s = end_s;
+    e.phase = engine::RunPhase::kTeach;
+    e.kind = engine::RunEventKind::kWarning;
+    e.frame = teach.frames;
+    e.detail = text;
+    events.push_back(e);
+  }
+  return events;
+}
+
 int run_scenario(const RunOptions& options) {
   const auto run_start = std::chrono::steady_clock::now();
   const double cpu_start_s = process_cpu_s();
@@ -265,6 +309,7 @@ int run_scenario(const RunOptions& options) {
     });
     metrics.key_images = static_cast<int>(map.key_images.size());
     append(events, mapping.events());
+    append(events, teach_warnings(teach, metrics.key_images, true));
     // The navigator takes the key images as the mapping prepared them.
     NavigatorController controller(map, scenario, mapping.take_prepared());
     // The mapping runs alongside the teach loop: its phase is the time the run waited for it
@@ -284,6 +329,7 @@ int run_scenario(const RunOptions& options) {
                              " before the navigator reached the end of the memory");
     }
   } else {
+    append(events, teach_warnings(teach, 0, false));
     run_failures.push_back("the teach phase ended on " + teach.end_reason +
                            " before the end of the taught path");
   }
@@ -314,6 +360,8 @@ int run_scenario(const RunOptions& options) {
   metrics.teach_frames = teach.frames;
   metrics.repeat_frames = repeat.frames;
   metrics.lost_frames = repeat.lost_frames;
+  metrics.teach_images = teach.images;
+  metrics.repeat_images = repeat.images;
   metrics.teach.sim_time_s = teach.timing.sim_time_s;
   metrics.teach.wall_time_s = teach.timing.wall_time_s - teach_waits_s;
   metrics.mapping_thread_s = mapping.busy_time_s();

@@ -66,6 +66,7 @@ TEST(MetricsJson, HasTheDocumentedFieldsInOrder) {
                                           "profile_s",
                                           "collisions",
                                           "lost_frames",
+                                          "images",
                                           "thresholds",
                                           "end_reason",
                                           "failures",

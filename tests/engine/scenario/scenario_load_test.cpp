@@ -44,7 +44,7 @@ std::string replace(std::string text, const std::string& from, const std::string
 TEST(ScenarioLoad, MinimalFileGetsDefaultsAndFileValues) {
   const Scenario s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios");
   EXPECT_EQ(s.name, "room");
-  EXPECT_EQ(s.world, std::filesystem::path("/base/worlds/room/room.glb"));
+  EXPECT_EQ(s.world.file, std::filesystem::path("/base/worlds/room/room.glb"));
   ASSERT_EQ(s.teach.waypoints.size(), 3u);
   EXPECT_EQ(s.teach.waypoints[2].x, 4.0);
   EXPECT_EQ(s.repeat.speed_mps, 0.08);
@@ -77,6 +77,17 @@ TEST(ScenarioLoad, StartOffsetMovesTheStartInItsOwnFrame) {
   EXPECT_NEAR(p.x, 1.0 - 0.1, 1e-12);
   EXPECT_NEAR(p.y, 2.0 + 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(p.yaw_deg, 90.0);
+  // repeat.start=taught: the taught start whatever the file or earlier overrides said.
+  s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
+                     {parse_override("repeat.start={x: 1, y: 2, yaw_deg: 90}"),
+                      parse_override("repeat.start.y=3"), parse_override("repeat.start=taught"),
+                      parse_override("repeat.start_offset.lateral_m=0.05")});
+  EXPECT_EQ(s.repeat.start, minav::engine::teach_start_pose(s.teach));
+  EXPECT_DOUBLE_EQ(minav::engine::repeat_start_pose(s.repeat).y, 0.05);
+  s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
+                     {parse_override("repeat.start=taught"), parse_override("repeat.start.y=3")});
+  EXPECT_DOUBLE_EQ(s.repeat.start.y, 3.0);
+  EXPECT_DOUBLE_EQ(s.repeat.start.x, 0.0);
   // Without an offset the start is repeat.start as it was.
   s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios");
   EXPECT_EQ(minav::engine::repeat_start_pose(s.repeat), s.repeat.start);
@@ -361,7 +372,7 @@ TEST(ScenarioFiles, WorldExistenceIsCheckedSeparately) {
             "scenario 'room': world: /base/worlds/room/room.glb does not exist (expected a mesh "
             "file)");
   Scenario here = s;
-  here.world = std::filesystem::path(MINAV_SOURCE_DIR) / "CMakeLists.txt";
+  here.world.file = std::filesystem::path(MINAV_SOURCE_DIR) / "CMakeLists.txt";
   EXPECT_NO_THROW(minav::engine::check_scenario_files(here));
 }
 
@@ -375,7 +386,7 @@ TEST(ScenarioFiles, EveryShippedScenarioLoadsAndRoundTrips) {
     const Scenario s = minav::engine::load_scenario(entry.path());
     EXPECT_EQ(s.name, entry.path().stem().string()) << "file name and scenario name differ";
     EXPECT_LE(s.pass.max_lateral_drift_m, 0.15);
-    EXPECT_EQ(s.world.parent_path().parent_path().filename(), "worlds");
+    EXPECT_EQ(s.world.file.parent_path().parent_path().filename(), "worlds");
     EXPECT_EQ(parse_scenario(minav::engine::resolved_scenario_yaml(s), "resolved", "/"), s);
     ++count;
   }

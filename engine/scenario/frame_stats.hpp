@@ -1,0 +1,26 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace minav::engine {
+
+/// What a phase's camera images were like, for spotting a scene that cannot be navigated by
+/// appearance (a floor rendered as a wall, no light, a camera inside geometry) and for exposure.
+struct FrameStats {
+  int frames = 0;
+  double saturated_sum = 0.0;  ///< Sum over frames of the fraction of pixels at 255.
+  double black_sum = 0.0;      ///< Sum over frames of the fraction of pixels at 0.
+  int flat_frames = 0;         ///< Frames whose two most common gray levels hold >= 90 %.
+
+  /// Adds one 8-bit gray frame (a sample of its pixels: every second row and column).
+  void add(const cv::Mat& gray);
+  [[nodiscard]] double saturated_fraction() const {
+    return frames > 0 ? saturated_sum / frames : 0;
+  }
+  [[nodiscard]] double black_fraction() const { return frames > 0 ? black_sum / frames : 0; }
+  [[nodiscard]] double flat_fraction() const {
+    return frames > 0 ? static_cast<double>(flat_frames) / frames : 0.0;
+  }
+};
+
+}  // namespace minav::engine
