@@ -196,7 +196,8 @@ Command add_sweep_command(CLI::App& root) {
       "sweep", "Run many scenarios, seeds and overrides (locally or on Slurm) into one report");
   auto o = std::make_shared<SweepOptions>();
   app->add_option("sweep", o->file, "sweep file (YAML)")->check(not_an_option());
-  app->add_option("--jobs,-j", o->jobs, "runs at once (local backend; default: the number of cores)")
+  app->add_option("--jobs,-j", o->jobs,
+                  "runs at once (local backend; default: the number of cores)")
       ->check(CLI::Range(1, 256));
   app->add_option("--out", o->out, "sweep folder (default: runs/sweeps/<name>)")
       ->check(not_an_option());
