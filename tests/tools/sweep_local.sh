@@ -4,6 +4,8 @@
 #   run's metrics.json; --resume rewrites nothing; a task killed with SIGKILL, one that hangs
 #   past its limit and one whose folder cannot be written are recorded as such while the
 #   others finish; Ctrl-C keeps the finished tasks and --resume runs only the rest.
+# (The hung task's limit is 15 s so that the other, a 1 s run, finishes within it on a loaded
+# machine.)
 # Usage: sweep_local.sh MINAV SOURCE_DIR WORK_DIR
 set -euo pipefail
 minav=$1 src=$2 work=$3
@@ -80,8 +82,7 @@ chmod +x "$work/killer.sh" "$work/hanger.sh"
 expect_code 3 "$minav" sweep "$sweep" --out "$work/killed" --minav "$work/killer.sh" --quiet
 grep -q '^room__repeat.lighting=0.6,.*,crashed,false,crashed,.*,9$' "$work/killed/summary.csv" || fail "the killed task is not reported as crashed by signal 9"
 grep -q '^room__repeat.lighting=1.0,.*,passed,true,finished,' "$work/killed/summary.csv" || fail "the other task did not finish"
-start=$(date +%s)
-expect_code 3 "$minav" sweep "$sweep" --out "$work/hung" --minav "$work/hanger.sh" --task-timeout 2 --quiet
+expect_code 3 "$minav" sweep "$sweep" --out "$work/hung" --minav "$work/hanger.sh" --task-timeout 15 --quiet
 grep -q '^room__repeat.lighting=0.6,.*,timeout,false,timeout,' "$work/hung/summary.csv" || fail "the hung task is not reported as timed out"
 grep -q '^room__repeat.lighting=1.0,.*,passed,' "$work/hung/summary.csv" || fail "the other task did not finish"
 mkdir -p "$work/blocked/runs"
