@@ -9,6 +9,7 @@ target_sources(minav_engine PRIVATE
   polyline.cpp
   drift.cpp
   frame_stats.cpp
+  exposure.cpp
   teach_driver.cpp
   run_outputs.cpp
   run_plan.cpp

@@ -6,7 +6,7 @@
 
 namespace minav::engine {
 
-void FrameStats::add(const cv::Mat& gray) {
+void FrameStats::add(const cv::Mat& gray, double exposure) {
   if (gray.empty() || gray.type() != CV_8UC1)
     return;
   std::array<std::uint32_t, 256> counts{};
@@ -22,6 +22,9 @@ void FrameStats::add(const cv::Mat& gray) {
     return;
   std::array<std::uint32_t, 256> sorted = counts;
   std::partial_sort(sorted.begin(), sorted.begin() + 2, sorted.end(), std::greater<>());
+  exposure_min = frames == 0 ? exposure : std::min(exposure_min, exposure);
+  exposure_max = frames == 0 ? exposure : std::max(exposure_max, exposure);
+  exposure_sum += exposure;
   ++frames;
   saturated_sum += static_cast<double>(counts[255]) / n;
   black_sum += static_cast<double>(counts[0]) / n;

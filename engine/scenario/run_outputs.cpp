@@ -130,10 +130,13 @@ std::string metrics_json_text(const RunMetrics& m) {
   j["collisions"] = m.collisions;
   j["lost_frames"] = m.lost_frames;
   const auto images = [](const FrameStats& s) {
-    return Json{{"frames", s.frames},
-                {"saturated_fraction", s.saturated_fraction()},
-                {"black_fraction", s.black_fraction()},
-                {"flat_fraction", s.flat_fraction()}};
+    return Json{
+        {"frames", s.frames},
+        {"saturated_fraction", s.saturated_fraction()},
+        {"black_fraction", s.black_fraction()},
+        {"flat_fraction", s.flat_fraction()},
+        {"exposure",
+         Json{{"mean", s.exposure_mean()}, {"min", s.exposure_min}, {"max", s.exposure_max}}}};
   };
   j["images"] = Json{{"teach", images(m.teach_images)}, {"repeat", images(m.repeat_images)}};
   j["thresholds"] = Json{{"max_lateral_drift_m", m.thresholds.max_lateral_drift_m},

@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "engine/physics/physics_world.hpp"
 #include "engine/render/renderer.hpp"
+#include "engine/scenario/exposure.hpp"
 #include "engine/scenario/polyline.hpp"
 #include "engine/scenario/run_plan.hpp"
 #include "engine/world/walker.hpp"
@@ -170,15 +171,18 @@ struct SimulatedWorld {
   render::Renderer* renderer = nullptr;  // set by prepare_renderer()
   bool walkers_visible;
   double lighting, emissive_scale;
+  ExposureControl exposure;
   cv::Mat image;
 
   SimulatedWorld(const Scenario& scenario, SimulationScene::Impl& scene, bool walkers,
-                 double lighting, double emissive_scale, std::mt19937_64& rng)
+                 double lighting, double emissive_scale, double camera_rate_hz,
+                 std::mt19937_64& rng)
       : scene(scene),
         world(scene.world),
         walkers_visible(walkers),
         lighting(lighting),
-        emissive_scale(emissive_scale) {
+        emissive_scale(emissive_scale),
+        exposure(scenario.camera.exposure, 1.0 / camera_rate_hz) {
     PioneerParams params;
     params.time_step_s = scenario.physics.dt_s;
     physics = std::make_unique<PhysicsWorld>(params, rng);
@@ -214,11 +218,33 @@ struct SimulatedWorld {
     }
   }
 
-  // The camera image at time t with the robot base at `robot`.
+  // The camera image at time t with the robot base at `robot`, at the exposure the camera chose
+  // from the frames before; the frame is then metered for the next one.
   const cv::Mat& render(double t_s, const StampedPose& robot) {
+    frame_exposure = exposure.exposure();
+    shoot(t_s, robot);
+    exposure.meter(image);
+    return image;
+  }
+  double frame_exposure = 1.0;  // the exposure of the last frame render() returned
+
+  // Lets the auto-exposure settle at the phase's first pose before its first frame (a camera
+  // switched on before the robot moves): a few frames metered all the way, none recorded.
+  void settle_exposure(double t_s, const StampedPose& robot) {
+    if (!exposure.automatic())
+      return;
+    for (int i = 0; i < 4; ++i) {
+      shoot(t_s, robot);
+      exposure.meter(image, true);
+    }
+  }
+
+ private:
+  void shoot(double t_s, const StampedPose& robot) {
+    renderer->set_lighting_scale(lighting * exposure.exposure());
+    renderer->set_emissive_scale(emissive_scale * exposure.exposure());
     renderer->set_time(t_s);
     renderer->render_gray_into(isometry_of(robot) * scene.X_RC, image);
-    return image;
   }
 };
 
@@ -364,7 +390,7 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
   const Clock::time_point start = started.value_or(Clock::now());
   PhaseResult result;
   SimulatedWorld sim(scenario, scene.parts(), false, scenario.teach.lighting,
-                     scenario.teach.emissive_scale, rng);
+                     scenario.teach.emissive_scale, scenario.teach.camera_rate_hz, rng);
 
   const Polyline path(scenario.teach.waypoints);
   const PurePursuitParams driver = PurePursuitParams::from(scenario.teach);
@@ -419,9 +445,11 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
       const cv::Mat* image = nullptr;
       {
         ScopedTimer timer(result.profile.render_s);
+        if (result.frames == 0)
+          sim.settle_exposure(frame.t_s, frame.robot);
         image = &sim.render(frame.t_s, frame.robot);
       }
-      result.images.add(*image);
+      result.images.add(*image, sim.frame_exposure);
       {
         ScopedTimer timer(result.profile.client_s);
         sink.on_teach_frame(result.frames, frame.t_s, *image, frame.robot);
@@ -456,7 +484,7 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
   const Clock::time_point start = started.value_or(Clock::now());
   PhaseResult result;
   SimulatedWorld sim(scenario, scene.parts(), true, scenario.repeat.lighting,
-                     scenario.repeat.emissive_scale, rng);
+                     scenario.repeat.emissive_scale, scenario.repeat.camera_rate_hz, rng);
   sim.prepare_renderer();
   result.profile.setup_s = seconds_since(start);
 
@@ -512,9 +540,11 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
       const cv::Mat* image = nullptr;
       {
         ScopedTimer timer(result.profile.render_s);
+        if (frame == 0)
+          sim.settle_exposure(t, physics.ground_truth());
         image = &sim.render(t, physics.ground_truth());
       }
-      result.images.add(*image);
+      result.images.add(*image, sim.frame_exposure);
       ControllerOutput output;
       {
         ScopedTimer timer(result.profile.client_s);

@@ -15,6 +15,10 @@ const char* to_string(LightType type) {
   return "point";
 }
 
+const char* to_string(ExposureMode mode) {
+  return mode == ExposureMode::kFixed ? "fixed" : "auto";
+}
+
 const char* to_string(WorldUpAxis axis) {
   return axis == WorldUpAxis::kZ ? "z" : "y";
 }

@@ -23,6 +23,24 @@ struct Pose2Config {
   bool operator==(const Pose2Config&) const = default;
 };
 
+/// How the camera sets its exposure.
+enum class ExposureMode { kAuto, kFixed };
+
+/// The camera's exposure: a multiplier of the scene's brightness before the 8-bit image is
+/// formed. `auto` meters every frame and moves the exposure toward the one that brings the mean
+/// gray level to `target_gray`, with a time constant, as real cameras do; each phase starts
+/// converged at its first pose (a camera switched on before the robot moves). `fixed` keeps
+/// `value`.
+struct ExposureConfig {
+  ExposureMode mode = ExposureMode::kFixed;
+  double value = 1.0;            ///< The exposure of `fixed`.
+  double target_gray = 120.0;    ///< auto: the mean gray level metered for.
+  double time_constant_s = 0.5;  ///< auto: time constant of the adjustment.
+  double min = 0.05;             ///< auto: the exposure's range.
+  double max = 20.0;
+  bool operator==(const ExposureConfig&) const = default;
+};
+
 /// The robot's camera: image size, field of view and mounting on the robot base.
 struct CameraConfig {
   int width = 640;          ///< Image width in pixels.
@@ -31,6 +49,7 @@ struct CameraConfig {
   double height_m = 0.45;   ///< Optical centre above the floor.
   double forward_m = 0.15;  ///< Optical centre ahead of the robot's base origin.
   double pitch_deg = 0.0;   ///< Pitch of the optical axis, positive looking down.
+  ExposureConfig exposure;  ///< Fixed at 1 by default.
   bool operator==(const CameraConfig&) const = default;
 };
 
@@ -183,6 +202,8 @@ struct Scenario {
 
 /// The name of a light type as written in scenario files ("point", "spot").
 [[nodiscard]] const char* to_string(LightType type);
+/// The name of an exposure mode as written in scenario files ("auto", "fixed").
+[[nodiscard]] const char* to_string(ExposureMode mode);
 /// The name of an up axis as written in scenario files ("y", "z").
 [[nodiscard]] const char* to_string(WorldUpAxis axis);
 

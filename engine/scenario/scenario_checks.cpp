@@ -72,6 +72,8 @@ struct Validator {
     bad_name += printable(s.name);
     bad_name += "' is not a valid name (expected [A-Za-z0-9_-]+)";
     require(name_ok, "name", bad_name);
+    require(s.camera.exposure.min <= s.camera.exposure.max, "camera.exposure.min",
+            "is above camera.exposure.max (expected min <= max)");
     require(s.teach.waypoints.size() >= 2, "teach.waypoints", "expected at least 2 waypoints");
     distinct_points(s.teach.waypoints, "teach.waypoints");
     const double length = Polyline(s.teach.waypoints).length_m();

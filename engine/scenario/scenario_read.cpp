@@ -201,6 +201,19 @@ void read_leaf(const YAML::Node& node, LightType& out, const Spec&, const std::s
   fail(ctx, node, path, "expected one of point, spot, got " + describe_node(node));
 }
 
+void read_leaf(const YAML::Node& node, ExposureMode& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  if (node.IsScalar()) {
+    for (ExposureMode m : {ExposureMode::kAuto, ExposureMode::kFixed}) {
+      if (node.Scalar() == to_string(m)) {
+        out = m;
+        return;
+      }
+    }
+  }
+  fail(ctx, node, path, "expected one of auto, fixed, got " + describe_node(node));
+}
+
 void read_leaf(const YAML::Node& node, WorldUpAxis& out, const Spec&, const std::string& path,
                const ReadContext& ctx) {
   if (node.IsScalar()) {

@@ -100,6 +100,26 @@ struct Schema<Pose2Config> {
 };
 
 template <>
+struct Schema<ExposureConfig> {
+  static constexpr bool kIsMapping = true;
+  /// `exposure: fixed` is the mode alone, the other fields at their defaults.
+  static constexpr const char* kShorthand = "mode";
+  template <class V, class E>
+  static void describe(V& v, E& e) {
+    v.field("mode", e.mode, doc("auto: metered every frame; fixed: `value`"));
+    v.field(
+        "value", e.value,
+        doc("the exposure of fixed (multiplies the scene's brightness)").above(0).at_most(1000));
+    v.field("target_gray", e.target_gray,
+            doc("auto: the mean gray level metered for").above(0).below(255));
+    v.field("time_constant_s", e.time_constant_s,
+            doc("auto: time constant of the adjustment [s]").above(0).at_most(60));
+    v.field("min", e.min, doc("auto: the smallest exposure").above(0).at_most(1000));
+    v.field("max", e.max, doc("auto: the largest exposure").above(0).at_most(1000));
+  }
+};
+
+template <>
 struct Schema<CameraConfig> {
   static constexpr bool kIsMapping = true;
   template <class V, class C>
@@ -114,6 +134,9 @@ struct Schema<CameraConfig> {
     v.field(
         "pitch_deg", c.pitch_deg,
         doc("pitch of the optical axis, positive looking down [deg]").at_least(-89).at_most(89));
+    v.field("exposure", c.exposure,
+            doc("fixed (default) or auto, or {mode, value, target_gray, time_constant_s, min, "
+                "max}; teach and repeat expose independently"));
   }
 };
 

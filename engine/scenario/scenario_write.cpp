@@ -78,6 +78,9 @@ void write_value(YAML::Emitter& out, LightType v) {
 void write_value(YAML::Emitter& out, WorldUpAxis v) {
   out << to_string(v);
 }
+void write_value(YAML::Emitter& out, ExposureMode v) {
+  out << to_string(v);
+}
 void write_value(YAML::Emitter& out, const Point2& p) {
   out << YAML::Flow << YAML::BeginSeq << format_number(p.x) << format_number(p.y) << YAML::EndSeq;
 }
@@ -111,7 +114,8 @@ void write_any(YAML::Emitter& out, const T& value) {
   }
   if constexpr (kIsMapping<T>) {
     // Small mappings (a pose, a world file) on one line; the others as blocks.
-    if constexpr (std::is_same_v<T, Pose2Config> || std::is_same_v<T, WorldFileConfig>)
+    if constexpr (std::is_same_v<T, Pose2Config> || std::is_same_v<T, WorldFileConfig> ||
+                  std::is_same_v<T, ExposureConfig>)
       out << YAML::Flow;
     out << YAML::BeginMap;
     FieldWriter writer{out};
@@ -154,6 +158,9 @@ std::string type_name(LightType) {
 std::string type_name(WorldUpAxis) {
   return "y | z";
 }
+std::string type_name(ExposureMode) {
+  return "auto | fixed";
+}
 std::string type_name(const std::array<double, 3>&) {
   return "[x, y, z]";
 }
@@ -182,6 +189,9 @@ std::string default_text(LightType v) {
 std::string default_text(WorldUpAxis v) {
   return to_string(v);
 }
+std::string default_text(ExposureMode v) {
+  return to_string(v);
+}
 std::string default_text(const std::array<double, 3>& a) {
   return "[" + format_number(a[0]) + ", " + format_number(a[1]) + ", " + format_number(a[2]) + "]";
 }
@@ -197,8 +207,12 @@ struct DocCollector {
     const std::string range = range_text(spec);
     std::string type;
     std::string def = spec.required ? "required" : "";
-    if constexpr (requires { Schema<M>::kShorthand; }) {
+    if constexpr (std::is_same_v<M, WorldFileConfig>) {
       type = "path or mapping";
+      if (def.empty())
+        def = "-";
+    } else if constexpr (std::is_same_v<M, ExposureConfig>) {
+      type = "auto | fixed or mapping";
       if (def.empty())
         def = "-";
     } else if constexpr (kIsMapping<M>) {
