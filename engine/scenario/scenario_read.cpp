@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -186,45 +187,39 @@ void read_leaf(const YAML::Node& node, std::array<double, 3>& out, const Spec&,
   }
 }
 
+// A value named by one of `names` (to_string of each); false when the node names none.
+template <class E>
+bool read_named(const YAML::Node& node, E& out, std::initializer_list<E> names) {
+  if (!node.IsScalar())
+    return false;
+  for (const E value : names) {
+    if (node.Scalar() == to_string(value)) {
+      out = value;
+      return true;
+    }
+  }
+  return false;
+}
+
 void read_leaf(const YAML::Node& node, LightType& out, const Spec&, const std::string& path,
                const ReadContext& ctx) {
-  if (node.IsScalar()) {
-    for (LightType t : {LightType::kPoint, LightType::kSpot}) {
-      if (node.Scalar() == to_string(t)) {
-        out = t;
-        return;
-      }
-    }
-    if (node.Scalar() == "directional")
-      fail(ctx, node, path, "the renderer draws no directional lights (expected point or spot)");
-  }
+  if (read_named(node, out, {LightType::kPoint, LightType::kSpot}))
+    return;
+  if (node.IsScalar() && node.Scalar() == "directional")
+    fail(ctx, node, path, "the renderer draws no directional lights (expected point or spot)");
   fail(ctx, node, path, "expected one of point, spot, got " + describe_node(node));
 }
 
 void read_leaf(const YAML::Node& node, ExposureMode& out, const Spec&, const std::string& path,
                const ReadContext& ctx) {
-  if (node.IsScalar()) {
-    for (ExposureMode m : {ExposureMode::kAuto, ExposureMode::kFixed}) {
-      if (node.Scalar() == to_string(m)) {
-        out = m;
-        return;
-      }
-    }
-  }
-  fail(ctx, node, path, "expected one of auto, fixed, got " + describe_node(node));
+  if (!read_named(node, out, {ExposureMode::kAuto, ExposureMode::kFixed}))
+    fail(ctx, node, path, "expected one of auto, fixed, got " + describe_node(node));
 }
 
 void read_leaf(const YAML::Node& node, WorldUpAxis& out, const Spec&, const std::string& path,
                const ReadContext& ctx) {
-  if (node.IsScalar()) {
-    for (WorldUpAxis a : {WorldUpAxis::kY, WorldUpAxis::kZ}) {
-      if (node.Scalar() == to_string(a)) {
-        out = a;
-        return;
-      }
-    }
-  }
-  fail(ctx, node, path, "expected one of y, z, got " + describe_node(node));
+  if (!read_named(node, out, {WorldUpAxis::kY, WorldUpAxis::kZ}))
+    fail(ctx, node, path, "expected one of y, z, got " + describe_node(node));
 }
 
 template <class T>
