@@ -10,6 +10,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libpng-dev
   libjpeg-dev
   python3 python3-matplotlib python3-numpy time
+  # The world generator (tools/worldgen): its photographs and filters.
+  python3-skimage python3-scipy python3-pil
   # Sweeps: a private Slurm cluster for the Slurm backend's test, Chromium for the report page's.
   slurmctld slurmd slurm-client munge chromium
 )

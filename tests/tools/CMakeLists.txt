@@ -231,3 +231,9 @@ minav_add_test(tools_world_import_test SOURCES world_import_test.cpp
   LIBS minav_engine minav_image_io opencv_core)
 target_compile_definitions(tools_world_import_test PRIVATE MINAV_EXE="$<TARGET_FILE:minav>")
 add_dependencies(tools_world_import_test minav)
+
+# The generated world family: reproducible from its seeds, every world loads as declared.
+add_test(NAME worldgen.family_ci
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/family_generate.sh $<TARGET_FILE:minav>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/family_generate)
+set_tests_properties(worldgen.family_ci PROPERTIES LABELS worldgen TIMEOUT 600)

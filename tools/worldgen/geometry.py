@@ -91,3 +91,51 @@ def _metric_wall_quad(g, origin, eu, ev, s_offset, z_offset, uv_scale, flip):
     uv[:, 0] += s_offset / uv_scale
     uv[:, 1] -= z_offset / uv_scale
     assert g.count > before
+
+
+# --- Additions for the generated world family (tools/worldgen/family.py) ---------------------
+# Nothing above uses them: the shipped worlds are unchanged.
+
+def patch(g, pts, z, uv_scale=1.0, cell=MAX_CELL_M, down=False):
+    """A horizontal convex quad at height z: pts are its four corners (x, y), counter-clockwise
+    seen from above. Tessellated bilinearly into cells of at most `cell` metres; metric UVs in
+    world x, y (so floors and ceilings made of several patches tile seamlessly). It faces up
+    (a floor), or down with down=True (a ceiling)."""
+    p = np.asarray(pts, float).reshape(4, 2)
+    nu = max(1, math.ceil(max(np.linalg.norm(p[1] - p[0]), np.linalg.norm(p[2] - p[3])) / cell))
+    nv = max(1, math.ceil(max(np.linalg.norm(p[3] - p[0]), np.linalg.norm(p[2] - p[1])) / cell))
+    s = np.linspace(0, 1, nu + 1)
+    t = np.linspace(0, 1, nv + 1)
+    S, T = np.meshgrid(s, t, indexing="ij")
+    S, T = S[..., None], T[..., None]
+    P = ((1 - S) * (1 - T) * p[0] + S * (1 - T) * p[1] + S * T * p[2] + (1 - S) * T * p[3])
+    xy = P.reshape(-1, 2)
+    pos = np.concatenate([xy, np.full((len(xy), 1), float(z))], 1)
+    uv = np.stack([xy[:, 0] / uv_scale, -xy[:, 1] / uv_scale], 1)
+    n = np.array([0.0, 0.0, -1.0 if down else 1.0])
+    idx = []
+    for i in range(nu):
+        for j in range(nv):
+            a = i * (nv + 1) + j
+            b = (i + 1) * (nv + 1) + j
+            idx += [a, b + 1, b, a, a + 1, b + 1] if down else [a, b, b + 1, a, b + 1, a + 1]
+    g.add(pos, np.tile(n, (len(pos), 1)), uv, idx)
+
+
+def obox(g, centre, ex, w, d, z0, z1, uv_scale=1.0, skip_bottom=True):
+    """A box standing on its footprint: centre (x, y), its width w along the horizontal unit
+    vector ex and its depth d along ey = ex turned 90 degrees to the left; from z0 to z1.
+    Outward faces, metric UVs (like box(), which is axis-aligned)."""
+    c = np.array([centre[0], centre[1], 0.0])
+    ex = np.array([ex[0], ex[1], 0.0]) / math.hypot(ex[0], ex[1])
+    ey = np.array([-ex[1], ex[0], 0.0])
+    Z = np.array([0.0, 0.0, 1.0])
+    h = z1 - z0
+    lo = c - ex * w / 2 - ey * d / 2 + Z * z0
+    quad(g, lo + Z * h, ex * w, ey * d, uv_scale)                                   # top
+    if not skip_bottom:
+        quad(g, lo + ey * d, ex * w, -ey * d, uv_scale)                             # bottom
+    quad(g, lo, ex * w, Z * h, uv_scale)                                            # -ey
+    quad(g, lo + ex * w + ey * d, -ex * w, Z * h, uv_scale)                         # +ey
+    quad(g, lo + ey * d, -ey * d, Z * h, uv_scale)                                  # -ex
+    quad(g, lo + ex * w, ey * d, Z * h, uv_scale)                                   # +ex

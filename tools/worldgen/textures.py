@@ -248,3 +248,104 @@ def painted_low_texture(rng, size=256, color=(200, 198, 190)):
     """The deliberate low-texture paint: only faint, very low-frequency shading."""
     f = fractal(rng, size, size, 3, 16.0, 0.8)
     return tint(f, color, 0.06)
+
+
+# --- Additions for the generated world family (tools/worldgen/family.py) ---------------------
+# Nothing above uses them: the shipped worlds are unchanged.
+
+# Photographs the family uses beyond those above (licences as scikit-image states them).
+FAMILY_PHOTO_LICENCES = {
+    "retina.jpg": "Fundus photograph, Mikael Häggström (wikimedia), CC0 1.0",
+    "cell.png": "scikit-image sample (cell), CC0",
+    "ihc.png": "immunohistochemistry sample, scikit-image, no known copyright restrictions",
+    "clock_motion.png": "Stefan van der Walt, released into the public domain",
+    "gravel.png": "Gravel04 from CC0Textures (cc0textures.com), CC0 1.0",
+}
+
+
+def paint(rng, size=256, color=(205, 200, 188), contrast=0.3, sigma=1.5):
+    """Painted wall, faster than plaster(): blotches at a few scales and a fine grain. A
+    contrast of 0.05 or less is a nearly blank wall."""
+    f = 0.75 * fractal(rng, size, size, 5, sigma, 0.7) + 0.25 * fractal(rng, size, size, 2, 0.6)
+    return tint(f, color, contrast)
+
+
+def poster_crop(name, crop, size=(384, 512), border=20):
+    """A crop (x0, y0, x1, y1 as fractions of the photo) of a photograph with a white border."""
+    img = photo(name)
+    h, w = img.shape[:2]
+    x0, y0, x1, y1 = crop
+    part = img[int(y0 * h):max(int(y0 * h) + 8, int(y1 * h)),
+               int(x0 * w):max(int(x0 * w) + 8, int(x1 * w))]
+    W, H = size
+    inner = np.asarray(Image.fromarray(part).resize((W - 2 * border, H - 2 * border),
+                                                    Image.LANCZOS))
+    out = np.full((H, W, 3), 245, np.uint8)
+    out[border:H - border, border:W - border] = inner
+    return out
+
+
+def wood_planks(rng, size=512, color=(150, 110, 75), planks=6, vertical=True):
+    """Planks of wood grain with dark seams and a tone per plank (panelling, parquet)."""
+    g = wood(rng, size, color, rings=12.0, vertical=vertical).astype(float)
+    k = size // planks
+    tone = np.repeat(rng.uniform(0.82, 1.15, planks + 1), k)[:size]
+    if vertical:
+        g *= tone[None, :, None]
+        g[:, (np.arange(size) % k) < 3] *= 0.45
+    else:
+        g *= tone[:, None, None]
+        g[(np.arange(size) % k) < 3, :] *= 0.45
+    return np.clip(g, 0, 255).astype(np.uint8)
+
+
+def carpet(rng, size=256, color=(110, 100, 95), contrast=0.5):
+    """Carpet: fine fibres over soft blotches."""
+    f = 0.55 * fractal(rng, size, size, 2, 0.5) + 0.45 * fractal(rng, size, size, 4, 3.0)
+    return tint(f, color, contrast)
+
+
+def fabric(rng, size=256, color=(70, 90, 120)):
+    """Woven upholstery: a fine weave and soft shading."""
+    yy, xx = np.mgrid[0:size, 0:size]
+    weave = 0.08 * np.sin(xx * 1.9) * np.sin(yy * 1.9)
+    f = fractal(rng, size, size, 4, 2.0)
+    return shade(1.0 + weave + 0.3 * (f - 0.5), color)
+
+
+def radiator(rng, size=(256, 128)):
+    """A panel radiator seen from the front: vertical fins, light paint."""
+    w, h = size
+    xx = np.arange(w)
+    fins = 0.85 + 0.15 * np.cos(2 * np.pi * xx / 9.0)
+    g = np.tile(fins, (h, 1))
+    g[:6] *= 0.8
+    g[-6:] *= 0.75
+    g *= 0.95 + 0.1 * fractal(rng, h, w, 3, 2.0)
+    return shade(g, (225, 225, 220))
+
+
+def cabinet_front(rng, size=(256, 256), rows=3, color=(150, 155, 160)):
+    """A cabinet front: drawer or door panels with dark gaps and handles."""
+    w, h = size
+    g = 0.95 + 0.1 * fractal(rng, h, w, 3, 3.0)
+    rh = h // rows
+    for r in range(rows + 1):
+        g[max(0, r * rh - 2):r * rh + 2] *= 0.35
+    g[:, :3] *= 0.4
+    g[:, -3:] *= 0.4
+    for r in range(rows):
+        cy = r * rh + rh // 3
+        g[cy - 3:cy + 3, w // 2 - 22:w // 2 + 22] *= 0.3
+    return shade(g, color)
+
+
+def sign(rng, size=(384, 128), color=(30, 90, 60)):
+    """A room sign: a coloured band and a line of text (the skimage text sample)."""
+    w, h = size
+    a = np.zeros((h, w, 3), np.uint8)
+    a[:] = color
+    t = photo("text.png", (w - 40, h - 50))
+    band = np.stack([t[..., 0]] * 3, -1)
+    a[25:h - 25, 20:w - 20] = np.where(band > 128, 240, 20).astype(np.uint8)
+    return a
