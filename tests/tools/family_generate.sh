@@ -9,9 +9,11 @@ rm -rf "$work"
 mkdir -p "$work"
 cd "$src"
 fail() { echo "family_generate: FAIL: $*" >&2; exit 1; }
-/usr/bin/python3 tools/worldgen/family.py family-ci --out "$work/a" > "$work/a.log"
-/usr/bin/python3 tools/worldgen/family.py family-ci --out "$work/b" > "$work/b.log"
-diff -r -q "$work/a" "$work/b" > /dev/null || fail "two builds of family-ci differ"
+# Both builds into one folder (its path is in the files' comments), the first moved aside.
+/usr/bin/python3 tools/worldgen/family.py family-ci --out "$work/a" > "$work/first.log"
+mv "$work/a" "$work/first"
+/usr/bin/python3 tools/worldgen/family.py family-ci --out "$work/a" > "$work/second.log"
+diff -r -q "$work/first" "$work/a" > /dev/null || fail "two builds of family-ci differ"
 count=0
 for scenario in "$work"/a/scenarios/*.yaml; do
   "$minav" validate "$scenario" --check-files > /dev/null 2> "$work/validate.err" \
