@@ -19,5 +19,4 @@ repeat:
   lighting: 1.0
   timeout_s: 600
   lost_timeout_s: 10
-navigation: {bins: 8, levels: 3, epsilon: 0.15, lambda: 2.0, h1: 0.7, h2: 0.3}
 pass: {max_lateral_drift_m: 0.07, rms_lateral_drift_m: 0.05, reach_end: true, end_tolerance_m: 0.3}

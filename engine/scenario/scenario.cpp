@@ -15,6 +15,22 @@ const char* to_string(LightType type) {
   return "point";
 }
 
+const char* to_string(NavigationPreset preset) {
+  return preset == NavigationPreset::kPaper ? "paper" : "none";
+}
+
+NavigationConfig paper_navigation() {
+  NavigationConfig paper;
+  paper.bins = 8;
+  paper.levels = 3;
+  paper.epsilon = 0.15;
+  paper.lambda = 1.0;
+  paper.h1 = 0.7;
+  paper.h2 = 0.3;
+  paper.switch_iterations = 4;
+  return paper;
+}
+
 const char* to_string(ExposureMode mode) {
   return mode == ExposureMode::kFixed ? "fixed" : "auto";
 }

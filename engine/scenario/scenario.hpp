@@ -113,13 +113,19 @@ struct MappingConfig {
   bool operator==(const MappingConfig&) const = default;
 };
 
+/// Where the navigation's parameters start from.
+enum class NavigationPreset { kNone, kPaper };
+
 /// Parameters of the navigation stack, as plain data (engine/ does not include navigation/; the
 /// CLI maps this onto the navigation library's own parameters).
 struct NavigationConfig {
+  /// `paper`: the paper's published values (Sect. III) for every field the scenario does not
+  /// give; `none`: minav's defaults.
+  NavigationPreset preset = NavigationPreset::kNone;
   int bins = 8;                   ///< Histogram bins of MI (paper: 8).
   int levels = 3;                 ///< Pyramid levels of registration (paper: 3).
   double epsilon = 0.15;          ///< Switching threshold on normalized MI, Sect. II-E.
-  double lambda = 1.0;            ///< Gain of the omega law, eq. (26).
+  double lambda = 2.0;            ///< Gain of the omega law, eq. (26) (paper: 1.0).
   double h1 = 0.7;                ///< Weight of I_N in eq. (26).
   double h2 = 0.3;                ///< Weight of I_NN in eq. (26).
   int switch_iterations = 4;      ///< Coarse registration iterations for switching.
@@ -202,6 +208,10 @@ struct Scenario {
 
 /// The name of a light type as written in scenario files ("point", "spot").
 [[nodiscard]] const char* to_string(LightType type);
+/// The name of a navigation preset as written in scenario files ("none", "paper").
+[[nodiscard]] const char* to_string(NavigationPreset preset);
+/// The navigation parameters the paper publishes (Sect. III): minav's defaults but lambda 1.0.
+[[nodiscard]] NavigationConfig paper_navigation();
 /// The name of an exposure mode as written in scenario files ("auto", "fixed").
 [[nodiscard]] const char* to_string(ExposureMode mode);
 /// The name of an up axis as written in scenario files ("y", "z").

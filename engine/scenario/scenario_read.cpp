@@ -216,6 +216,31 @@ void read_leaf(const YAML::Node& node, ExposureMode& out, const Spec&, const std
     fail(ctx, node, path, "expected one of auto, fixed, got " + describe_node(node));
 }
 
+void read_leaf(const YAML::Node& node, NavigationPreset& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  if (!read_named(node, out, {NavigationPreset::kNone, NavigationPreset::kPaper}))
+    fail(ctx, node, path, "expected one of none, paper, got " + describe_node(node));
+}
+
+// navigation.preset: paper puts the paper's values in every navigation field the file and the
+// overrides do not give.
+void apply_navigation_preset(NavigationConfig& n, const std::map<std::string, std::string>& given) {
+  if (n.preset != NavigationPreset::kPaper)
+    return;
+  const NavigationConfig paper = paper_navigation();
+  const auto fill = [&](const char* key, auto& value, const auto& paper_value) {
+    if (given.count(std::string("navigation.") + key) == 0)
+      value = paper_value;
+  };
+  fill("bins", n.bins, paper.bins);
+  fill("levels", n.levels, paper.levels);
+  fill("epsilon", n.epsilon, paper.epsilon);
+  fill("lambda", n.lambda, paper.lambda);
+  fill("h1", n.h1, paper.h1);
+  fill("h2", n.h2, paper.h2);
+  fill("switch_iterations", n.switch_iterations, paper.switch_iterations);
+}
+
 void read_leaf(const YAML::Node& node, WorldUpAxis& out, const Spec&, const std::string& path,
                const ReadContext& ctx) {
   if (!read_named(node, out, {WorldUpAxis::kY, WorldUpAxis::kZ}))
@@ -518,6 +543,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
         apply_override(scenario, o, locations);
     }
   }
+  apply_navigation_preset(scenario.navigation, locations);
   check_scenario_fields(scenario, locations, source);
   if (const auto it = locations.find("world"); it != locations.end())
     scenario.world_source.text = it->second;

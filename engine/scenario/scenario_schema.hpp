@@ -259,6 +259,9 @@ struct Schema<NavigationConfig> {
   static constexpr bool kIsMapping = true;
   template <class V, class N>
   static void describe(V& v, N& n) {
+    v.field("preset", n.preset,
+            doc("paper: the paper's published values (lambda 1.0) for the fields not given; "
+                "none: minav's defaults"));
     v.field("bins", n.bins, doc("histogram bins of MI (paper: 8)").at_least(2).at_most(64));
     v.field("levels", n.levels,
             doc("pyramid levels of registration (paper: 3)").at_least(1).at_most(8));

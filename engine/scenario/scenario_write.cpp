@@ -81,6 +81,9 @@ void write_value(YAML::Emitter& out, WorldUpAxis v) {
 void write_value(YAML::Emitter& out, ExposureMode v) {
   out << to_string(v);
 }
+void write_value(YAML::Emitter& out, NavigationPreset v) {
+  out << to_string(v);
+}
 void write_value(YAML::Emitter& out, const Point2& p) {
   out << YAML::Flow << YAML::BeginSeq << format_number(p.x) << format_number(p.y) << YAML::EndSeq;
 }
@@ -161,6 +164,9 @@ std::string type_name(WorldUpAxis) {
 std::string type_name(ExposureMode) {
   return "auto | fixed";
 }
+std::string type_name(NavigationPreset) {
+  return "none | paper";
+}
 std::string type_name(const std::array<double, 3>&) {
   return "[x, y, z]";
 }
@@ -190,6 +196,9 @@ std::string default_text(WorldUpAxis v) {
   return to_string(v);
 }
 std::string default_text(ExposureMode v) {
+  return to_string(v);
+}
+std::string default_text(NavigationPreset v) {
   return to_string(v);
 }
 std::string default_text(const std::array<double, 3>& a) {

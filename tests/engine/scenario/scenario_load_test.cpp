@@ -93,6 +93,26 @@ TEST(ScenarioLoad, StartOffsetMovesTheStartInItsOwnFrame) {
   EXPECT_EQ(minav::engine::repeat_start_pose(s.repeat), s.repeat.start);
 }
 
+TEST(ScenarioLoad, PaperPresetGivesThePublishedValuesWhereTheFileGivesNone) {
+  Scenario s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios");
+  EXPECT_EQ(s.navigation.preset, minav::engine::NavigationPreset::kNone);
+  EXPECT_DOUBLE_EQ(s.navigation.lambda, 2.0);
+  s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
+                     {parse_override("navigation.preset=paper")});
+  EXPECT_DOUBLE_EQ(s.navigation.lambda, 1.0);
+  EXPECT_EQ(s.navigation.bins, 8);
+  EXPECT_DOUBLE_EQ(s.navigation.epsilon, 0.15);
+  // A value the file or an override gives stays.
+  s = parse_scenario(
+      kMinimal, "scenarios/room.yaml", "/base/scenarios",
+      {parse_override("navigation.lambda=3"), parse_override("navigation.preset=paper")});
+  EXPECT_DOUBLE_EQ(s.navigation.lambda, 3.0);
+  // The resolved scenario reads back the same.
+  s = parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios",
+                     {parse_override("navigation.preset=paper")});
+  EXPECT_EQ(parse_scenario(minav::engine::resolved_scenario_yaml(s), "r.yaml", "/base"), s);
+}
+
 TEST(ScenarioLoad, UnknownKeyNamesLineColumnSectionAndKnownKeys) {
   const std::string text = replace(kMinimal, "  speed_mps: 0.08", "  sped_mps: 0.08");
   EXPECT_EQ(error_of(text),
