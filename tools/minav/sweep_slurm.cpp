@@ -190,13 +190,27 @@ std::vector<std::string> submit_slurm_sweep(const engine::SweepPaths& paths,
     std::string ids;
     for (const std::string& j : jobs)
       ids += (ids.empty() ? "" : ",") + j;
-    // squeue lists a job while any of its array tasks is pending or running.
-    while (true) {
+    // squeue lists a job while any of its array tasks is pending or running; once the
+    // controller has forgotten the jobs it says their ids are invalid. Any other failure (the
+    // controller briefly unreachable) is tried again for a while.
+    int failures = 0;
+    while (!stop_requested()) {
       std::string out;
       std::string err;
       const int rc = run_command({"squeue", "-h", "-o", "%i", "-j", ids}, out, err);
-      if (rc != 0 || trimmed(out).empty() || stop_requested())
+      if (rc == 0 && trimmed(out).empty())
         break;
+      if (rc != 0) {
+        if (err.find("Invalid job id") != std::string::npos)
+          break;
+        if (++failures > 60) {
+          std::fprintf(stderr, "minav sweep: squeue keeps failing (%s); not waiting any longer\n",
+                       trimmed(err).c_str());
+          break;
+        }
+      } else {
+        failures = 0;
+      }
       std::this_thread::sleep_for(std::chrono::seconds(1));
     }
   }
