@@ -237,3 +237,9 @@ add_test(NAME worldgen.family_ci
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/family_generate.sh $<TARGET_FILE:minav>
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/family_generate)
 set_tests_properties(worldgen.family_ci PROPERTIES LABELS worldgen TIMEOUT 600)
+
+# The field reference in docs/ is the loader's own table.
+add_test(NAME docs.scenario_fields
+  COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DDOC=${PROJECT_SOURCE_DIR}/docs/scenarios.md
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_fields.cmake)
+set_tests_properties(docs.scenario_fields PROPERTIES LABELS unit)
