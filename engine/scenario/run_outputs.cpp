@@ -44,6 +44,26 @@ const char* to_string(RunEventKind kind) {
   return "end";
 }
 
+namespace internal {
+
+std::string csv_number(double value) {
+  return std::isfinite(value) ? format_number(value) : "";
+}
+
+std::string csv_text(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos)
+    return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"')
+      quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+}  // namespace internal
+
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -67,23 +87,10 @@ void write_text(const std::filesystem::path& file, const std::string& text, cons
 }
 
 std::string cell(double v) {
-  return std::isfinite(v) ? internal::format_number(v) : "";
+  return internal::csv_number(v);
 }
 std::string cell(int v) {
   return v < 0 ? "" : std::to_string(v);
-}
-
-/// RFC 4180 quoting when a text cell holds a comma, a quote or a line break.
-std::string text_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos)
-    return s;
-  std::string quoted = "\"";
-  for (char c : s) {
-    if (c == '"')
-      quoted += '"';
-    quoted += c;
-  }
-  return quoted + "\"";
 }
 
 }  // namespace
@@ -161,7 +168,7 @@ void write_events_csv(const std::filesystem::path& file, const std::vector<RunEv
     out << cell(e.t_s) << ',' << to_string(e.phase) << ',' << to_string(e.kind) << ','
         << cell(e.frame) << ',' << cell(e.key_p) << ',' << cell(e.key_n) << ',' << cell(e.key_nn)
         << ',' << cell(e.mi_p) << ',' << cell(e.mi_n) << ',' << cell(e.mi_nn) << ','
-        << text_cell(e.detail) << '\n';
+        << internal::csv_text(e.detail) << '\n';
   }
   write_text(file, out.str(), "events");
 }
@@ -172,7 +179,8 @@ void write_keyimages_csv(const std::filesystem::path& file,
   out << "index,frame,t_s,x_m,y_m,yaw_rad,image\n";
   for (const KeyImageRecord& k : key_images) {
     out << k.index << ',' << k.frame << ',' << cell(k.t_s) << ',' << cell(k.pose.x_m) << ','
-        << cell(k.pose.y_m) << ',' << cell(k.pose.yaw_rad) << ',' << text_cell(k.image) << '\n';
+        << cell(k.pose.y_m) << ',' << cell(k.pose.yaw_rad) << ',' << internal::csv_text(k.image)
+        << '\n';
   }
   write_text(file, out.str(), "key images");
 }
@@ -182,7 +190,7 @@ void write_localization_csv(const std::filesystem::path& file,
   std::ostringstream out;
   out << "key_image,mi,role\n";
   for (const LocalizationScore& s : scores) {
-    out << s.key_image << ',' << cell(s.mi) << ',' << text_cell(s.role) << '\n';
+    out << s.key_image << ',' << cell(s.mi) << ',' << internal::csv_text(s.role) << '\n';
   }
   write_text(file, out.str(), "localization scores");
 }
@@ -193,8 +201,8 @@ void write_navigation_csv(const std::filesystem::path& file,
   out << "t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,step_n_rad,step_nn_rad,v_mps,"
          "omega_radps\n";
   for (const NavigationFrame& f : frames) {
-    out << cell(f.t_s) << ',' << f.frame << ',' << text_cell(f.state) << ',' << f.key_p << ','
-        << f.key_n << ',' << f.key_nn << ',' << cell(f.mi_n) << ',' << cell(f.nmi_n) << ','
+    out << cell(f.t_s) << ',' << f.frame << ',' << internal::csv_text(f.state) << ',' << f.key_p
+        << ',' << f.key_n << ',' << f.key_nn << ',' << cell(f.mi_n) << ',' << cell(f.nmi_n) << ','
         << cell(f.mi_nn) << ',' << cell(f.nmi_nn) << ',' << cell(f.step_n_rad) << ','
         << cell(f.step_nn_rad) << ',' << cell(f.v_mps) << ',' << cell(f.omega_radps) << '\n';
   }

@@ -385,6 +385,13 @@ void check_scenario_fields(const Scenario& scenario,
 /// The shortest decimal text that reads back to exactly `value` (std::to_chars).
 [[nodiscard]] std::string format_number(double value);
 
+/// A number cell of the run's CSV files: format_number, empty when not finite.
+[[nodiscard]] std::string csv_number(double value);
+
+/// A text cell of the run's CSV files, RFC 4180-quoted when it holds a comma, a quote or a line
+/// break.
+[[nodiscard]] std::string csv_text(const std::string& text);
+
 /// `text` with its control characters as \xNN, for echoing input in a message (a binary file's
 /// bytes then do not reach the terminal).
 [[nodiscard]] std::string printable(const std::string& text);

@@ -17,22 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos)
-    return s;
-  std::string quoted = "\"";
-  for (const char c : s) {
-    if (c == '"')
-      quoted += '"';
-    quoted += c;
-  }
-  return quoted + "\"";
-}
-
-std::string number(double v) {
-  return std::isfinite(v) ? internal::format_number(v) : "";
-}
-
 double median(std::vector<double> values) {
   if (values.empty())
     return std::numeric_limits<double>::quiet_NaN();
@@ -269,33 +253,35 @@ std::string summary_csv(const SweepSummary& s) {
   std::ostringstream out;
   out << "id,scenario,seed";
   for (const std::string& p : s.manifest.set_paths)
-    out << "," << csv_field(p);
+    out << "," << internal::csv_text(p);
   for (const std::string& a : s.manifest.axes) {
     if (a != "seed")
-      out << "," << csv_field(a);
+      out << "," << internal::csv_text(a);
   }
   out << ",status,passed,end_reason,drift_max_m,drift_rms_m,drift_final_m,key_images,collisions,"
          "lost_frames,wall_time_s,cpu_time_s,run_wall_time_s,exit_code,signal\n";
   for (const SummaryRow& r : s.rows) {
-    out << csv_field(r.task.id) << "," << csv_field(r.task.scenario) << "," << r.task.seed;
+    out << internal::csv_text(r.task.id) << "," << internal::csv_text(r.task.scenario) << ","
+        << r.task.seed;
     for (const std::string& p : s.manifest.set_paths)
-      out << "," << csv_field(axis_value(r, p));
+      out << "," << internal::csv_text(axis_value(r, p));
     for (const std::string& a : s.manifest.axes) {
       if (a != "seed")
-        out << "," << csv_field(axis_value(r, a));
+        out << "," << internal::csv_text(axis_value(r, a));
     }
     out << "," << to_string(r.result.status) << "," << (r.passed ? "true" : "false") << ","
-        << csv_field(r.end_reason) << ",";
+        << internal::csv_text(r.end_reason) << ",";
     if (r.have_metrics) {
-      out << number(r.drift_max_m) << "," << number(r.drift_rms_m) << "," << number(r.drift_final_m)
-          << "," << r.key_images << "," << r.collisions << "," << r.lost_frames << ",";
+      out << internal::csv_number(r.drift_max_m) << "," << internal::csv_number(r.drift_rms_m)
+          << "," << internal::csv_number(r.drift_final_m) << "," << r.key_images << ","
+          << r.collisions << "," << r.lost_frames << ",";
     } else {
       out << ",,,,,,";
     }
     const bool ran = r.result.status != TaskStatus::kPending;
-    out << (ran ? number(r.result.wall_time_s) : "") << ","
-        << (ran ? number(r.result.cpu_time_s) : "") << ","
-        << (r.have_metrics ? number(r.run_wall_time_s) : "") << ","
+    out << (ran ? internal::csv_number(r.result.wall_time_s) : "") << ","
+        << (ran ? internal::csv_number(r.result.cpu_time_s) : "") << ","
+        << (r.have_metrics ? internal::csv_number(r.run_wall_time_s) : "") << ","
         << (ran && r.result.exit_code >= 0 ? std::to_string(r.result.exit_code) : "") << ","
         << (r.result.signal != 0 ? std::to_string(r.result.signal) : "") << "\n";
   }

@@ -213,10 +213,9 @@ constexpr const char* kLikelyCauses =
     "camera.height_m)";
 
 // Warnings about teach frames that cannot carry a path: mostly flat views, or a key image on
-// almost every frame (MI between consecutive frames near zero). Each goes to stderr and to
-// events.csv.
-std::vector<engine::RunEvent> teach_warnings(const engine::PhaseResult& teach, int key_images,
-                                             bool mapped) {
+// almost every frame (MI between consecutive frames near zero; `key_images` is 0 when the teach
+// did not finish and nothing was mapped). Each goes to stderr and to events.csv.
+std::vector<engine::RunEvent> teach_warnings(const engine::PhaseResult& teach, int key_images) {
   std::vector<std::string> texts;
   const engine::FrameStats& images = teach.images;
   if (images.frames > 0 && images.flat_fraction() >= 0.5) {
@@ -224,7 +223,7 @@ std::vector<engine::RunEvent> teach_warnings(const engine::PhaseResult& teach, i
                     " teach frames are nearly flat (two gray levels hold 90 % of their pixels); " +
                     kLikelyCauses);
   }
-  if (mapped && teach.frames >= 20 && key_images >= teach.frames / 2) {
+  if (key_images > 0 && teach.frames >= 20 && key_images >= teach.frames / 2) {
     texts.push_back(
         std::to_string(key_images) + " key images from " + std::to_string(teach.frames) +
         " teach frames (consecutive frames share almost no information); " + kLikelyCauses);
@@ -309,7 +308,7 @@ int run_scenario(const RunOptions& options) {
     });
     metrics.key_images = static_cast<int>(map.key_images.size());
     append(events, mapping.events());
-    append(events, teach_warnings(teach, metrics.key_images, true));
+    append(events, teach_warnings(teach, metrics.key_images));
     // The navigator takes the key images as the mapping prepared them.
     NavigatorController controller(map, scenario, mapping.take_prepared());
     // The mapping runs alongside the teach loop: its phase is the time the run waited for it
@@ -329,7 +328,7 @@ int run_scenario(const RunOptions& options) {
                              " before the navigator reached the end of the memory");
     }
   } else {
-    append(events, teach_warnings(teach, 0, false));
+    append(events, teach_warnings(teach, 0));
     run_failures.push_back("the teach phase ended on " + teach.end_reason +
                            " before the end of the taught path");
   }

@@ -225,7 +225,8 @@ Command add_sweep_command(CLI::App& root) {
   app->add_option("--max-parallel", o->max_parallel,
                   "slurm: array tasks at once (the array's %M; 0: no limit)")
       ->check(CLI::Range(0, 1000000));
-  app->add_option("--sbatch-arg", o->sbatch_args, "slurm: one more sbatch option, as --sbatch-arg=--qos=low (repeatable)")
+  app->add_option("--sbatch-arg", o->sbatch_args,
+                  "slurm: one more sbatch option, as --sbatch-arg=--qos=low (repeatable)")
       ->allow_extra_args(false);
   app->footer(
       "Exit code 0: every task ran and the sweep's pass rule holds (without one: every task "

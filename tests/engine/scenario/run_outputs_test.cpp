@@ -51,26 +51,11 @@ TEST(MetricsJson, HasTheDocumentedFieldsInOrder) {
   std::vector<std::string> keys;
   for (const auto& [key, value] : j.items())
     keys.push_back(key);
-  const std::vector<std::string> expected{"scenario",
-                                          "passed",
-                                          "reached_end",
-                                          "lateral_drift_m",
-                                          "key_images",
-                                          "teach_frames",
-                                          "repeat_frames",
-                                          "sim_time_s",
-                                          "wall_time_s",
-                                          "cpu_time_s",
-                                          "real_time_factor",
-                                          "phases",
-                                          "profile_s",
-                                          "collisions",
-                                          "lost_frames",
-                                          "images",
-                                          "thresholds",
-                                          "end_reason",
-                                          "failures",
-                                          "seed"};
+  const std::vector<std::string> expected{
+      "scenario",         "passed",        "reached_end", "lateral_drift_m", "key_images",
+      "teach_frames",     "repeat_frames", "sim_time_s",  "wall_time_s",     "cpu_time_s",
+      "real_time_factor", "phases",        "profile_s",   "collisions",      "lost_frames",
+      "images",           "thresholds",    "end_reason",  "failures",        "seed"};
   EXPECT_EQ(keys, expected);
   EXPECT_EQ(j["scenario"], "room");
   EXPECT_EQ(j["passed"], false);
