@@ -15,6 +15,11 @@ void NavigatorParameters::validate() const {
   switching.validate();
   control.validate();
   lost.validate();
+  progress.validate();
+  if (!(min_image_information >= 0.0)) {
+    throw InputError("navigator.min_image_information: expected a value >= 0, got " +
+                     std::to_string(min_image_information));
+  }
   if (switch_iterations < 1) {
     throw InputError("navigator.switch_iterations: expected at least 1, got " +
                      std::to_string(switch_iterations));
@@ -31,6 +36,8 @@ const char* to_string(NavigatorState state) {
       return "localizing";
     case NavigatorState::kNavigating:
       return "navigating";
+    case NavigatorState::kBlind:
+      return "blind";
     case NavigatorState::kLost:
       return "lost";
     case NavigatorState::kFinished:
@@ -40,11 +47,12 @@ const char* to_string(NavigatorState state) {
 }
 
 Navigator::Navigator(std::unique_ptr<ImageComparator> comparator, const CameraIntrinsics& camera,
-                     const NavigatorParameters& parameters)
+                     const NavigatorParameters& parameters, std::vector<KeyImageOdometry> taught)
     : parameters_(parameters),
       camera_(camera),
       comparator_(std::move(comparator)),
-      lost_guard_(parameters.lost) {
+      lost_guard_(parameters.lost),
+      taught_(std::move(taught)) {
   parameters_.validate();
   camera_.validate();
   if (!comparator_)
@@ -53,6 +61,21 @@ Navigator::Navigator(std::unique_ptr<ImageComparator> comparator, const CameraIn
   if (key_count_ < 2) {
     throw InputError("navigator: the memory needs at least two key images, got " +
                      std::to_string(key_count_));
+  }
+  if (!taught_.empty() && taught_.size() != key_count_) {
+    throw std::invalid_argument("Navigator: odometry for " + std::to_string(taught_.size()) +
+                                " key images, the memory has " + std::to_string(key_count_));
+  }
+  if (!parameters_.progress.enabled)
+    taught_.clear();
+  if (uses_odometry()) {
+    // Registrations of a key image not seen lately start from its neighbour's by the taught
+    // turn between them (a registration of the two key images can sit on a false maximum).
+    const PathProgress path(taught_, parameters_.progress);
+    std::vector<double> headings;
+    for (std::size_t k = 0; k < key_count_; ++k)
+      headings.push_back(path.key_heading_rad(k));
+    comparator_->set_reference_headings(headings);
   }
 }
 
@@ -96,20 +119,32 @@ std::unique_ptr<ImageComparator> mi_comparator_for(
   return comparator;
 }
 
+std::vector<KeyImageOdometry> taught_odometry(const KeyImageMap& map) {
+  std::vector<KeyImageOdometry> taught;
+  if (map.has_odometry()) {
+    for (const KeyImage& key : map.key_images)
+      taught.push_back(*key.odometry);
+  }
+  return taught;
+}
+
 }  // namespace
 
 Navigator::Navigator(const KeyImageMap& map, const NavigatorParameters& parameters)
-    : Navigator(mi_comparator_for(map, parameters, {}), map.camera, parameters) {}
+    : Navigator(mi_comparator_for(map, parameters, {}), map.camera, parameters,
+                taught_odometry(map)) {}
 
 Navigator::Navigator(const KeyImageMap& map, const NavigatorParameters& parameters,
                      const std::vector<std::shared_ptr<const PreparedKeyImage>>& prepared)
-    : Navigator(mi_comparator_for(map, parameters, prepared), map.camera, parameters) {}
+    : Navigator(mi_comparator_for(map, parameters, prepared), map.camera, parameters,
+                taught_odometry(map)) {}
 
 Navigator::~Navigator() = default;
 Navigator::Navigator(Navigator&&) noexcept = default;
 Navigator& Navigator::operator=(Navigator&&) noexcept = default;
 
-NavigationCommand Navigator::localize(NavigationCommand command) {
+NavigationCommand Navigator::localize(NavigationCommand command,
+                                      const std::optional<OdometryPose>& odometry) {
   InitialLocalization found = localize_initially(*comparator_);
   // At the end of a closed memory: the end is also the start, and the repeat goes round.
   if (found.next + 1 == key_count_ && key_count_ > 2 && parameters_.closed_memory_nmi > 0.0) {
@@ -120,6 +155,14 @@ NavigationCommand Navigator::localize(NavigationCommand command) {
     }
   }
   switcher_.emplace(parameters_.switching, key_count_, found.previous);
+  if (uses_odometry() && odometry) {
+    progress_.emplace(taught_, parameters_.progress);
+    // The closed memory restarts at its beginning; otherwise the best match fixes the distance.
+    const std::size_t at = found.previous == 0 && found.best + 1 == key_count_ ? 0 : found.best;
+    progress_->start(std::clamp(at, found.previous, found.next), *odometry);
+    command.distance_m = progress_->distance_m();
+    command.blind_m = 0.0;
+  }
   state_ = NavigatorState::kLocalizing;
   command.state = state_;
   command.previous = static_cast<int>(found.previous);
@@ -136,7 +179,8 @@ NavigationCommand Navigator::localize(NavigationCommand command) {
   return command;  // zero velocity: the robot starts moving on the next frame
 }
 
-NavigationCommand Navigator::step(const cv::Mat& image, double time_s) {
+NavigationCommand Navigator::step(const cv::Mat& image, double time_s,
+                                  const std::optional<OdometryPose>& odometry) {
   if (image.empty() || image.type() != CV_8UC1 || image.cols != camera_.width ||
       image.rows != camera_.height) {
     throw InputError("navigator: expected an 8-bit gray image of " + std::to_string(camera_.width) +
@@ -147,6 +191,9 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s) {
                      std::to_string(time_s) + " s");
   }
   last_time_s_ = time_s;
+  if (switcher_ && uses_odometry() && progress_.has_value() != odometry.has_value()) {
+    throw InputError("navigator: odometry came on some frames only");
+  }
 
   NavigationCommand command;
   command.time_s = time_s;
@@ -158,7 +205,9 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s) {
   }
   comparator_->set_current(image);
   if (!switcher_)
-    return localize(std::move(command));
+    return localize(std::move(command), odometry);
+  if (progress_)
+    return step_with_odometry(std::move(command), *odometry);
 
   // Successive localization (section II.E): coarse registration to I_N and I_NN.
   const std::size_t next = switcher_->next();
@@ -222,6 +271,151 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s) {
   command.v_mps = velocity.v_mps;
   command.omega_radps = velocity.omega_radps;
   command.turning = velocity.turning;
+  return command;
+}
+
+NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
+                                                const OdometryPose& odometry) {
+  PathProgress& progress = *progress_;
+  if (key_information_.empty()) {
+    for (std::size_t k = 0; k < key_count_; ++k)
+      key_information_.push_back(comparator_->reference_information(k));
+  }
+  // A key image guides while it carries information and is not behind the robot: past its
+  // place, the view is a part of it seen closer (parallax and zoom bias the registration).
+  const auto ahead = [&](std::size_t k) {
+    return progress.distance_m() <=
+           progress.key_distance_m(k) + parameters_.progress.switch_window_m;
+  };
+  const auto usable = [&](std::optional<std::size_t> k) {
+    return k && key_information_[*k] >= parameters_.min_image_information && ahead(*k);
+  };
+  // Where the memory's own images say nothing (a blank end wall, a last key image far behind),
+  // the teach had only its odometry too: driving on it there is not blind.
+  const auto guides = [&](std::optional<std::size_t> k) {
+    return k && key_information_[*k] >= parameters_.progress.min_key_information && ahead(*k);
+  };
+  progress.advance(odometry, guides(switcher_->next()) || guides(switcher_->next_next()));
+
+  // Coarse registration to I_N and I_NN, as in step().
+  const auto [to_next, to_next_next] = comparator_->compare_pair(
+      switcher_->next(), switcher_->next_next(), RegistrationMode::kCoarse);
+  command.mi_next = to_next.mi;
+  command.nmi_next = to_next.nmi;
+  if (to_next_next) {
+    command.mi_next_next = to_next_next->mi;
+    command.nmi_next_next = to_next_next->nmi;
+  }
+  const double best_nmi = std::max(to_next.nmi, to_next_next ? to_next_next->nmi : to_next.nmi);
+  // MI(I_a, I_a): what the current image can say at all.
+  const double information = to_next.nmi > 0.0 ? to_next.mi / to_next.nmi : 0.0;
+  const bool informative = information >= parameters_.min_image_information &&
+                           best_nmi >= parameters_.progress.confident_nmi;
+
+  // Switching within the odometry's bounds; the appearance has no say on a frame that says
+  // nothing, nor while lost.
+  SwitchBounds bounds;
+  bounds.may_pass =
+      informative && state_ != NavigatorState::kLost && progress.may_pass(switcher_->next());
+  bounds.must_pass = progress.must_pass(switcher_->next());
+  const SwitchDecision decision = switcher_->update(to_next, to_next_next, bounds);
+  if (decision == SwitchDecision::kEnd) {
+    state_ = NavigatorState::kFinished;
+    command.state = state_;
+    command.previous = static_cast<int>(switcher_->previous());
+    command.next = static_cast<int>(switcher_->next());
+    command.distance_m = progress.distance_m();
+    return command;
+  }
+  if (decision != SwitchDecision::kKeep) {
+    command.switched = true;
+    if (decision != SwitchDecision::kSwitchOdometry)
+      progress.on_switch(switcher_->next());
+    command.mi_next = command.mi_next_next;
+    command.nmi_next = command.nmi_next_next;
+    command.mi_next_next = NavigationCommand::kNan;
+    command.nmi_next_next = NavigationCommand::kNan;
+  }
+  command.previous = static_cast<int>(switcher_->previous());
+  command.next = static_cast<int>(switcher_->next());
+  const std::optional<std::size_t> target_nn = switcher_->next_next();
+  if (target_nn)
+    command.next_next = static_cast<int>(*target_nn);
+
+  // The heading measured by each key image's MI maximum: its taught heading less the step to it.
+  const auto [d_next, d_next_next] =
+      comparator_->omega_derivatives_pair(switcher_->next(), target_nn);
+  const ControlParameters& control = parameters_.control;
+  const auto measure = [&](const OmegaDerivatives& d, std::size_t key,
+                           double& step_out) -> std::optional<double> {
+    if (!has_maximum(d))
+      return std::nullopt;
+    step_out = newton_step(d);
+    if (!usable(key))
+      return std::nullopt;
+    const double heading = progress.key_heading_rad(key) - step_out;
+    if (!progress.plausible(heading)) {
+      // A false maximum: the next registration starts where the odometry expects the true one.
+      comparator_->expect_step(key,
+                               progress.key_heading_rad(key) - progress.predicted_heading_rad());
+      return std::nullopt;
+    }
+    return heading;
+  };
+  const std::optional<double> by_next = measure(d_next, switcher_->next(), command.step_next_rad);
+  std::optional<double> by_next_next;
+  if (d_next_next && control.h2 > 0.0)
+    by_next_next = measure(*d_next_next, *target_nn, command.step_next_next_rad);
+  // Two headings that disagree: one of them is on a false maximum; I_N, the nearer, is kept.
+  if (by_next && by_next_next &&
+      std::abs(*by_next - *by_next_next) > parameters_.progress.heading_gate_rad)
+    by_next_next.reset();
+  double measured = 0.0;
+  double weights = 0.0;
+  if (by_next) {
+    measured += control.h1 * *by_next;
+    weights += control.h1;
+  }
+  if (by_next_next) {
+    measured += control.h2 * *by_next_next;
+    weights += control.h2;
+  }
+  const bool confident = informative && weights > 0.0;
+  if (confident)
+    progress.correct(measured / weights);
+  good_frames_ = confident ? good_frames_ + 1 : 0;
+
+  // State: confident frames navigate; without them the robot drives on blind for a bounded
+  // distance, then stops until the images recover.
+  const bool was_lost = state_ == NavigatorState::kLost;
+  if (was_lost) {
+    if (good_frames_ >= parameters_.lost.recover_frames) {
+      switcher_->reset_evidence();
+      state_ = NavigatorState::kNavigating;
+    }
+  } else if (confident) {
+    state_ = NavigatorState::kNavigating;
+  } else {
+    state_ = progress.blind_m() <= parameters_.progress.blind_distance_m ? NavigatorState::kBlind
+                                                                         : NavigatorState::kLost;
+  }
+  command.state = state_;
+  command.distance_m = progress.distance_m();
+  command.blind_m = progress.blind_m();
+  const double heading_error = progress.reference_heading_rad() - progress.heading_rad();
+  command.heading_error_rad = heading_error;
+  if (state_ == NavigatorState::kLost)
+    return command;  // zero velocity
+
+  // ω: the taught turn rate at this distance plus λ times the heading error (eq. 26 with the
+  // heading taken from the memory's taught headings rather than from I_N's alone).
+  const double feedback = control.lambda * heading_error;
+  command.turning = std::abs(progress.curvature_ahead_per_m()) * control.speed_mps >
+                        control.turn_omega_threshold_radps ||
+                    std::abs(feedback) > control.turn_omega_threshold_radps;
+  command.v_mps = command.turning ? control.turn_speed_mps : control.speed_mps;
+  const double omega = command.v_mps * progress.curvature_per_m() + feedback;
+  command.omega_radps = std::clamp(omega, -control.max_omega_radps, control.max_omega_radps);
   return command;
 }
 

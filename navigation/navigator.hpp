@@ -11,9 +11,11 @@
 #include "navigation/control/lost_guard.hpp"
 #include "navigation/control/omega_law.hpp"
 #include "navigation/localization/key_image_switching.hpp"
+#include "navigation/localization/path_progress.hpp"
 #include "navigation/memory/image_comparator.hpp"
 #include "navigation/memory/key_image_map.hpp"
 #include "navigation/memory/mi_comparator.hpp"
+#include "navigation/odometry.hpp"
 
 namespace minav::navigation {
 
@@ -22,6 +24,11 @@ struct NavigatorParameters {
   SwitchingParameters switching;
   ControlParameters control;
   LostParameters lost;
+  ProgressParameters progress;
+  /// A frame says nothing when its own information MI(I_a, I_a) (nats, at the map's bins) is
+  /// below this: a flat, black or saturated view (an addition to the paper); a key image below it
+  /// leaves the robot to its odometry where it was taken.
+  double min_image_information = 0.005;
   /// Pyramid level of the ω derivatives (see MiComparatorOptions::omega_level); the map
   /// constructor only. Bins and registration levels come from the map.
   int omega_level = MiComparatorOptions::kCoarsestLevel;
@@ -44,11 +51,15 @@ struct NavigatorParameters {
 enum class NavigatorState {
   kLocalizing,  ///< This frame ran the initial localization; the robot waits.
   kNavigating,  ///< Following the memory.
-  kLost,        ///< No usable MI maximum for several frames: stopped until the images recover.
-  kFinished,    ///< Reached the last key image: stopped for good.
+  /// The images say nothing (or only false maxima): driving on the taught headings and the
+  /// odometry, for a bounded distance (ProgressParameters::blind_distance_m).
+  kBlind,
+  kLost,      ///< No usable MI maximum for too long: stopped until the images recover.
+  kFinished,  ///< Reached the last key image: stopped for good.
 };
 
-/// Name of a state as written in logs and files ("localizing", "navigating", "lost", "finished").
+/// Name of a state as written in logs and files ("localizing", "navigating", "blind", "lost",
+/// "finished").
 [[nodiscard]] const char* to_string(NavigatorState state);
 
 /// The answer to one camera frame.
@@ -75,6 +86,12 @@ struct NavigationCommand {
   double step_next_next_rad = kNan;
   /// Registered M̂I with every key image; filled on the frame of the initial localization only.
   std::vector<double> localization_mi;
+  /// With odometry (PathProgress): the estimated distance along the taught path, the heading
+  /// error to the taught heading there (taught - estimated, rad, positive = the path is to the
+  /// left), and the distance driven since the last confident frame. NaN without.
+  double distance_m = kNan;
+  double heading_error_rad = kNan;
+  double blind_m = kNan;
 };
 
 /// The navigation stack: one call per camera frame, image in, velocity command out (sections
@@ -83,6 +100,16 @@ struct NavigationCommand {
 /// rule, and commands ω by eq. (26) and a constant v reduced in turns. When no usable MI maximum
 /// is seen for a few frames it stops ("lost") and resumes when the images recover; at the end of
 /// the memory it stops ("finished").
+///
+/// With odometry (a map holding the teach's, frames coming with the robot's, and
+/// ProgressParameters::enabled) it also tracks its distance along the taught path: switching is
+/// bounded by it, the run ends when appearance says so near the last key image or when the
+/// odometry has passed it, and ω is the taught turn rate at that distance plus λ times the
+/// heading error, the heading measured by the registrations (θ_k - step_k) on confident frames
+/// and predicted by odometry otherwise. A frame is confident when its image carries
+/// information, one of I_N, I_NN matches it (normalized M̂I at least the lost floor) with a
+/// maximum, and that maximum's heading agrees with the prediction. Without a confident frame it
+/// drives on ("blind") for a bounded distance, then stops ("lost").
 class Navigator {
  public:
   /// Navigates the given map with the MI comparator (navigation/mi and navigation/registration).
@@ -94,23 +121,31 @@ class Navigator {
             const std::vector<std::shared_ptr<const PreparedKeyImage>>& prepared);
 
   /// Navigates with any comparator that already holds the key images as references 0..n-1
-  /// (at least two); `camera` is the size every frame must have.
+  /// (at least two); `camera` is the size every frame must have; `taught`: the teach's odometry
+  /// at each key image, or none.
   Navigator(std::unique_ptr<ImageComparator> comparator, const CameraIntrinsics& camera,
-            const NavigatorParameters& parameters);
+            const NavigatorParameters& parameters, std::vector<KeyImageOdometry> taught = {});
 
   ~Navigator();
   Navigator(Navigator&&) noexcept;
   Navigator& operator=(Navigator&&) noexcept;
 
-  /// Processes one camera frame (8-bit gray, camera-sized; time not decreasing). Throws
+  /// Processes one camera frame (8-bit gray, camera-sized; time not decreasing) with the robot's
+  /// odometry then, when it has one (give it on every frame or on none). Throws
   /// minav::InputError for an image of the wrong type or size or a time going back.
-  NavigationCommand step(const cv::Mat& image, double time_s);
+  NavigationCommand step(const cv::Mat& image, double time_s,
+                         const std::optional<OdometryPose>& odometry = std::nullopt);
+
+  /// Whether the navigator uses odometry (the map has the teach's and it is enabled).
+  [[nodiscard]] bool uses_odometry() const { return taught_.size() == key_count_; }
 
   [[nodiscard]] NavigatorState state() const { return state_; }
   [[nodiscard]] std::size_t key_count() const { return key_count_; }
 
  private:
-  NavigationCommand localize(NavigationCommand command);
+  NavigationCommand localize(NavigationCommand command,
+                             const std::optional<OdometryPose>& odometry);
+  NavigationCommand step_with_odometry(NavigationCommand command, const OdometryPose& odometry);
 
   NavigatorParameters parameters_;
   CameraIntrinsics camera_;
@@ -119,6 +154,10 @@ class Navigator {
   NavigatorState state_ = NavigatorState::kLocalizing;
   std::optional<KeyImageSwitcher> switcher_;
   LostGuard lost_guard_;
+  std::vector<KeyImageOdometry> taught_;
+  std::optional<PathProgress> progress_;
+  std::vector<double> key_information_;  // MI(I_k, I_k) of each key image, with odometry
+  int good_frames_ = 0;  // confident frames in a row (recovery from lost, with odometry)
   std::optional<double> last_time_s_;
 };
 

@@ -21,5 +21,4 @@ repeat:
   walkers:
     - {waypoints: [[29.5, 0.65], [0.5, 0.65]], speed_mps: 1.0, loop: false, start_time_s: 60}
     - {waypoints: [[0.5, -0.65], [29.5, -0.65]], speed_mps: 0.8, loop: false, start_time_s: 100}
-navigation: {zoom_in_switching: true}
 pass: {max_lateral_drift_m: 0.07, rms_lateral_drift_m: 0.05, reach_end: true, end_tolerance_m: 0.3}

@@ -32,6 +32,8 @@ const char* to_string(RunEventKind kind) {
       return "switch";
     case RunEventKind::kLost:
       return "lost";
+    case RunEventKind::kBlind:
+      return "blind";
     case RunEventKind::kRecovered:
       return "recovered";
     case RunEventKind::kCollision:
@@ -40,6 +42,8 @@ const char* to_string(RunEventKind kind) {
       return "end";
     case RunEventKind::kWarning:
       return "warning";
+    case RunEventKind::kFault:
+      return "fault";
   }
   return "end";
 }
@@ -199,12 +203,13 @@ void write_navigation_csv(const std::filesystem::path& file,
                           const std::vector<NavigationFrame>& frames) {
   std::ostringstream out;
   out << "t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,step_n_rad,step_nn_rad,v_mps,"
-         "omega_radps\n";
+         "omega_radps,distance_m,heading_error_rad,blind_m\n";
   for (const NavigationFrame& f : frames) {
     out << cell(f.t_s) << ',' << f.frame << ',' << internal::csv_text(f.state) << ',' << f.key_p
         << ',' << f.key_n << ',' << f.key_nn << ',' << cell(f.mi_n) << ',' << cell(f.nmi_n) << ','
         << cell(f.mi_nn) << ',' << cell(f.nmi_nn) << ',' << cell(f.step_n_rad) << ','
-        << cell(f.step_nn_rad) << ',' << cell(f.v_mps) << ',' << cell(f.omega_radps) << '\n';
+        << cell(f.step_nn_rad) << ',' << cell(f.v_mps) << ',' << cell(f.omega_radps) << ','
+        << cell(f.distance_m) << ',' << cell(f.heading_error_rad) << ',' << cell(f.blind_m) << '\n';
   }
   write_text(file, out.str(), "navigation log");
 }

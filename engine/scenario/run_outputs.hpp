@@ -82,10 +82,13 @@ enum class RunEventKind {
   kLocalized,  ///< repeat: initial localization chose key_p, key_n (mi_p, mi_n: their MI)
   kSwitch,     ///< repeat: switched; the new key_p, key_n, key_nn (detail: the criterion)
   kLost,       ///< repeat: the navigator reports being lost
-  kRecovered,  ///< repeat: no longer lost
+  kBlind,      ///< repeat: the images say nothing; driving on the taught headings and odometry
+  kRecovered,  ///< repeat: navigating again after being blind or lost
   kCollision,  ///< teach or repeat: the robot touched something (detail: what)
   kEnd,        ///< end of a phase (detail: finished | timeout | collision | lost)
   kWarning,    ///< the run may not mean what it should (detail: what was seen, likely causes)
+  kFault,      ///< repeat: a camera fault's first frame, or its first frame after it (detail:
+               ///< blackout start | blackout end | blackout (frozen) start | ... end)
 };
 [[nodiscard]] const char* to_string(RunEventKind kind);
 
@@ -127,7 +130,7 @@ struct LocalizationScore {
 struct NavigationFrame {
   double t_s = 0.0;
   int frame = 0;
-  std::string state;  ///< "localizing", "navigating", "lost" or "finished".
+  std::string state;  ///< "localizing", "navigating", "blind", "lost" or "finished".
   int key_p = -1;
   int key_n = -1;
   int key_nn = -1;
@@ -139,6 +142,12 @@ struct NavigationFrame {
   double step_nn_rad = kNoValue;  ///< ... of I_NN.
   double v_mps = 0.0;             ///< Commanded forward velocity.
   double omega_radps = 0.0;
+  /// With odometry: the estimated distance along the taught path, the heading error to the
+  /// taught heading there (rad, positive = the path is to the left) and the distance driven
+  /// since the last confident frame; empty without.
+  double distance_m = kNoValue;
+  double heading_error_rad = kNoValue;
+  double blind_m = kNoValue;
 };
 
 /// A walker's ground-truth position during the repeat (walkers.csv).

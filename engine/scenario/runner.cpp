@@ -252,6 +252,7 @@ struct SimulatedWorld {
 struct TeachFramePose {
   double t_s = 0.0;
   StampedPose robot;
+  Pose2D odometry;
 };
 
 // The teach's camera frames, from the thread that steps its physics (the driver follows ground
@@ -375,6 +376,64 @@ struct DueOutput {
   ControllerOutput output;
 };
 
+// The repeat's camera faults (repeat.faults): the frame the controller receives in place of each
+// rendered one, and an event at the first frame of each fault and at its first frame after it.
+class CameraFaults {
+ public:
+  explicit CameraFaults(const std::vector<FaultConfig>& faults)
+      : faults_(faults),
+        active_(faults.size(), 0),
+        keep_previous_(std::any_of(faults.begin(), faults.end(),
+                                   [](const FaultConfig& f) { return f.frozen; })) {}
+
+  // The frame handed on for `image`, captured as `frame` at `t_s` (valid until the next call).
+  const cv::Mat& apply(const cv::Mat& image, int frame, double t_s, std::vector<RunEvent>& events) {
+    if (faults_.empty())
+      return image;
+    std::vector<char> now(faults_.size(), 0);
+    for (std::size_t i = 0; i < faults_.size(); ++i) {
+      const FaultConfig& f = faults_[i];
+      now[i] = f.start_s <= t_s && t_s < f.start_s + f.duration_s;
+      if (active_[i] && !now[i])
+        events.push_back(event(f, frame, t_s, "end"));
+    }
+    const FaultConfig* current = nullptr;
+    for (std::size_t i = 0; i < faults_.size(); ++i) {
+      if (!now[i])
+        continue;
+      current = &faults_[i];
+      if (!active_[i]) {
+        events.push_back(event(*current, frame, t_s, "start"));
+        if (current->frozen && !previous_.empty())
+          previous_.copyTo(held_);
+        else
+          held_ = cv::Mat::zeros(image.size(), image.type());
+      }
+    }
+    active_ = std::move(now);
+    if (keep_previous_)
+      image.copyTo(previous_);
+    return current != nullptr ? held_ : image;
+  }
+
+ private:
+  static RunEvent event(const FaultConfig& f, int frame, double t_s, const char* edge) {
+    RunEvent e;
+    e.t_s = t_s;
+    e.phase = RunPhase::kRepeat;
+    e.kind = RunEventKind::kFault;
+    e.frame = frame;
+    e.detail = std::string(to_string(f.type)) + (f.frozen ? " (frozen) " : " ") + edge;
+    return e;
+  }
+
+  const std::vector<FaultConfig>& faults_;
+  std::vector<char> active_;  // per fault: active at the previous frame
+  bool keep_previous_;        // a frozen fault needs the frame before it
+  cv::Mat previous_;          // the previous rendered frame
+  cv::Mat held_;              // what the active fault hands on
+};
+
 }  // namespace
 
 PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt19937_64& rng,
@@ -416,7 +475,7 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
       while (end_reason.empty() && !queue.cancelled()) {
         recorder.record_pose(physics);
         if (camera_clock.is_frame_step(physics.step_count())) {
-          queue.push({physics.time_s(), physics.ground_truth()});
+          queue.push({physics.time_s(), physics.ground_truth(), physics.odometry()});
           ++frames;
         }
         const DriveCommand command =
@@ -452,7 +511,7 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
       result.images.add(*image, sim.frame_exposure);
       {
         ScopedTimer timer(result.profile.client_s);
-        sink.on_teach_frame(result.frames, frame.t_s, *image, frame.robot);
+        sink.on_teach_frame(result.frames, frame.t_s, *image, frame.robot, frame.odometry);
       }
       ++result.frames;
       if (progress)
@@ -499,6 +558,7 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
   const int delay = scenario.repeat.command_delay_frames;
   std::deque<DueOutput> due;   // outputs in frame order, each waiting for its frame
   double lost_since_s = -1.0;  // < 0: not lost
+  CameraFaults faults(scenario.repeat.faults);
   std::string end_reason;
   // Applies the output due at `frame`, if any; returns why the phase ends ("" to go on).
   const auto apply_due = [&](PhysicsWorld& physics, int frame) -> std::string {
@@ -544,11 +604,13 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
           sim.settle_exposure(t, physics.ground_truth());
         image = &sim.render(t, physics.ground_truth());
       }
+      // The statistics are those of what the controller receives.
+      image = &faults.apply(*image, frame, t, result.events);
       result.images.add(*image, sim.frame_exposure);
       ControllerOutput output;
       {
         ScopedTimer timer(result.profile.client_s);
-        output = controller.on_frame(frame, t, *image);
+        output = controller.on_frame(frame, t, *image, physics.odometry());
       }
       ++result.frames;
       if (progress)

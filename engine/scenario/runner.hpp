@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/io/tum.hpp"
+#include "engine/physics/odometry.hpp"
 #include "engine/scenario/frame_stats.hpp"
 #include "engine/scenario/run_outputs.hpp"
 #include "engine/scenario/scenario.hpp"
@@ -27,9 +28,10 @@ class TeachFrameSink {
  public:
   virtual ~TeachFrameSink() = default;
   /// `gray` is the camera image (8-bit, camera-sized; valid only during the call), `robot` the
-  /// ground-truth pose of the robot base when it was taken.
-  virtual void on_teach_frame(int frame, double t_s, const cv::Mat& gray,
-                              const StampedPose& robot) = 0;
+  /// ground-truth pose of the robot base when it was taken, `odometry` the robot's wheel
+  /// odometry then (what a real robot knows: dead reckoning from where the phase started).
+  virtual void on_teach_frame(int frame, double t_s, const cv::Mat& gray, const StampedPose& robot,
+                              const Pose2D& odometry) = 0;
 };
 
 /// What a controller answers to one repeat camera frame.
@@ -44,7 +46,10 @@ struct ControllerOutput {
 class RepeatController {
  public:
   virtual ~RepeatController() = default;
-  virtual ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray) = 0;
+  /// `odometry`: the robot's wheel odometry when the frame was taken (dead reckoning from the
+  /// pose where the repeat started; a controller should only use its changes).
+  virtual ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray,
+                                    const Pose2D& odometry) = 0;
 };
 
 /// What one simulated phase produced.
@@ -112,7 +117,8 @@ class SimulationScene {
 /// lighting; every camera frame (repeat.camera_rate_hz) goes to `controller`, whose command
 /// takes effect repeat.command_delay_frames frames later (0: at once) and is held until the next
 /// command does. Ends when the controller finishes, on timeout, on a collision, or
-/// when the controller has been lost for repeat.lost_timeout_s.
+/// when the controller has been lost for repeat.lost_timeout_s. During a fault of repeat.faults
+/// the controller receives the faulty frame instead (and a `fault` event marks each interval).
 [[nodiscard]] PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
                                      std::mt19937_64& rng, const ProgressCallback& progress = {});
 /// The same in a scene built from `scenario` (see run_teach).

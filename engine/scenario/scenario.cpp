@@ -28,6 +28,7 @@ NavigationConfig paper_navigation() {
   paper.h1 = 0.7;
   paper.h2 = 0.3;
   paper.switch_iterations = 4;
+  paper.odometry = false;
   return paper;
 }
 
@@ -37,6 +38,14 @@ const char* to_string(ExposureMode mode) {
 
 const char* to_string(WorldUpAxis axis) {
   return axis == WorldUpAxis::kZ ? "z" : "y";
+}
+
+const char* to_string(FaultType type) {
+  switch (type) {
+    case FaultType::kBlackout:
+      return "blackout";
+  }
+  return "blackout";
 }
 
 Pose2Config teach_start_pose(const TeachConfig& teach) {

@@ -90,6 +90,20 @@ struct StartOffsetConfig {
   bool operator==(const StartOffsetConfig&) const = default;
 };
 
+/// The kind of a camera fault.
+enum class FaultType { kBlackout };
+
+/// A camera fault of the repeat: while it is active (start_s <= capture time < start_s +
+/// duration_s) the controller receives a corrupted frame instead of the rendered one.
+struct FaultConfig {
+  FaultType type = FaultType::kBlackout;
+  double start_s = 0.0;     ///< Repeat time at which the fault begins.
+  double duration_s = 1.0;  ///< How long it lasts.
+  /// blackout: the last frame captured before the fault instead of black (black if none).
+  bool frozen = false;
+  bool operator==(const FaultConfig&) const = default;
+};
+
 /// The repeat phase: the navigation stack drives the robot from `start` along the memory.
 struct RepeatConfig {
   Pose2Config start;                  ///< Start pose; default: the taught start and heading.
@@ -103,6 +117,7 @@ struct RepeatConfig {
   double lost_timeout_s = 10.0;       ///< The run ends (failed) when lost this long.
   int command_delay_frames = 0;       ///< Frames from a frame's capture to its command acting.
   std::vector<WalkerConfig> walkers;  ///< People walking during the repeat.
+  std::vector<FaultConfig> faults;    ///< Camera faults during the repeat.
   bool operator==(const RepeatConfig&) const = default;
 };
 
@@ -132,6 +147,9 @@ struct NavigationConfig {
   double turn_omega_radps = 0.1;  ///< |omega| above which the robot slows to turn_speed_mps.
   /// Order I_N and I_NN by their zoom-compensated MI when switching (see the README).
   bool zoom_in_switching = false;
+  /// Use the robot's odometry as well as appearance: progress along the memory, the taught turn
+  /// rates, driving through frames that say nothing (paper: appearance only).
+  bool odometry = true;
   MappingConfig mapping;
   bool operator==(const NavigationConfig&) const = default;
 };
@@ -216,6 +234,8 @@ struct Scenario {
 [[nodiscard]] const char* to_string(ExposureMode mode);
 /// The name of an up axis as written in scenario files ("y", "z").
 [[nodiscard]] const char* to_string(WorldUpAxis axis);
+/// The name of a fault type as written in scenario files ("blackout").
+[[nodiscard]] const char* to_string(FaultType type);
 
 /// The pose where the teach phase starts: the first waypoint, heading to the second.
 [[nodiscard]] Pose2Config teach_start_pose(const TeachConfig& teach);

@@ -98,6 +98,31 @@ struct Validator {
       require(!s.repeat.walkers[i].waypoints.empty(), p, "expected at least 1 waypoint");
       distinct_points(s.repeat.walkers[i].waypoints, p);
     }
+    // Two blackouts at once would leave the frame they hand on undefined.
+    const std::vector<FaultConfig>& faults = s.repeat.faults;
+    const auto interval = [](const FaultConfig& f) {
+      std::string text = "[";
+      text += format_number(f.start_s);
+      text += ", ";
+      text += format_number(f.start_s + f.duration_s);
+      text += ") s";
+      return text;
+    };
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        const bool overlap = faults[i].start_s < faults[j].start_s + faults[j].duration_s &&
+                             faults[j].start_s < faults[i].start_s + faults[i].duration_s;
+        if (!overlap)
+          continue;
+        std::string what = interval(faults[i]);
+        what += " overlaps repeat.faults.";
+        what += std::to_string(j);
+        what += " ";
+        what += interval(faults[j]);
+        what += " (expected blackouts that do not overlap)";
+        require(false, "repeat.faults." + std::to_string(i) + ".start_s", what);
+      }
+    }
     require_pair(
         s.pass.rms_lateral_drift_m <= s.pass.max_lateral_drift_m, "pass.rms_lateral_drift_m",
         "pass.max_lateral_drift_m",

@@ -239,6 +239,13 @@ void apply_navigation_preset(NavigationConfig& n, const std::map<std::string, st
   fill("h1", n.h1, paper.h1);
   fill("h2", n.h2, paper.h2);
   fill("switch_iterations", n.switch_iterations, paper.switch_iterations);
+  fill("odometry", n.odometry, paper.odometry);
+}
+
+void read_leaf(const YAML::Node& node, FaultType& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  if (!read_named(node, out, {FaultType::kBlackout}))
+    fail(ctx, node, path, "expected one of blackout, got " + describe_node(node));
 }
 
 void read_leaf(const YAML::Node& node, WorldUpAxis& out, const Spec&, const std::string& path,

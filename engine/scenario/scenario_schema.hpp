@@ -192,6 +192,32 @@ struct Schema<WalkerConfig> {
 };
 
 template <>
+struct Schema<FaultConfig> {
+  static constexpr bool kIsMapping = true;
+  template <class V, class F>
+  static void describe(V& v, F& f) {
+    v.field("type", f.type,
+            doc("blackout: the controller receives black frames (or, frozen, the last frame "
+                "before the fault)")
+                .needed());
+    v.field("start_s", f.start_s,
+            doc("repeat time at which the fault begins [s]")
+                .needed()
+                .non_negative()
+                .at_most(kMaxSimTimeS));
+    v.field("duration_s", f.duration_s,
+            doc("how long it lasts: active while start_s <= capture time < start_s + duration_s "
+                "[s]")
+                .needed()
+                .positive()
+                .at_most(kMaxSimTimeS));
+    v.field("frozen", f.frozen,
+            doc("blackout: the last frame captured before the fault instead of black (black if "
+                "there was none)"));
+  }
+};
+
+template <>
 struct Schema<StartOffsetConfig> {
   static constexpr bool kIsMapping = true;
   template <class V, class O>
@@ -236,6 +262,8 @@ struct Schema<RepeatConfig> {
                 .at_least(0)
                 .at_most(10));
     v.field("walkers", r.walkers, doc("people walking during the repeat (list)"));
+    v.field("faults", r.faults,
+            doc("camera faults during the repeat (list; blackouts may not overlap)"));
   }
 };
 
@@ -279,6 +307,10 @@ struct Schema<NavigationConfig> {
     v.field("zoom_in_switching", n.zoom_in_switching,
             doc("order I_N and I_NN by their zoom-compensated MI when switching (long "
                 "corridors whose far end fills the view)"));
+    v.field("odometry", n.odometry,
+            doc("use the odometry as well as appearance: distance along the memory bounds "
+                "switching and ends the run, the taught turn rates feed the omega law, frames "
+                "that say nothing are driven through for a bounded distance (paper: false)"));
     v.field("mapping", n.mapping, doc("key-image selection thresholds"));
   }
 };

@@ -84,6 +84,9 @@ void write_value(YAML::Emitter& out, ExposureMode v) {
 void write_value(YAML::Emitter& out, NavigationPreset v) {
   out << to_string(v);
 }
+void write_value(YAML::Emitter& out, FaultType v) {
+  out << to_string(v);
+}
 void write_value(YAML::Emitter& out, const Point2& p) {
   out << YAML::Flow << YAML::BeginSeq << format_number(p.x) << format_number(p.y) << YAML::EndSeq;
 }
@@ -167,6 +170,9 @@ std::string type_name(ExposureMode) {
 std::string type_name(NavigationPreset) {
   return "none | paper";
 }
+std::string type_name(FaultType) {
+  return "blackout";
+}
 std::string type_name(const std::array<double, 3>&) {
   return "[x, y, z]";
 }
@@ -199,6 +205,9 @@ std::string default_text(ExposureMode v) {
   return to_string(v);
 }
 std::string default_text(NavigationPreset v) {
+  return to_string(v);
+}
+std::string default_text(FaultType v) {
   return to_string(v);
 }
 std::string default_text(const std::array<double, 3>& a) {

@@ -1,4 +1,5 @@
 # Sources of navigation/localization/ (target_sources(minav_navigation PRIVATE ...)).
 target_sources(minav_navigation PRIVATE
   initial_localization.cpp
-  key_image_switching.cpp)
+  key_image_switching.cpp
+  path_progress.cpp)

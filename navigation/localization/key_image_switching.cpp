@@ -93,8 +93,16 @@ bool KeyImageSwitcher::track_peak(const Comparison& c, double drop_fraction,
 }
 
 SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
-                                        const std::optional<Comparison>& to_next_next) {
+                                        const std::optional<Comparison>& to_next_next,
+                                        const SwitchBounds& bounds) {
   const double eps = parameters_.epsilon;
+  if (bounds.must_pass) {
+    if (!next_next())
+      return SwitchDecision::kEnd;
+    ++previous_;
+    reset_evidence();
+    return SwitchDecision::kSwitchOdometry;
+  }
   if (!next_next()) {
     // End of the memory: I_N is the last image of the learning sequence. Stop once past it.
     const bool dropped = track_peak(to_next, parameters_.end_mi_drop_fraction,
@@ -103,7 +111,8 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
                         to_next.mi < (1.0 - parameters_.end_mi_fall_fraction) * next_peak_mi_;
     const bool lost_sight = !(to_next.nmi >= eps);
     end_count_ = (dropped || fallen || lost_sight) ? end_count_ + 1 : 0;
-    return end_count_ >= parameters_.hold_frames ? SwitchDecision::kEnd : SwitchDecision::kKeep;
+    return end_count_ >= parameters_.hold_frames && bounds.may_pass ? SwitchDecision::kEnd
+                                                                    : SwitchDecision::kKeep;
   }
   if (!to_next_next)
     throw std::invalid_argument("KeyImageSwitcher: I_NN exists but was not given");
@@ -122,7 +131,7 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   } else {
     switch_count_ = 0;
   }
-  if (switch_count_ < parameters_.hold_frames)
+  if (switch_count_ < parameters_.hold_frames || !bounds.may_pass)
     return SwitchDecision::kKeep;
 
   // I_N becomes I_P, I_NN becomes I_N.

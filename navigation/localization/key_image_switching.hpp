@@ -52,11 +52,19 @@ struct SwitchingParameters {
 
 /// What the switching rule decided on one frame.
 enum class SwitchDecision {
-  kKeep,           ///< I_N stays the target.
-  kSwitchMi,       ///< M̂I(I_a, I_NN) > M̂I(I_a, I_N) held: I_N becomes I_P, I_NN becomes I_N.
-  kSwitchBothLow,  ///< Both normalized MI below ε held: the same switch.
-  kSwitchPassed,   ///< M̂I(I_a, I_N) fell below its maximum (I_N passed): the same switch.
-  kEnd,            ///< I_N is the last key image and the robot has reached it: stop.
+  kKeep,            ///< I_N stays the target.
+  kSwitchMi,        ///< M̂I(I_a, I_NN) > M̂I(I_a, I_N) held: I_N becomes I_P, I_NN becomes I_N.
+  kSwitchBothLow,   ///< Both normalized MI below ε held: the same switch.
+  kSwitchPassed,    ///< M̂I(I_a, I_N) fell below its maximum (I_N passed): the same switch.
+  kSwitchOdometry,  ///< The odometry has driven past I_N (SwitchBounds::must_pass).
+  kEnd,             ///< I_N is the last key image and the robot has reached it: stop.
+};
+
+/// What the odometry allows on one frame (PathProgress); the default allows anything and forces
+/// nothing, the paper's rules alone.
+struct SwitchBounds {
+  bool may_pass = true;    ///< The appearance may switch past I_N (or end at the last one).
+  bool must_pass = false;  ///< Past I_N by odometry: switch (or end) whatever the images say.
 };
 
 /// Key-image switching along the memory (section II.E): holds (I_P, I_N) and applies, once per
@@ -77,8 +85,9 @@ class KeyImageSwitcher {
   [[nodiscard]] std::optional<std::size_t> next_next() const;
 
   /// Applies the rules to this frame's registrations: to I_N, and to I_NN when it exists
-  /// (ignored otherwise). Updates (I_P, I_N) on a switch.
-  SwitchDecision update(const Comparison& to_next, const std::optional<Comparison>& to_next_next);
+  /// (ignored otherwise), within the odometry's bounds. Updates (I_P, I_N) on a switch.
+  SwitchDecision update(const Comparison& to_next, const std::optional<Comparison>& to_next_next,
+                        const SwitchBounds& bounds = {});
 
   /// Forgets the partial evidence (consecutive-frame counts, running maximum), e.g. after the
   /// navigator was lost.

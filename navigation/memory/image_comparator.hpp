@@ -71,6 +71,25 @@ class ImageComparator {
   /// is left as it was.
   [[nodiscard]] virtual Comparison compare_references(std::size_t a, std::size_t b) = 0;
 
+  /// The heading (rad, positive = left) at which each reference was taken, from odometry, one
+  /// per reference in order: a comparator may start the registration of a reference it has not
+  /// registered lately from the neighbour's by their heading difference instead of by
+  /// registering the two. The default ignores it.
+  virtual void set_reference_headings(const std::vector<double>& heading_rad) { (void)heading_rad; }
+
+  /// The next registration to reference k should start from a heading step of `step_rad` (the
+  /// camera turned by it would see the reference; positive = left) rather than from where the
+  /// last one ended: that one was found on a false maximum. The default ignores it.
+  virtual void expect_step(std::size_t k, double step_rad) {
+    (void)k;
+    (void)step_rad;
+  }
+
+  /// MI(I_k, I_k) of reference k (nats): what it can say at all (near 0: a flat view).
+  [[nodiscard]] virtual double reference_information(std::size_t k) {
+    return compare_references(k, k).mi;
+  }
+
   /// MI and its derivatives with respect to ω between the current image and `reference`.
   [[nodiscard]] virtual OmegaDerivatives omega_derivatives(std::size_t reference) = 0;
 

@@ -32,6 +32,16 @@ std::vector<std::size_t> KeyImageMap::key_frames() const {
   return frames;
 }
 
+bool KeyImageMap::has_odometry() const {
+  if (key_images.empty())
+    return false;
+  for (const KeyImage& key : key_images) {
+    if (!key.odometry)
+      return false;
+  }
+  return true;
+}
+
 void KeyImageMap::validate() const {
   parameters.validate();
   camera.validate();
@@ -57,6 +67,21 @@ void KeyImageMap::validate() const {
     if (k > 0 && key.source_frame <= key_images[k - 1].source_frame) {
       throw InputError(where + ": source_frame " + std::to_string(key.source_frame) +
                        " does not follow " + std::to_string(key_images[k - 1].source_frame));
+    }
+    if (key.odometry.has_value() != key_images.front().odometry.has_value()) {
+      throw InputError(where + ": expected odometry on every key image or on none");
+    }
+    if (key.odometry) {
+      const KeyImageOdometry& o = *key.odometry;
+      if (!std::isfinite(o.distance_m) || !std::isfinite(o.pose.x_m) ||
+          !std::isfinite(o.pose.y_m) || !std::isfinite(o.pose.yaw_rad) || o.distance_m < 0.0) {
+        throw InputError(where + ".odometry: expected finite values and a distance >= 0");
+      }
+      if (k > 0 && o.distance_m < key_images[k - 1].odometry->distance_m) {
+        throw InputError(where + ".odometry.distance_m: " + std::to_string(o.distance_m) +
+                         " is below the previous key image's " +
+                         std::to_string(key_images[k - 1].odometry->distance_m));
+      }
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "navigation/camera_intrinsics.hpp"
+#include "navigation/odometry.hpp"
 
 namespace minav::navigation {
 
@@ -49,6 +50,10 @@ struct KeyImage {
   cv::Mat image;
   std::size_t source_frame = 0;      ///< 0-based index in the learning sequence.
   std::optional<KeyImagePose> pose;  ///< Known in simulation, absent on recorded sequences.
+  /// The teach's odometry at this key image, when the learning sequence came with it (every
+  /// key image of a map has it or none). The navigator bounds its progress along the memory by
+  /// it and steers with the taught headings.
+  std::optional<KeyImageOdometry> odometry;
 };
 
 /// The visual memory: key images in the order of the learned path (section II.C). The first key
@@ -62,8 +67,12 @@ struct KeyImageMap {
   /// Source frame index of each key image.
   [[nodiscard]] std::vector<std::size_t> key_frames() const;
 
+  /// True when every key image has the teach's odometry.
+  [[nodiscard]] bool has_odometry() const;
+
   /// Throws minav::InputError when the map is not usable: fewer than two key images, images not
-  /// 8-bit gray or not camera-sized, source frames not strictly increasing or out of range.
+  /// 8-bit gray or not camera-sized, source frames not strictly increasing or out of range,
+  /// odometry on some key images only or with distances decreasing.
   void validate() const;
 };
 

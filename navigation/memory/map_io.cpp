@@ -108,6 +108,16 @@ KeyImagePose read_pose(const Reader& r, const YAML::Node& node, const std::strin
   return p;
 }
 
+KeyImageOdometry read_odometry(const Reader& r, const YAML::Node& node, const std::string& path) {
+  r.expect_keys(node, path, {"distance_m", "x_m", "y_m", "yaw_rad"});
+  KeyImageOdometry o;
+  o.distance_m = r.get<double>(node, path, "distance_m");
+  o.pose.x_m = r.get<double>(node, path, "x_m");
+  o.pose.y_m = r.get<double>(node, path, "y_m");
+  o.pose.yaw_rad = r.get<double>(node, path, "yaw_rad");
+  return o;
+}
+
 }  // namespace
 
 void save_map(const KeyImageMap& map, const std::filesystem::path& folder) {
@@ -161,6 +171,15 @@ void save_map(const KeyImageMap& map, const std::filesystem::path& folder) {
       out << YAML::Key << "qy" << YAML::Value << exact(p.qy);
       out << YAML::Key << "qz" << YAML::Value << exact(p.qz);
       out << YAML::Key << "qw" << YAML::Value << exact(p.qw);
+      out << YAML::EndMap;
+    }
+    if (key.odometry) {
+      const KeyImageOdometry& o = *key.odometry;
+      out << YAML::Key << "odometry" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "distance_m" << YAML::Value << exact(o.distance_m);
+      out << YAML::Key << "x_m" << YAML::Value << exact(o.pose.x_m);
+      out << YAML::Key << "y_m" << YAML::Value << exact(o.pose.y_m);
+      out << YAML::Key << "yaw_rad" << YAML::Value << exact(o.pose.yaw_rad);
       out << YAML::EndMap;
     }
     out << YAML::EndMap;
@@ -265,7 +284,7 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
   for (std::size_t k = 0; k < keys.size(); ++k) {
     const YAML::Node node = keys[k];
     const std::string path = "key_images[" + std::to_string(k) + "]";
-    r.expect_keys(node, path, {"file", "source_frame"}, {"pose"});
+    r.expect_keys(node, path, {"file", "source_frame"}, {"pose", "odometry"});
     KeyImage key;
     const std::string name = r.get<std::string>(node, path, "file");
     const std::filesystem::path image_path = folder / name;
@@ -282,6 +301,8 @@ KeyImageMap load_map(const std::filesystem::path& folder) {
     key.source_frame = r.get<std::size_t>(node, path, "source_frame");
     if (node["pose"])
       key.pose = read_pose(r, node["pose"], path + ".pose");
+    if (node["odometry"])
+      key.odometry = read_odometry(r, node["odometry"], path + ".odometry");
     map.key_images.push_back(std::move(key));
   }
   try {

@@ -329,6 +329,29 @@ Comparison MiComparator::compare_references(std::size_t a, std::size_t b) {
                        RegistrationMode::kFine);
 }
 
+void MiComparator::set_reference_headings(const std::vector<double>& heading_rad) {
+  if (heading_rad.size() != keys_.size()) {
+    throw std::invalid_argument("MiComparator: " + std::to_string(heading_rad.size()) +
+                                " headings for " + std::to_string(keys_.size()) + " references");
+  }
+  // Key k seen from key k - 1's place: the camera turned by their heading difference, and a
+  // camera turned left sees its content moved right.
+  for (std::size_t k = 1; k < keys_.size(); ++k)
+    keys_[k].relative =
+        Translation{-camera_.fx * std::tan(heading_rad[k] - heading_rad[k - 1]), 0.0};
+}
+
+void MiComparator::expect_step(std::size_t k, double step_rad) {
+  Key& key = keys_.at(k);
+  // A camera turned left by the step sees the key: the key is the current content moved right.
+  key.last = Translation{camera_.fx * std::tan(step_rad), key.last ? key.last->ty : 0.0};
+  key.registered_frame = frame_;
+}
+
+double MiComparator::reference_information(std::size_t k) {
+  return self_mutual_information(keys_.at(k).prepared->image, options_.bins);
+}
+
 OmegaDerivatives MiComparator::omega_derivatives(std::size_t reference) {
   if (current_.empty())
     throw std::logic_error("MiComparator: derivatives before set_current");

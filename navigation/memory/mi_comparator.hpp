@@ -164,6 +164,9 @@ class MiComparator final : public ImageComparator {
   void set_current(const cv::Mat& image) override;
   [[nodiscard]] Comparison compare(std::size_t reference, RegistrationMode mode) override;
   [[nodiscard]] Comparison compare_references(std::size_t a, std::size_t b) override;
+  [[nodiscard]] double reference_information(std::size_t k) override;
+  void set_reference_headings(const std::vector<double>& heading_rad) override;
+  void expect_step(std::size_t k, double step_rad) override;
   [[nodiscard]] OmegaDerivatives omega_derivatives(std::size_t reference) override;
   [[nodiscard]] std::pair<Comparison, std::optional<Comparison>> compare_pair(
       std::size_t a, std::optional<std::size_t> b, RegistrationMode mode) override;

@@ -3,6 +3,7 @@ add_subdirectory(registration)
 add_subdirectory(memory)
 add_subdirectory(localization)
 add_subdirectory(control)
-minav_add_test(navigation_navigator_test SOURCES navigator_test.cpp LIBS minav_navigation)
+minav_add_test(navigation_navigator_test SOURCES navigator_test.cpp navigator_odometry_test.cpp
+  LIBS minav_navigation)
 minav_add_test(navigation_navigator_panorama_test SOURCES navigator_panorama_test.cpp
   LIBS minav_navigation opencv_imgcodecs)

@@ -238,6 +238,13 @@ add_test(NAME worldgen.family_ci
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/family_generate)
 set_tests_properties(worldgen.family_ci PROPERTIES LABELS worldgen TIMEOUT 600)
 
+# The generated family with the default navigation: its sweep's rule holds, and a camera black
+# for 5 s on a straight and at a turn of three worlds ends in no collision.
+add_test(NAME worldgen.family_ci_runs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/family_ci_runs.sh $<TARGET_FILE:minav>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/family_ci_runs)
+set_tests_properties(worldgen.family_ci_runs PROPERTIES LABELS worldgen TIMEOUT 1200)
+
 # The field reference in docs/ is the loader's own table.
 add_test(NAME docs.scenario_fields
   COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DDOC=${PROJECT_SOURCE_DIR}/docs/scenarios.md

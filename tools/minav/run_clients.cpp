@@ -36,6 +36,8 @@ const char* selection_detail(navigation::SelectionReason reason) {
       return "mi";
     case navigation::SelectionReason::kLargeTransform:
       return "shift";
+    case navigation::SelectionReason::kOdometryTurn:
+      return "turn";
     case navigation::SelectionReason::kLast:
       return "last";
     case navigation::SelectionReason::kNone:
@@ -72,6 +74,7 @@ navigation::NavigatorParameters navigator_parameters(const engine::Scenario& sce
   parameters.control.turn_omega_threshold_radps = nav.turn_omega_radps;
   parameters.switch_iterations = nav.switch_iterations;
   parameters.zoom_in_switching = nav.zoom_in_switching;
+  parameters.progress.enabled = nav.odometry;
   parameters.closed_memory_nmi = nav.mapping.min_normalized_mi;
   parameters.validate();
   return parameters;
@@ -93,6 +96,7 @@ MappingSink::MappingSink(const engine::Scenario& scenario)
       comparator_(std::make_unique<navigation::MiComparator>(camera_,
                                                              mapping_comparator_options(scenario))),
       selector_(std::in_place, mapping_parameters(scenario), camera_, *comparator_),
+      use_odometry_(scenario.navigation.odometry),
       worker_([this] { work(); }) {}
 
 MappingSink::~MappingSink() {
@@ -106,7 +110,7 @@ MappingSink::~MappingSink() {
 }
 
 void MappingSink::on_teach_frame(int frame, double t_s, const cv::Mat& gray,
-                                 const engine::StampedPose& robot) {
+                                 const engine::StampedPose& robot, const engine::Pose2D& odometry) {
   if (!selector_)
     throw std::logic_error("MappingSink: a teach frame after finish");
   const auto start = std::chrono::steady_clock::now();
@@ -121,6 +125,8 @@ void MappingSink::on_teach_frame(int frame, double t_s, const cv::Mat& gray,
   f.pose.qy = robot.orientation.y();
   f.pose.qz = robot.orientation.z();
   f.pose.qw = robot.orientation.w();
+  if (use_odometry_)
+    f.odometry = navigation::OdometryPose{odometry.x_m, odometry.y_m, odometry.yaw_rad};
   frame_times_s_.push_back(t_s);
   {
     std::unique_lock lock(mutex_);
@@ -178,10 +184,11 @@ void MappingSink::select(const std::vector<Frame>& frames) {
   std::vector<bool> keys;
   if (frames.size() == 2) {
     const auto [a, b] =
-        selector_->add_frames(frames[0].gray, frames[0].pose, frames[1].gray, frames[1].pose);
+        selector_->add_frames(frames[0].gray, frames[0].pose, frames[1].gray, frames[1].pose,
+                              frames[0].odometry, frames[1].odometry);
     keys = {a, b};
   } else {
-    keys = {selector_->add_frame(frames[0].gray, frames[0].pose)};
+    keys = {selector_->add_frame(frames[0].gray, frames[0].pose, frames[0].odometry)};
   }
   const std::vector<navigation::SelectionRecord>& records = selector_->records();
   int key = static_cast<int>(comparator_->reference_count()) -
@@ -245,8 +252,10 @@ NavigatorController::NavigatorController(
     const std::vector<std::shared_ptr<const navigation::PreparedKeyImage>>& prepared)
     : navigator_(map, navigator_parameters(scenario), prepared) {}
 
-engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s, const cv::Mat& gray) {
-  const navigation::NavigationCommand command = navigator_.step(gray, t_s);
+engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s, const cv::Mat& gray,
+                                                       const engine::Pose2D& odometry) {
+  const navigation::NavigationCommand command = navigator_.step(
+      gray, t_s, navigation::OdometryPose{odometry.x_m, odometry.y_m, odometry.yaw_rad});
 
   engine::RunEvent event;
   event.t_s = t_s;
@@ -274,8 +283,14 @@ engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s, co
     events_.push_back(event);
   }
   const bool lost = command.state == NavigatorState::kLost;
-  if (lost != (last_state_ == NavigatorState::kLost)) {
-    event.kind = lost ? engine::RunEventKind::kLost : engine::RunEventKind::kRecovered;
+  const auto troubled = [](NavigatorState s) {
+    return s == NavigatorState::kLost || s == NavigatorState::kBlind;
+  };
+  if (command.state != last_state_ && troubled(command.state)) {
+    event.kind = lost ? engine::RunEventKind::kLost : engine::RunEventKind::kBlind;
+    events_.push_back(event);
+  } else if (command.state == NavigatorState::kNavigating && troubled(last_state_)) {
+    event.kind = engine::RunEventKind::kRecovered;
     events_.push_back(event);
   }
   last_state_ = command.state;
@@ -295,6 +310,9 @@ engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s, co
   record.step_nn_rad = command.step_next_next_rad;
   record.v_mps = command.v_mps;
   record.omega_radps = command.omega_radps;
+  record.distance_m = command.distance_m;
+  record.heading_error_rad = command.heading_error_rad;
+  record.blind_m = command.blind_m;
   frames_.push_back(std::move(record));
 
   engine::ControllerOutput output;

@@ -43,8 +43,8 @@ class MappingSink final : public engine::TeachFrameSink {
   MappingSink(const MappingSink&) = delete;
   MappingSink& operator=(const MappingSink&) = delete;
 
-  void on_teach_frame(int frame, double t_s, const cv::Mat& gray,
-                      const engine::StampedPose& robot) override;
+  void on_teach_frame(int frame, double t_s, const cv::Mat& gray, const engine::StampedPose& robot,
+                      const engine::Pose2D& odometry) override;
 
   /// Waits for the queued frames, ends the sequence and returns the memory (the last frame
   /// becomes a key image). Rethrows what the selection threw on a frame (e.g. InputError). The
@@ -72,6 +72,7 @@ class MappingSink final : public engine::TeachFrameSink {
     double t_s = 0.0;
     cv::Mat gray;
     navigation::KeyImagePose pose;
+    std::optional<navigation::OdometryPose> odometry;
   };
   void work();
   void select(const std::vector<Frame>& frames);
@@ -82,6 +83,7 @@ class MappingSink final : public engine::TeachFrameSink {
   std::vector<std::shared_ptr<const navigation::PreparedKeyImage>> prepared_;
   std::vector<engine::RunEvent> events_;
   std::vector<double> frame_times_s_;
+  bool use_odometry_ = true;  // navigation.odometry: the map keeps the teach's odometry
   double wait_time_s_ = 0.0;
   double busy_time_s_ = 0.0;
 
@@ -103,7 +105,8 @@ class NavigatorController final : public engine::RepeatController {
       const navigation::KeyImageMap& map, const engine::Scenario& scenario,
       const std::vector<std::shared_ptr<const navigation::PreparedKeyImage>>& prepared = {});
 
-  engine::ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray) override;
+  engine::ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray,
+                                    const engine::Pose2D& odometry) override;
 
   [[nodiscard]] const std::vector<engine::RunEvent>& events() const { return events_; }
   /// One record per camera frame (navigation.csv).

@@ -122,11 +122,13 @@ TEST(RunCsv, OtherTablesHaveTheirDocumentedHeaders) {
   f.nmi_n = 0.75;
   f.v_mps = 0.08;
   f.omega_radps = -0.125;
+  f.distance_m = 1.5;
+  f.blind_m = 0.25;
   write_navigation_csv(dir / "navigation.csv", {f});
   EXPECT_EQ(slurp(dir / "navigation.csv"),
             "t_s,frame,state,key_p,key_n,key_nn,mi_n,nmi_n,mi_nn,nmi_nn,step_n_rad,step_nn_rad,"
-            "v_mps,omega_radps\n"
-            "0.4,2,navigating,0,1,2,0.5,0.75,,,,,0.08,-0.125\n");
+            "v_mps,omega_radps,distance_m,heading_error_rad,blind_m\n"
+            "0.4,2,navigating,0,1,2,0.5,0.75,,,,,0.08,-0.125,1.5,,0.25\n");
   write_walkers_csv(dir / "walkers.csv", {{0.2, 1, 3.0, -0.5}});
   EXPECT_EQ(slurp(dir / "walkers.csv"), "t_s,walker,x_m,y_m\n0.2,1,3,-0.5\n");
   write_drift_csv(dir / "drift.csv", {{0.1, 0.3, 0.25, -0.0625}});

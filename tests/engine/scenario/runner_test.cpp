@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@ namespace {
 using namespace minav::engine;
 
 // The room at a small camera: the loop, not the images, is under test.
-Scenario room_scenario(int delay_frames) {
+Scenario room_scenario(int delay_frames, const std::string& faults = "[]") {
   const std::string text = std::string("name: loop\nworld: ") + MINAV_SOURCE_DIR +
                            "/worlds/room/room.glb\n"
                            "camera: {width: 64, height: 48}\n"
@@ -27,7 +28,7 @@ Scenario room_scenario(int delay_frames) {
                            "  timeout_s: 30\n"
                            "  lost_timeout_s: 1.0\n"
                            "  command_delay_frames: " +
-                           std::to_string(delay_frames) + "\n";
+                           std::to_string(delay_frames) + "\n  faults: " + faults + "\n";
   return parse_scenario(text, "loop.yaml", MINAV_SOURCE_DIR);
 }
 
@@ -44,7 +45,7 @@ ControllerOutput script(int frame, int finish) {
 class ScriptedController : public RepeatController {
  public:
   explicit ScriptedController(int finish, int shift = 0) : finish_(finish), shift_(shift) {}
-  ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray) override {
+  ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray, const Pose2D&) override {
     frames.push_back(frame);
     times.push_back(t_s);
     EXPECT_EQ(gray.cols, 64);
@@ -126,7 +127,7 @@ TEST(RepeatLoop, LostForTooLongEndsTheRunWithTheDelay) {
   // from frame 5 on ends it once it has been lost for a second of capture time, plus the delay.
   class LostController : public RepeatController {
    public:
-    ControllerOutput on_frame(int frame, double, const cv::Mat&) override {
+    ControllerOutput on_frame(int frame, double, const cv::Mat&, const Pose2D&) override {
       ControllerOutput out;
       out.command = {0.1, 0.0};
       out.lost = frame >= 5;
@@ -142,6 +143,97 @@ TEST(RepeatLoop, LostForTooLongEndsTheRunWithTheDelay) {
   EXPECT_NEAR(b.timing.sim_time_s, 2.2, 1e-9);  // its verdict acts on frame 11
   EXPECT_EQ(a.lost_frames, 6);
   EXPECT_EQ(b.lost_frames, 6);
+}
+
+// Keeps a copy of every frame it receives; drives as the script says, whatever it sees.
+class RecordingController : public RepeatController {
+ public:
+  ControllerOutput on_frame(int frame, double, const cv::Mat& gray, const Pose2D&) override {
+    images.push_back(gray.clone());
+    return script(frame, /*finish=*/9);
+  }
+  std::vector<cv::Mat> images;
+};
+
+bool same_image(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a != b) == 0;
+}
+
+std::vector<RunEvent> fault_events(const PhaseResult& r) {
+  std::vector<RunEvent> events;
+  for (const RunEvent& e : r.events) {
+    if (e.kind == RunEventKind::kFault)
+      events.push_back(e);
+  }
+  return events;
+}
+
+TEST(RepeatFaults, ABlackoutHandsBlackFramesInItsInterval) {
+  // Frames every 0.2 s: a blackout over [0.5, 1.1) s covers frames 3, 4 and 5. The script drives
+  // the same whatever the controller sees, so the other frames are those of a run without it.
+  RecordingController clean, faulty;
+  const PhaseResult a = repeat_with(room_scenario(0), clean);
+  const PhaseResult b =
+      repeat_with(room_scenario(0, "[{type: blackout, start_s: 0.5, duration_s: 0.6}]"), faulty);
+  ASSERT_EQ(clean.images.size(), 10u);
+  ASSERT_EQ(faulty.images.size(), 10u);
+  for (std::size_t k = 0; k < faulty.images.size(); ++k) {
+    SCOPED_TRACE("frame " + std::to_string(k));
+    ASSERT_EQ(faulty.images[k].size(), cv::Size(64, 48));
+    if (k >= 3 && k <= 5) {
+      EXPECT_EQ(cv::countNonZero(faulty.images[k]), 0);
+    } else {
+      EXPECT_GT(cv::countNonZero(faulty.images[k]), 0);
+      EXPECT_TRUE(same_image(faulty.images[k], clean.images[k]));
+    }
+  }
+  // The frame statistics are those of what the controller received.
+  EXPECT_LT(a.images.black_sum, 0.5);
+  EXPECT_NEAR(b.images.black_sum - a.images.black_sum, 3.0, 0.5);
+  // events.csv shows the interval: its first frame and the first frame after it.
+  EXPECT_TRUE(fault_events(a).empty());
+  const std::vector<RunEvent> events = fault_events(b);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].frame, 3);
+  EXPECT_NEAR(events[0].t_s, 0.6, 1e-9);
+  EXPECT_EQ(events[0].detail, "blackout start");
+  EXPECT_EQ(events[1].frame, 6);
+  EXPECT_NEAR(events[1].t_s, 1.2, 1e-9);
+  EXPECT_EQ(events[1].detail, "blackout end");
+  EXPECT_EQ(std::string(to_string(events[0].kind)), "fault");
+  // The trajectory is the clean run's, bit for bit.
+  ASSERT_EQ(a.ground_truth.size(), b.ground_truth.size());
+  for (std::size_t i = 0; i < a.ground_truth.size(); ++i)
+    EXPECT_EQ(a.ground_truth[i].position_m, b.ground_truth[i].position_m) << i;
+}
+
+TEST(RepeatFaults, AFrozenBlackoutRepeatsTheFrameBeforeIt) {
+  // Frozen over [0.5, 1.1) s: frames 3 to 5 are frame 2 again. One from the start has no frame
+  // before it and is black.
+  RecordingController clean, frozen;
+  (void)repeat_with(room_scenario(0), clean);
+  const PhaseResult b =
+      repeat_with(room_scenario(0,
+                                "[{type: blackout, start_s: 0, duration_s: 0.1, frozen: true}, "
+                                "{type: blackout, start_s: 0.5, duration_s: 0.6, frozen: true}]"),
+                  frozen);
+  ASSERT_EQ(clean.images.size(), 10u);
+  ASSERT_EQ(frozen.images.size(), 10u);
+  EXPECT_EQ(cv::countNonZero(frozen.images[0]), 0);
+  for (std::size_t k = 1; k < frozen.images.size(); ++k) {
+    SCOPED_TRACE("frame " + std::to_string(k));
+    const std::size_t expected = k >= 3 && k <= 5 ? 2 : k;
+    EXPECT_TRUE(same_image(frozen.images[k], clean.images[expected]));
+  }
+  EXPECT_FALSE(same_image(clean.images[2], clean.images[4]));  // the robot moved meanwhile
+  const std::vector<RunEvent> events = fault_events(b);
+  ASSERT_EQ(events.size(), 4u);
+  EXPECT_EQ(events[0].frame, 0);
+  EXPECT_EQ(events[0].detail, "blackout (frozen) start");
+  EXPECT_EQ(events[1].frame, 1);
+  EXPECT_EQ(events[1].detail, "blackout (frozen) end");
+  EXPECT_EQ(events[2].frame, 3);
+  EXPECT_EQ(events[3].frame, 6);
 }
 
 }  // namespace

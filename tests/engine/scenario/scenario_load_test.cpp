@@ -119,7 +119,7 @@ TEST(ScenarioLoad, UnknownKeyNamesLineColumnSectionAndKnownKeys) {
             "scenarios/room.yaml:6:3: unknown key 'sped_mps' in repeat (expected one of: start, "
             "start_offset, "
             "speed_mps, turn_speed_mps, camera_rate_hz, lighting, emissive_scale, timeout_s, "
-            "lost_timeout_s, command_delay_frames, walkers)");
+            "lost_timeout_s, command_delay_frames, walkers, faults)");
 }
 
 TEST(ScenarioLoad, UnknownKeyAtTopLevelAndInListItems) {
@@ -262,6 +262,75 @@ TEST(ScenarioLoad, DuplicateKeysAndSyntaxErrorsAreReported) {
       std::string::npos)
       << error_of(deep);
   EXPECT_EQ(error_of(""), "scenarios/room.yaml: scenario: expected a mapping, got nothing");
+}
+
+// kMinimal with two faults in repeat, on lines 9 and 10.
+std::string with_faults(const std::string& first, const std::string& second) {
+  std::string faults = "  faults:\n";
+  faults += "    - {" + first + "}\n";
+  faults += "    - {" + second + "}\n";
+  return replace(kMinimal, "pass: {", faults + "pass: {");
+}
+
+const char* const kBlackout = "type: blackout, start_s: 2, duration_s: 1.5";
+const char* const kFrozen = "type: blackout, start_s: 5, duration_s: 0.5, frozen: true";
+
+TEST(ScenarioFaults, AListOfBlackoutsLoadsAndRoundTrips) {
+  EXPECT_TRUE(
+      parse_scenario(kMinimal, "scenarios/room.yaml", "/base/scenarios").repeat.faults.empty());
+  const Scenario s =
+      parse_scenario(with_faults(kBlackout, kFrozen), "scenarios/room.yaml", "/base/scenarios");
+  ASSERT_EQ(s.repeat.faults.size(), 2u);
+  EXPECT_EQ(s.repeat.faults[0].type, minav::engine::FaultType::kBlackout);
+  EXPECT_EQ(s.repeat.faults[0].start_s, 2.0);
+  EXPECT_EQ(s.repeat.faults[0].duration_s, 1.5);
+  EXPECT_FALSE(s.repeat.faults[0].frozen);  // default
+  EXPECT_EQ(s.repeat.faults[1].start_s, 5.0);
+  EXPECT_TRUE(s.repeat.faults[1].frozen);
+  const std::string text = minav::engine::resolved_scenario_yaml(s);
+  EXPECT_NE(text.find("faults:"), std::string::npos) << text;
+  EXPECT_EQ(parse_scenario(text, "resolved.yaml", "/elsewhere"), s) << text;
+  // Overrides set the list whole or one item's field.
+  const Scenario o = parse_scenario(
+      kMinimal, "scenarios/room.yaml", "/base/scenarios",
+      {parse_override("repeat.faults=[{type: blackout, start_s: 0, duration_s: 0.4}]"),
+       parse_override("repeat.faults.0.frozen=true")});
+  ASSERT_EQ(o.repeat.faults.size(), 1u);
+  EXPECT_EQ(o.repeat.faults[0].start_s, 0.0);
+  EXPECT_EQ(o.repeat.faults[0].duration_s, 0.4);
+  EXPECT_TRUE(o.repeat.faults[0].frozen);
+  // Faults that only touch do not overlap.
+  EXPECT_EQ(error_of(with_faults(kBlackout, "type: blackout, start_s: 3.5, duration_s: 1")),
+            "(no error)");
+}
+
+TEST(ScenarioFaults, BadFaultsNameTheirKeyPath) {
+  EXPECT_EQ(error_of(with_faults("type: fog, start_s: 2, duration_s: 1.5", kFrozen)),
+            "scenarios/room.yaml:9:14: repeat.faults.0.type: expected one of blackout, got 'fog'");
+  EXPECT_EQ(error_of(with_faults(kBlackout, "type: blackout, start: 5, duration_s: 0.5")),
+            "scenarios/room.yaml:10:24: unknown key 'start' in repeat.faults.1 (expected one of: "
+            "type, start_s, duration_s, frozen)");
+  EXPECT_EQ(error_of(with_faults("type: blackout, start_s: -1, duration_s: 1.5", kFrozen)),
+            "scenarios/room.yaml:9:33: repeat.faults.0.start_s: -1 is out of range (expected >= 0 "
+            "and <= 86400)");
+  EXPECT_EQ(error_of(with_faults(kBlackout, "type: blackout, start_s: 5, duration_s: 0")),
+            "scenarios/room.yaml:10:48: repeat.faults.1.duration_s: 0 is out of range (expected > "
+            "0 and <= 86400)");
+  EXPECT_EQ(
+      error_of(with_faults(kBlackout, "type: blackout, start_s: 5, duration_s: 1, frozen: yes")),
+      "scenarios/room.yaml:10:59: repeat.faults.1.frozen: expected true or false, got 'yes'");
+  EXPECT_EQ(error_of(with_faults(kBlackout, "type: blackout, start_s: 5")),
+            "scenarios/room.yaml:10:7: missing required key 'duration_s' in repeat.faults.1");
+  EXPECT_EQ(error_of(with_faults(kBlackout, "type: blackout, start_s: 3, duration_s: 1")),
+            "scenarios/room.yaml:10:24: repeat.faults.1.start_s: [3, 4) s overlaps "
+            "repeat.faults.0 [2, 3.5) s (expected blackouts that do not overlap)");
+  EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.faults=blackout")}),
+            "--set repeat.faults: expected a list, got 'blackout'");
+  EXPECT_EQ(error_of(kMinimal,
+                     {parse_override("repeat.faults=[{type: smoke, start_s: 1, duration_s: 1}]")}),
+            "--set repeat.faults: repeat.faults.0.type: expected one of blackout, got 'smoke'");
+  EXPECT_EQ(error_of(with_faults(kBlackout, kFrozen), {parse_override("repeat.faults.1.type=x")}),
+            "--set repeat.faults.1.type: expected one of blackout, got 'x'");
 }
 
 TEST(ScenarioOverrides, ApplyAfterTheFileInOrder) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "engine/scenario/scenario_io.hpp"
 #include "engine/sweep/sweep_spec.hpp"
 #include "engine/sweep/sweep_tasks.hpp"
 
@@ -191,7 +192,7 @@ TEST(SweepTasks, EveryTaskIsCheckedBeforeAnyRuns) {
             (kBase / "s.yaml").string() +
                 ":3:27: unknown key 'lightning' in repeat (expected one of: start, start_offset, "
                 "speed_mps, turn_speed_mps, camera_rate_hz, lighting, emissive_scale, timeout_s, "
-                "lost_timeout_s, command_delay_frames, walkers) (in the sweep's task " +
+                "lost_timeout_s, command_delay_frames, walkers, faults) (in the sweep's task " +
                 (kSource / "scenarios/room.yaml").string() + ", repeat.lightning=0.3)");
   EXPECT_NE(expand_error_of(head + "grid: {repeat.lighting: [0.3, dark]}\n")
                 .find("s.yaml:3:31: repeat.lighting: expected a number"),
@@ -202,6 +203,36 @@ TEST(SweepTasks, EveryTaskIsCheckedBeforeAnyRuns) {
                             "set: {repeat.walkers.0.speed_mps: 0.5}\n")
                 .find("'0' is not an item of repeat.walkers (it has 0 items)"),
             std::string::npos);
+}
+
+TEST(SweepTasks, AGridSetsWholeListsOfFaults) {
+  const std::string head =
+      "name: s\nscenarios: [../scenarios/room.yaml]\n"
+      "grid:\n"
+      "  repeat.faults:\n"
+      "    - []\n"
+      "    - [{type: blackout, start_s: 10, duration_s: 2}]\n";
+  const SweepManifest m = expand_sweep(
+      parse_sweep(head + "    - [{type: blackout, start_s: 10, duration_s: 2, frozen: true}]\n",
+                  (kBase / "s.yaml").string(), kBase));
+  ASSERT_EQ(m.tasks.size(), 3u);
+  EXPECT_EQ(m.tasks[0].overrides.at(0).second, "[]");
+  const auto faults_of = [](const minav::engine::SweepTask& task) {
+    return minav::engine::parse_scenario(task.resolved_yaml, "task.yaml", kBase).repeat.faults;
+  };
+  EXPECT_TRUE(faults_of(m.tasks[0]).empty());
+  ASSERT_EQ(faults_of(m.tasks[1]).size(), 1u);
+  EXPECT_EQ(faults_of(m.tasks[1])[0].start_s, 10.0);
+  EXPECT_FALSE(faults_of(m.tasks[1])[0].frozen);
+  ASSERT_EQ(faults_of(m.tasks[2]).size(), 1u);
+  EXPECT_TRUE(faults_of(m.tasks[2])[0].frozen);
+  EXPECT_NE(m.tasks[1].id, m.tasks[2].id);
+  // A fault the scenario loader refuses stops the sweep at its value.
+  const std::string err =
+      expand_error_of(head + "    - [{type: fog, start_s: 10, duration_s: 2}]\n");
+  EXPECT_NE(err.find("s.yaml:7:7: repeat.faults.0.type: expected one of blackout, got 'fog'"),
+            std::string::npos)
+      << err;
 }
 
 TEST(SweepTasks, RelativePathsOfOverridesStartAtTheSweepFile) {

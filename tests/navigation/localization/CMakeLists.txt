@@ -1,4 +1,4 @@
 minav_add_test(navigation_localization_test
-  SOURCES initial_localization_test.cpp key_image_switching_test.cpp
+  SOURCES initial_localization_test.cpp key_image_switching_test.cpp path_progress_test.cpp
   LIBS minav_navigation)
 minav_add_test(navigation_localization_panorama_test SOURCES panorama_localization_test.cpp LIBS minav_navigation opencv_imgcodecs)

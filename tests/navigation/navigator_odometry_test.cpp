@@ -1,0 +1,206 @@
+// The navigator with odometry (PathProgress): the same fake scene as navigator_test.cpp, the
+// robot's odometry integrated from the commands it obeys.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "navigation/memory/key_image_selection.hpp"
+#include "navigation/navigator.hpp"
+#include "tests/navigation/fake_comparator.hpp"
+
+namespace minav::navigation {
+namespace {
+
+using testing::FakeComparator;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDt = 0.2;  // 5 Hz
+
+// 1 m straight, a 90 degree left arc over 1.5 m, 1 m straight (as in navigator_test.cpp).
+double path_heading(double s_m) {
+  if (s_m < 1.0)
+    return 0.0;
+  if (s_m < 2.5)
+    return (s_m - 1.0) / 1.5 * 90.0 * kDeg;
+  return 90.0 * kDeg;
+}
+constexpr double kPathLength_m = 3.5;
+
+struct Rig {
+  FakeComparator* fake = nullptr;
+  std::unique_ptr<Navigator> navigator;
+  std::size_t key_count = 0;
+};
+
+// Maps the path with its odometry (every 2 cm) and navigates it with odometry.
+Rig make_navigator(const NavigatorParameters& parameters = {}) {
+  auto fake = std::make_unique<FakeComparator>();
+  KeyImageSelector selector(MappingParameters{}, FakeComparator::camera(), *fake);
+  OdometryPose odometry;
+  for (double s = 0.0; s <= kPathLength_m + 1e-9; s += 0.02) {
+    selector.add_frame(fake->image_of({s, path_heading(s)}), std::nullopt, odometry);
+    odometry.x_m += 0.02 * std::cos(path_heading(s + 0.01));
+    odometry.y_m += 0.02 * std::sin(path_heading(s + 0.01));
+    odometry.yaw_rad = std::remainder(path_heading(s + 0.02), 2.0 * std::numbers::pi);
+  }
+  const KeyImageMap map = selector.finish();
+  EXPECT_TRUE(map.has_odometry());
+  std::vector<KeyImageOdometry> taught;
+  for (const KeyImage& key : map.key_images)
+    taught.push_back(*key.odometry);
+  Rig rig;
+  rig.fake = fake.get();
+  rig.key_count = map.key_images.size();
+  rig.navigator =
+      std::make_unique<Navigator>(std::move(fake), FakeComparator::camera(), parameters, taught);
+  return rig;
+}
+
+// The robot along the path: position, heading and its odometry (started elsewhere, turned).
+struct Robot {
+  double s_m = 0.0;
+  double heading_rad = 0.0;
+  OdometryPose odometry{3.0, -2.0, 1.0};
+
+  void obey(const NavigationCommand& c) {
+    const double yaw = odometry.yaw_rad + 0.5 * c.omega_radps * kDt;
+    odometry.x_m += c.v_mps * kDt * std::cos(yaw);
+    odometry.y_m += c.v_mps * kDt * std::sin(yaw);
+    odometry.yaw_rad = std::remainder(odometry.yaw_rad + c.omega_radps * kDt, 2.0 * std::numbers::pi);
+    s_m += c.v_mps * kDt;
+    heading_rad += c.omega_radps * kDt;
+  }
+};
+
+TEST(NavigatorWithOdometry, FollowsTheTurnAndEndsAtTheLastKeyImage) {
+  Rig rig = make_navigator();
+  ASSERT_TRUE(rig.navigator->uses_odometry());
+  // At the first key image's place (the distance starts at the best-matching key image's),
+  // yawed 3 degrees left of the path.
+  Robot robot;
+  robot.heading_rad = 3.0 * kDeg;
+  double max_error = 0.0;
+  double max_distance_error = 0.0;
+  NavigationCommand c;
+  for (int step = 0; step < 1000; ++step) {
+    c = rig.navigator->step(rig.fake->image_of({robot.s_m, robot.heading_rad}), step * kDt,
+                            robot.odometry);
+    if (c.state == NavigatorState::kFinished)
+      break;
+    ASSERT_EQ(c.state, step == 0 ? NavigatorState::kLocalizing : NavigatorState::kNavigating)
+        << "at s = " << robot.s_m;
+    ASSERT_TRUE(std::isfinite(c.distance_m));
+    max_distance_error = std::max(max_distance_error, std::abs(c.distance_m - robot.s_m));
+    if (step > 10)
+      max_error = std::max(max_error, std::abs(robot.heading_rad - path_heading(robot.s_m)));
+    robot.obey(c);
+  }
+  ASSERT_EQ(c.state, NavigatorState::kFinished);
+  EXPECT_EQ(c.next, static_cast<int>(rig.key_count) - 1);
+  EXPECT_NEAR(robot.s_m, kPathLength_m, 0.12);
+  EXPECT_NEAR(robot.heading_rad, 90.0 * kDeg, 2.0 * kDeg);
+  // The taught turn rate leads the turn: the heading follows the path closely.
+  EXPECT_LT(max_error, 4.0 * kDeg);
+  EXPECT_LT(max_distance_error, 0.15);
+}
+
+// The camera says nothing between `from` and `to` metres along the path.
+NavigationCommand drive_with_blank(Rig& rig, Robot& robot, double from_m, double to_m,
+                                   std::vector<NavigatorState>& states) {
+  NavigationCommand c;
+  for (int step = 0; step < 1000; ++step) {
+    const bool blank = robot.s_m >= from_m && robot.s_m < to_m;
+    c = rig.navigator->step(rig.fake->image_of({robot.s_m, robot.heading_rad, blank}),
+                            step * kDt, robot.odometry);
+    states.push_back(c.state);
+    if (c.state == NavigatorState::kFinished)
+      break;
+    robot.obey(c);
+    if (c.state == NavigatorState::kLost && c.v_mps == 0.0 && states.size() > 20 &&
+        std::count(states.end() - 20, states.end(), NavigatorState::kLost) == 20)
+      break;  // stopped for good
+  }
+  return c;
+}
+
+TEST(NavigatorWithOdometry, DrivesThroughAShortBlackoutOnTheTaughtHeadings) {
+  // Blank over 0.6 m of the turn: blind, then navigating again, and the path is finished.
+  Rig rig = make_navigator();
+  Robot robot;
+  robot.odometry = {};
+  std::vector<NavigatorState> states;
+  const NavigationCommand c = drive_with_blank(rig, robot, 1.4, 2.0, states);
+  ASSERT_EQ(c.state, NavigatorState::kFinished);
+  EXPECT_GT(std::count(states.begin(), states.end(), NavigatorState::kBlind), 5);
+  EXPECT_EQ(std::count(states.begin(), states.end(), NavigatorState::kLost), 0);
+  EXPECT_NEAR(robot.s_m, kPathLength_m, 0.12);
+  EXPECT_NEAR(robot.heading_rad, 90.0 * kDeg, 3.0 * kDeg);
+}
+
+TEST(NavigatorWithOdometry, StopsLostWhenTheBlackoutOutlastsTheBlindDistance) {
+  NavigatorParameters parameters;
+  parameters.progress.blind_distance_m = 0.5;
+  Rig rig = make_navigator(parameters);
+  Robot robot;
+  std::vector<NavigatorState> states;
+  const NavigationCommand c = drive_with_blank(rig, robot, 0.5, 10.0, states);
+  ASSERT_EQ(c.state, NavigatorState::kLost);
+  EXPECT_EQ(c.v_mps, 0.0);
+  EXPECT_EQ(c.omega_radps, 0.0);
+  // It drove the blind distance past the start of the blank part, a frame's travel at most more.
+  EXPECT_GE(robot.s_m, 0.5 + 0.5 - 0.02);
+  EXPECT_LE(robot.s_m, 0.5 + 0.5 + 0.08 * kDt + 0.02);
+}
+
+TEST(NavigatorWithOdometry, EndsByOdometryWhenTheLastViewsSayNothing) {
+  // Without the odometry the end is never seen (the last key image's M̂I stays at its floor);
+  // with it the run ends once the last key image is passed by the margin.
+  NavigatorParameters parameters;
+  Rig rig = make_navigator(parameters);
+  Robot robot;
+  std::vector<NavigatorState> states;
+  const NavigationCommand c = drive_with_blank(rig, robot, 3.1, 10.0, states);
+  ASSERT_EQ(c.state, NavigatorState::kFinished);
+  EXPECT_GE(robot.s_m, kPathLength_m);
+  EXPECT_LE(robot.s_m, kPathLength_m + parameters.progress.pass_margin_m + 0.05);
+}
+
+TEST(NavigatorWithOdometry, DoesNotSwitchAheadOfTheOdometry) {
+  // A robot that stands still sees the same image; whatever the images, the target key image
+  // cannot run ahead of the distance driven.
+  Rig rig = make_navigator();
+  Robot robot;
+  robot.s_m = 1.2;
+  robot.heading_rad = path_heading(1.2);
+  NavigationCommand c = rig.navigator->step(
+      rig.fake->image_of({robot.s_m, robot.heading_rad}), 0.0, robot.odometry);
+  const int first_next = c.next;
+  for (int step = 1; step < 50; ++step) {
+    // The view is of 0.3 m further on (the images say "ahead"), the odometry says "still".
+    c = rig.navigator->step(rig.fake->image_of({robot.s_m + 0.3, robot.heading_rad}), step * kDt,
+                            robot.odometry);
+  }
+  // Each switch needs the distance within the window of I_N, and the distance moves forward by
+  // the correction budget (one window) at most.
+  const double window = NavigatorParameters{}.progress.switch_window_m;
+  EXPECT_LE(rig.fake->reference_view(static_cast<std::size_t>(c.next)).s_m,
+            rig.fake->reference_view(static_cast<std::size_t>(first_next)).s_m + 2.0 * window);
+}
+
+TEST(NavigatorWithOdometry, IsOffWhenDisabledOrWithoutTheTeachOdometry) {
+  NavigatorParameters parameters;
+  parameters.progress.enabled = false;
+  Rig rig = make_navigator(parameters);
+  EXPECT_FALSE(rig.navigator->uses_odometry());
+  Robot robot;
+  const NavigationCommand c = rig.navigator->step(
+      rig.fake->image_of({robot.s_m, robot.heading_rad}), 0.0, robot.odometry);
+  EXPECT_TRUE(std::isnan(c.distance_m));
+}
+
+}  // namespace
+}  // namespace minav::navigation
