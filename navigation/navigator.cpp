@@ -143,6 +143,45 @@ Navigator::~Navigator() = default;
 Navigator::Navigator(Navigator&&) noexcept = default;
 Navigator& Navigator::operator=(Navigator&&) noexcept = default;
 
+std::pair<Comparison, std::optional<Comparison>> Navigator::register_targets(
+    NavigationCommand& command) {
+  auto both = comparator_->compare_pair(switcher_->next(), switcher_->next_next(),
+                                        RegistrationMode::kCoarse);
+  command.mi_next = both.first.mi;
+  command.nmi_next = both.first.nmi;
+  if (both.second) {
+    command.mi_next_next = both.second->mi;
+    command.nmi_next_next = both.second->nmi;
+  }
+  return both;
+}
+
+void Navigator::name_targets(NavigationCommand& command) const {
+  command.previous = static_cast<int>(switcher_->previous());
+  command.next = static_cast<int>(switcher_->next());
+  if (const std::optional<std::size_t> nn = switcher_->next_next())
+    command.next_next = static_cast<int>(*nn);
+}
+
+bool Navigator::apply_switch(SwitchDecision decision, NavigationCommand& command) {
+  if (decision == SwitchDecision::kEnd) {
+    state_ = NavigatorState::kFinished;
+    command.state = state_;
+    command.previous = static_cast<int>(switcher_->previous());
+    command.next = static_cast<int>(switcher_->next());
+    return true;
+  }
+  if (decision != SwitchDecision::kKeep) {
+    command.switched = true;
+    // The old I_NN is the new I_N; its registration of this frame carries over.
+    command.mi_next = command.mi_next_next;
+    command.nmi_next = command.nmi_next_next;
+    command.mi_next_next = NavigationCommand::kNan;
+    command.nmi_next_next = NavigationCommand::kNan;
+  }
+  return false;
+}
+
 NavigationCommand Navigator::localize(NavigationCommand command,
                                       const std::optional<OdometryPose>& odometry) {
   InitialLocalization found = localize_initially(*comparator_);
@@ -210,42 +249,16 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s,
     return step_with_odometry(std::move(command), *odometry);
 
   // Successive localization (section II.E): coarse registration to I_N and I_NN.
-  const std::size_t next = switcher_->next();
-  const std::optional<std::size_t> next_next = switcher_->next_next();
-  const auto [to_next, to_next_next] =
-      comparator_->compare_pair(next, next_next, RegistrationMode::kCoarse);
-  command.mi_next = to_next.mi;
-  command.nmi_next = to_next.nmi;
-  if (to_next_next) {
-    command.mi_next_next = to_next_next->mi;
-    command.nmi_next_next = to_next_next->nmi;
-  }
+  const auto [to_next, to_next_next] = register_targets(command);
   const double best_nmi = std::max(to_next.nmi, to_next_next ? to_next_next->nmi : to_next.nmi);
 
   // While lost the memory does not advance: the evidence for a switch is not to be trusted.
   if (state_ != NavigatorState::kLost) {
-    const SwitchDecision decision = switcher_->update(to_next, to_next_next);
-    if (decision == SwitchDecision::kEnd) {
-      state_ = NavigatorState::kFinished;
-      command.state = state_;
-      command.previous = static_cast<int>(switcher_->previous());
-      command.next = static_cast<int>(switcher_->next());
+    if (apply_switch(switcher_->update(to_next, to_next_next), command))
       return command;
-    }
-    if (decision != SwitchDecision::kKeep) {
-      command.switched = true;
-      // The old I_NN is the new I_N; its registration of this frame carries over.
-      command.mi_next = command.mi_next_next;
-      command.nmi_next = command.nmi_next_next;
-      command.mi_next_next = NavigationCommand::kNan;
-      command.nmi_next_next = NavigationCommand::kNan;
-    }
   }
-  command.previous = static_cast<int>(switcher_->previous());
-  command.next = static_cast<int>(switcher_->next());
   const std::optional<std::size_t> target_nn = switcher_->next_next();
-  if (target_nn)
-    command.next_next = static_cast<int>(*target_nn);
+  name_targets(command);
 
   // Control (section II.F), eq. (26).
   const auto [d_next, d_next_next] =
@@ -297,15 +310,7 @@ NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
   };
   progress.advance(odometry, guides(switcher_->next()) || guides(switcher_->next_next()));
 
-  // Coarse registration to I_N and I_NN, as in step().
-  const auto [to_next, to_next_next] = comparator_->compare_pair(
-      switcher_->next(), switcher_->next_next(), RegistrationMode::kCoarse);
-  command.mi_next = to_next.mi;
-  command.nmi_next = to_next.nmi;
-  if (to_next_next) {
-    command.mi_next_next = to_next_next->mi;
-    command.nmi_next_next = to_next_next->nmi;
-  }
+  const auto [to_next, to_next_next] = register_targets(command);
   const double best_nmi = std::max(to_next.nmi, to_next_next ? to_next_next->nmi : to_next.nmi);
   // MI(I_a, I_a): what the current image can say at all.
   const double information = to_next.nmi > 0.0 ? to_next.mi / to_next.nmi : 0.0;
@@ -319,28 +324,14 @@ NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
       informative && state_ != NavigatorState::kLost && progress.may_pass(switcher_->next());
   bounds.must_pass = progress.must_pass(switcher_->next());
   const SwitchDecision decision = switcher_->update(to_next, to_next_next, bounds);
-  if (decision == SwitchDecision::kEnd) {
-    state_ = NavigatorState::kFinished;
-    command.state = state_;
-    command.previous = static_cast<int>(switcher_->previous());
-    command.next = static_cast<int>(switcher_->next());
-    command.distance_m = progress.distance_m();
+  if (decision != SwitchDecision::kKeep && decision != SwitchDecision::kEnd &&
+      decision != SwitchDecision::kSwitchOdometry)
+    progress.on_switch(switcher_->next());
+  command.distance_m = progress.distance_m();
+  if (apply_switch(decision, command))
     return command;
-  }
-  if (decision != SwitchDecision::kKeep) {
-    command.switched = true;
-    if (decision != SwitchDecision::kSwitchOdometry)
-      progress.on_switch(switcher_->next());
-    command.mi_next = command.mi_next_next;
-    command.nmi_next = command.nmi_next_next;
-    command.mi_next_next = NavigationCommand::kNan;
-    command.nmi_next_next = NavigationCommand::kNan;
-  }
-  command.previous = static_cast<int>(switcher_->previous());
-  command.next = static_cast<int>(switcher_->next());
   const std::optional<std::size_t> target_nn = switcher_->next_next();
-  if (target_nn)
-    command.next_next = static_cast<int>(*target_nn);
+  name_targets(command);
 
   // The heading measured by each key image's MI maximum: its taught heading less the step to it.
   const auto [d_next, d_next_next] =

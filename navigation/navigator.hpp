@@ -5,6 +5,7 @@
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "navigation/camera_intrinsics.hpp"
@@ -146,6 +147,12 @@ class Navigator {
   NavigationCommand localize(NavigationCommand command,
                              const std::optional<OdometryPose>& odometry);
   NavigationCommand step_with_odometry(NavigationCommand command, const OdometryPose& odometry);
+  // Coarse registration of the current image to I_N and I_NN, written into the command.
+  std::pair<Comparison, std::optional<Comparison>> register_targets(NavigationCommand& command);
+  // The command's I_P, I_N, I_NN from the switcher.
+  void name_targets(NavigationCommand& command) const;
+  // Applies a switching decision to the state and the command; true when the memory ended.
+  bool apply_switch(SwitchDecision decision, NavigationCommand& command);
 
   NavigatorParameters parameters_;
   CameraIntrinsics camera_;

@@ -1,5 +1,5 @@
-// The navigator with odometry (PathProgress): the same fake scene as navigator_test.cpp, the
-// robot's odometry integrated from the commands it obeys.
+// The navigator with odometry (PathProgress): the fake scene of navigator_test.cpp
+// (turn_path.hpp), the robot's odometry integrated from the commands it obeys.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,30 +11,19 @@
 #include "navigation/memory/key_image_selection.hpp"
 #include "navigation/navigator.hpp"
 #include "tests/navigation/fake_comparator.hpp"
+#include "tests/navigation/turn_path.hpp"
 
 namespace minav::navigation {
 namespace {
 
 using testing::FakeComparator;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using testing::kDeg;
+using testing::kPathLength_m;
+using testing::path_heading;
+using testing::Rig;
+
 constexpr double kDt = 0.2;  // 5 Hz
-
-// 1 m straight, a 90 degree left arc over 1.5 m, 1 m straight (as in navigator_test.cpp).
-double path_heading(double s_m) {
-  if (s_m < 1.0)
-    return 0.0;
-  if (s_m < 2.5)
-    return (s_m - 1.0) / 1.5 * 90.0 * kDeg;
-  return 90.0 * kDeg;
-}
-constexpr double kPathLength_m = 3.5;
-
-struct Rig {
-  FakeComparator* fake = nullptr;
-  std::unique_ptr<Navigator> navigator;
-  std::size_t key_count = 0;
-};
 
 // Maps the path with its odometry (every 2 cm) and navigates it with odometry.
 Rig make_navigator(const NavigatorParameters& parameters = {}) {
@@ -70,7 +59,8 @@ struct Robot {
     const double yaw = odometry.yaw_rad + 0.5 * c.omega_radps * kDt;
     odometry.x_m += c.v_mps * kDt * std::cos(yaw);
     odometry.y_m += c.v_mps * kDt * std::sin(yaw);
-    odometry.yaw_rad = std::remainder(odometry.yaw_rad + c.omega_radps * kDt, 2.0 * std::numbers::pi);
+    odometry.yaw_rad =
+        std::remainder(odometry.yaw_rad + c.omega_radps * kDt, 2.0 * std::numbers::pi);
     s_m += c.v_mps * kDt;
     heading_rad += c.omega_radps * kDt;
   }
@@ -114,8 +104,8 @@ NavigationCommand drive_with_blank(Rig& rig, Robot& robot, double from_m, double
   NavigationCommand c;
   for (int step = 0; step < 1000; ++step) {
     const bool blank = robot.s_m >= from_m && robot.s_m < to_m;
-    c = rig.navigator->step(rig.fake->image_of({robot.s_m, robot.heading_rad, blank}),
-                            step * kDt, robot.odometry);
+    c = rig.navigator->step(rig.fake->image_of({robot.s_m, robot.heading_rad, blank}), step * kDt,
+                            robot.odometry);
     states.push_back(c.state);
     if (c.state == NavigatorState::kFinished)
       break;
@@ -176,8 +166,8 @@ TEST(NavigatorWithOdometry, DoesNotSwitchAheadOfTheOdometry) {
   Robot robot;
   robot.s_m = 1.2;
   robot.heading_rad = path_heading(1.2);
-  NavigationCommand c = rig.navigator->step(
-      rig.fake->image_of({robot.s_m, robot.heading_rad}), 0.0, robot.odometry);
+  NavigationCommand c =
+      rig.navigator->step(rig.fake->image_of({robot.s_m, robot.heading_rad}), 0.0, robot.odometry);
   const int first_next = c.next;
   for (int step = 1; step < 50; ++step) {
     // The view is of 0.3 m further on (the images say "ahead"), the odometry says "still".
@@ -197,8 +187,8 @@ TEST(NavigatorWithOdometry, IsOffWhenDisabledOrWithoutTheTeachOdometry) {
   Rig rig = make_navigator(parameters);
   EXPECT_FALSE(rig.navigator->uses_odometry());
   Robot robot;
-  const NavigationCommand c = rig.navigator->step(
-      rig.fake->image_of({robot.s_m, robot.heading_rad}), 0.0, robot.odometry);
+  const NavigationCommand c =
+      rig.navigator->step(rig.fake->image_of({robot.s_m, robot.heading_rad}), 0.0, robot.odometry);
   EXPECT_TRUE(std::isnan(c.distance_m));
 }
 

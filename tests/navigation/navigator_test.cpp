@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "navigation/memory/key_image_selection.hpp"
 #include "tests/navigation/fake_comparator.hpp"
+#include "tests/navigation/turn_path.hpp"
 
 namespace minav::navigation {
 namespace {
@@ -18,24 +19,10 @@ namespace {
 using testing::FakeComparator;
 using testing::FakeView;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-// The taught path as heading against distance: 1 m straight, a 90 degree left arc over 1.5 m,
-// 1 m straight.
-double path_heading(double s_m) {
-  if (s_m < 1.0)
-    return 0.0;
-  if (s_m < 2.5)
-    return (s_m - 1.0) / 1.5 * 90.0 * kDeg;
-  return 90.0 * kDeg;
-}
-constexpr double kPathLength_m = 3.5;
-
-struct Rig {
-  FakeComparator* fake = nullptr;
-  std::unique_ptr<Navigator> navigator;
-  std::size_t key_count = 0;
-};
+using testing::kDeg;
+using testing::kPathLength_m;
+using testing::path_heading;
+using testing::Rig;
 
 // Maps the path with the mapping rule itself, then hands the same fake to a navigator.
 Rig make_navigator(const NavigatorParameters& parameters = {}) {

@@ -33,7 +33,7 @@ TEST(PathProgress, CountsTheSignedDistanceAndTheTurn) {
   PathProgress p(taught(), {});
   p.start(1, {5.0, 5.0, kPi / 2.0});
   EXPECT_DOUBLE_EQ(p.distance_m(), 1.0);
-  EXPECT_DOUBLE_EQ(p.heading_rad(), 0.0);  // assumed the key image's until measured
+  EXPECT_DOUBLE_EQ(p.heading_rad(), 0.0);   // assumed the key image's until measured
   p.advance({5.0, 5.3, kPi / 2.0 + 0.05});  // 0.3 m forward, turned 0.05 rad left
   EXPECT_NEAR(p.distance_m(), 1.3, 1e-3);
   EXPECT_NEAR(p.heading_rad(), 0.05, 1e-12);
