@@ -10,6 +10,12 @@
 #include "navigation/memory/mi_comparator.hpp"
 
 namespace minav::navigation {
+namespace {
+
+// The share of the robot's turn-rate limit that following the taught curvature may take.
+constexpr double kCurvatureShare = 0.8;
+
+}  // namespace
 
 void NavigatorParameters::validate() const {
   switching.validate();
@@ -405,6 +411,12 @@ NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
                         control.turn_omega_threshold_radps ||
                     std::abs(feedback) > control.turn_omega_threshold_radps;
   command.v_mps = command.turning ? control.turn_speed_mps : control.speed_mps;
+  // Slower where the taught path turns tighter than the robot can at that speed (a teach that
+  // turned nearly on the spot): its turn rate must fit within the limit, with room for the
+  // feedback.
+  const double tightest = progress.curvature_ahead_per_m();
+  if (tightest * command.v_mps > kCurvatureShare * control.max_omega_radps)
+    command.v_mps = kCurvatureShare * control.max_omega_radps / tightest;
   const double omega = command.v_mps * progress.curvature_per_m() + feedback;
   command.omega_radps = std::clamp(omega, -control.max_omega_radps, control.max_omega_radps);
   return command;

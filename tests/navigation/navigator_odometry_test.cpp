@@ -26,15 +26,16 @@ using testing::Rig;
 constexpr double kDt = 0.2;  // 5 Hz
 
 // Maps the path with its odometry (every 2 cm) and navigates it with odometry.
-Rig make_navigator(const NavigatorParameters& parameters = {}) {
+Rig make_navigator(const NavigatorParameters& parameters = {},
+                   double (*heading)(double) = path_heading) {
   auto fake = std::make_unique<FakeComparator>();
   KeyImageSelector selector(MappingParameters{}, FakeComparator::camera(), *fake);
   OdometryPose odometry;
   for (double s = 0.0; s <= kPathLength_m + 1e-9; s += 0.02) {
-    selector.add_frame(fake->image_of({s, path_heading(s)}), std::nullopt, odometry);
-    odometry.x_m += 0.02 * std::cos(path_heading(s + 0.01));
-    odometry.y_m += 0.02 * std::sin(path_heading(s + 0.01));
-    odometry.yaw_rad = std::remainder(path_heading(s + 0.02), 2.0 * std::numbers::pi);
+    selector.add_frame(fake->image_of({s, heading(s)}), std::nullopt, odometry);
+    odometry.x_m += 0.02 * std::cos(heading(s + 0.01));
+    odometry.y_m += 0.02 * std::sin(heading(s + 0.01));
+    odometry.yaw_rad = std::remainder(heading(s + 0.02), 2.0 * std::numbers::pi);
   }
   const KeyImageMap map = selector.finish();
   EXPECT_TRUE(map.has_odometry());
@@ -179,6 +180,33 @@ TEST(NavigatorWithOdometry, DoesNotSwitchAheadOfTheOdometry) {
   const double window = NavigatorParameters{}.progress.switch_window_m;
   EXPECT_LE(rig.fake->reference_view(static_cast<std::size_t>(c.next)).s_m,
             rig.fake->reference_view(static_cast<std::size_t>(first_next)).s_m + 2.0 * window);
+}
+
+// A teach that turned 90 degrees over 0.12 m (13 rad/m), nearly on the spot.
+double sharp_heading(double s_m) {
+  return std::clamp((s_m - 1.5) / 0.12, 0.0, 1.0) * 90.0 * kDeg;
+}
+
+TEST(NavigatorWithOdometry, SlowsWhereTheTaughtTurnIsTighterThanTheRobotCanTurn) {
+  const NavigatorParameters parameters;
+  Rig rig = make_navigator(parameters, sharp_heading);
+  Robot robot;
+  double slowest = 1.0;
+  NavigationCommand c;
+  for (int step = 0; step < 1000; ++step) {
+    c = rig.navigator->step(rig.fake->image_of({robot.s_m, robot.heading_rad}), step * kDt,
+                            robot.odometry);
+    if (c.state == NavigatorState::kFinished)
+      break;
+    if (step > 0)
+      slowest = std::min(slowest, c.v_mps);
+    robot.obey(c);
+  }
+  ASSERT_EQ(c.state, NavigatorState::kFinished);
+  // 0.8 of the 0.5 rad/s limit at 13 rad/m: 0.03 m/s at most through the turn.
+  EXPECT_LE(slowest, 0.8 * parameters.control.max_omega_radps / (90.0 * kDeg / 0.12) + 1e-9);
+  EXPECT_GT(slowest, 0.0);
+  EXPECT_NEAR(robot.heading_rad, 90.0 * kDeg, 3.0 * kDeg);
 }
 
 TEST(NavigatorWithOdometry, IsOffWhenDisabledOrWithoutTheTeachOdometry) {
