@@ -75,12 +75,14 @@ Navigator::Navigator(std::unique_ptr<ImageComparator> comparator, const CameraIn
   if (!parameters_.progress.enabled)
     taught_.clear();
   if (uses_odometry()) {
+    progress_.emplace(taught_, parameters_.progress);
     // Registrations of a key image not seen lately start from its neighbour's by the taught
     // turn between them (a registration of the two key images can sit on a false maximum).
-    const PathProgress path(taught_, parameters_.progress);
     std::vector<double> headings;
-    for (std::size_t k = 0; k < key_count_; ++k)
-      headings.push_back(path.key_heading_rad(k));
+    for (std::size_t k = 0; k < key_count_; ++k) {
+      headings.push_back(progress_->key_heading_rad(k));
+      key_information_.push_back(comparator_->reference_information(k));
+    }
     comparator_->set_reference_headings(headings);
   }
 }
@@ -200,8 +202,7 @@ NavigationCommand Navigator::localize(NavigationCommand command,
     }
   }
   switcher_.emplace(parameters_.switching, key_count_, found.previous);
-  if (uses_odometry() && odometry) {
-    progress_.emplace(taught_, parameters_.progress);
+  if (progress_ && odometry) {
     // The closed memory restarts at its beginning; otherwise the best match fixes the distance.
     const std::size_t at = found.previous == 0 && found.best + 1 == key_count_ ? 0 : found.best;
     progress_->start(std::clamp(at, found.previous, found.next), *odometry);
@@ -236,7 +237,8 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s,
                      std::to_string(time_s) + " s");
   }
   last_time_s_ = time_s;
-  if (switcher_ && uses_odometry() && progress_.has_value() != odometry.has_value()) {
+  const bool with_odometry = progress_ && progress_->started();
+  if (switcher_ && progress_ && with_odometry != odometry.has_value()) {
     throw InputError("navigator: odometry came on some frames only");
   }
 
@@ -251,7 +253,7 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s,
   comparator_->set_current(image);
   if (!switcher_)
     return localize(std::move(command), odometry);
-  if (progress_)
+  if (with_odometry)
     return step_with_odometry(std::move(command), *odometry);
 
   // Successive localization (section II.E): coarse registration to I_N and I_NN.
@@ -296,10 +298,6 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s,
 NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
                                                 const OdometryPose& odometry) {
   PathProgress& progress = *progress_;
-  if (key_information_.empty()) {
-    for (std::size_t k = 0; k < key_count_; ++k)
-      key_information_.push_back(comparator_->reference_information(k));
-  }
   // A key image guides while it carries information and is not behind the robot: past its
   // place, the view is a part of it seen closer (parallax and zoom bias the registration).
   const auto ahead = [&](std::size_t k) {
@@ -407,14 +405,13 @@ NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
   // ω: the taught turn rate at this distance plus λ times the heading error (eq. 26 with the
   // heading taken from the memory's taught headings rather than from I_N's alone).
   const double feedback = control.lambda * heading_error;
-  command.turning = std::abs(progress.curvature_ahead_per_m()) * control.speed_mps >
-                        control.turn_omega_threshold_radps ||
+  const double tightest = progress.curvature_ahead_per_m();
+  command.turning = tightest * control.speed_mps > control.turn_omega_threshold_radps ||
                     std::abs(feedback) > control.turn_omega_threshold_radps;
   command.v_mps = command.turning ? control.turn_speed_mps : control.speed_mps;
   // Slower where the taught path turns tighter than the robot can at that speed (a teach that
   // turned nearly on the spot): its turn rate must fit within the limit, with room for the
   // feedback.
-  const double tightest = progress.curvature_ahead_per_m();
   if (tightest * command.v_mps > kCurvatureShare * control.max_omega_radps)
     command.v_mps = kCurvatureShare * control.max_omega_radps / tightest;
   const double omega = command.v_mps * progress.curvature_per_m() + feedback;

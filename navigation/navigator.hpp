@@ -108,9 +108,10 @@ struct NavigationCommand {
 /// odometry has passed it, and ω is the taught turn rate at that distance plus λ times the
 /// heading error, the heading measured by the registrations (θ_k - step_k) on confident frames
 /// and predicted by odometry otherwise. A frame is confident when its image carries
-/// information, one of I_N, I_NN matches it (normalized M̂I at least the lost floor) with a
-/// maximum, and that maximum's heading agrees with the prediction. Without a confident frame it
-/// drives on ("blind") for a bounded distance, then stops ("lost").
+/// information, one of I_N, I_NN matches it (normalized M̂I at least
+/// ProgressParameters::confident_nmi) with a maximum, and that maximum's heading agrees with the
+/// prediction. Without a confident frame it drives on ("blind") for a bounded distance, then stops
+/// ("lost").
 class Navigator {
  public:
   /// Navigates the given map with the MI comparator (navigation/mi and navigation/registration).
@@ -162,8 +163,8 @@ class Navigator {
   std::optional<KeyImageSwitcher> switcher_;
   LostGuard lost_guard_;
   std::vector<KeyImageOdometry> taught_;
-  std::optional<PathProgress> progress_;
-  std::vector<double> key_information_;  // MI(I_k, I_k) of each key image, with odometry
+  std::optional<PathProgress> progress_;  // with odometry; started at the localization
+  std::vector<double> key_information_;   // MI(I_k, I_k) of each key image, with odometry
   int good_frames_ = 0;  // confident frames in a row (recovery from lost, with odometry)
   std::optional<double> last_time_s_;
 };

@@ -61,8 +61,6 @@ class PathProgress {
   /// `taught`: the teach's odometry at each key image (at least two, distances not decreasing).
   PathProgress(const std::vector<KeyImageOdometry>& taught, const ProgressParameters& parameters);
 
-  [[nodiscard]] const ProgressParameters& parameters() const { return parameters_; }
-  [[nodiscard]] std::size_t key_count() const { return distance_m_.size(); }
   /// The taught distance and heading (unwrapped along the memory) of key image k.
   [[nodiscard]] double key_distance_m(std::size_t k) const { return distance_m_.at(k); }
   [[nodiscard]] double key_heading_rad(std::size_t k) const { return heading_rad_.at(k); }
@@ -70,6 +68,8 @@ class PathProgress {
   /// The initial localization put the robot at key image `key`: the distance starts there and
   /// the heading is assumed to be the key image's until a frame measures it.
   void start(std::size_t key, const OdometryPose& odometry);
+  /// Whether start() was called.
+  [[nodiscard]] bool started() const { return last_.has_value(); }
   /// A new frame's odometry: the distance grows by the signed distance driven, the predicted
   /// heading by the odometry's turn. `blind`: whether the distance counts as driven blind (not
   /// where the memory itself has nothing to match: the teach saw nothing there either).
@@ -88,8 +88,6 @@ class PathProgress {
 
   /// The heading estimate in the teach's frame.
   [[nodiscard]] double heading_rad() const { return heading_rad_now_; }
-  /// Whether the heading has been measured by a confident frame since start().
-  [[nodiscard]] bool heading_measured() const { return measured_; }
   /// The filtered heading the gate compares with (see ProgressParameters::heading_gate_rad).
   [[nodiscard]] double predicted_heading_rad() const { return filtered_rad_; }
   /// Whether a measured heading agrees with the prediction (always, before the first one).
