@@ -23,7 +23,7 @@ KeyImageSelector::KeyImageSelector(const MappingParameters& parameters,
 
 void KeyImageSelector::store(const cv::Mat& image, std::size_t frame,
                              const std::optional<KeyImagePose>& pose,
-                             const std::optional<FrameOdometry>& odometry) {
+                             const std::optional<KeyImageOdometry>& odometry) {
   KeyImage key;
   comparator_->add_reference(image);
   // One copy of the pixels for the map and the comparator where it can share its own: a key image
@@ -33,12 +33,11 @@ void KeyImageSelector::store(const cv::Mat& image, std::size_t frame,
     key.image = image.clone();
   key.source_frame = frame;
   key.pose = pose;
-  if (odometry)
-    key.odometry = KeyImageOdometry{odometry->distance_m, odometry->pose};
+  key.odometry = odometry;
   map_.key_images.push_back(std::move(key));
 }
 
-std::optional<KeyImageSelector::FrameOdometry> KeyImageSelector::follow(
+std::optional<KeyImageOdometry> KeyImageSelector::follow(
     const std::optional<OdometryPose>& odometry, std::size_t frame) {
   if (frame > 0 && odometry.has_value() != offered_odometry_.has_value()) {
     throw InputError("frame " + std::to_string(frame) +
@@ -46,7 +45,7 @@ std::optional<KeyImageSelector::FrameOdometry> KeyImageSelector::follow(
   }
   if (!odometry)
     return std::nullopt;
-  FrameOdometry f;
+  KeyImageOdometry f;
   f.pose = *odometry;
   if (offered_odometry_) {
     f.distance_m =
@@ -68,8 +67,8 @@ void KeyImageSelector::check_frame(const cv::Mat& image, std::size_t frame) cons
 }
 
 bool KeyImageSelector::decide(const cv::Mat& image, const std::optional<KeyImagePose>& pose,
-                              const std::optional<FrameOdometry>& odometry, SelectionRecord record,
-                              const Comparison& c) {
+                              const std::optional<KeyImageOdometry>& odometry,
+                              SelectionRecord record, const Comparison& c) {
   record.nmi = c.nmi;
   record.heading_change_deg = std::atan(std::abs(c.tx_px) / camera_.fx) * 180.0 / std::numbers::pi;
   bool is_key = false;
@@ -104,7 +103,7 @@ bool KeyImageSelector::add_frame(const cv::Mat& image, const std::optional<KeyIm
                                  const std::optional<OdometryPose>& odometry) {
   const std::size_t frame = map_.frame_count;
   check_frame(image, frame);
-  const std::optional<FrameOdometry> travelled = follow(odometry, frame);
+  const std::optional<KeyImageOdometry> travelled = follow(odometry, frame);
   ++map_.frame_count;
   SelectionRecord record;
   record.frame = frame;
@@ -132,8 +131,8 @@ std::pair<bool, bool> KeyImageSelector::add_frames(
     const bool a = add_frame(first, first_pose, first_odometry);
     return {a, add_frame(second, second_pose, second_odometry)};
   }
-  const std::optional<FrameOdometry> first_travelled = follow(first_odometry, frame);
-  const std::optional<FrameOdometry> second_travelled = follow(second_odometry, frame + 1);
+  const std::optional<KeyImageOdometry> first_travelled = follow(first_odometry, frame);
+  const std::optional<KeyImageOdometry> second_travelled = follow(second_odometry, frame + 1);
   map_.frame_count += 2;
   SelectionRecord record;
   record.frame = frame;

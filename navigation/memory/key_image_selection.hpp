@@ -69,19 +69,15 @@ class KeyImageSelector {
   [[nodiscard]] const std::vector<SelectionRecord>& records() const { return records_; }
 
  private:
-  struct FrameOdometry {
-    double distance_m = 0.0;
-    OdometryPose pose;
-  };
   void store(const cv::Mat& image, std::size_t frame, const std::optional<KeyImagePose>& pose,
-             const std::optional<FrameOdometry>& odometry);
+             const std::optional<KeyImageOdometry>& odometry);
   void check_frame(const cv::Mat& image, std::size_t frame) const;
   // The distance driven up to this frame's odometry (every frame's, in order).
-  std::optional<FrameOdometry> follow(const std::optional<OdometryPose>& odometry,
-                                      std::size_t frame);
+  std::optional<KeyImageOdometry> follow(const std::optional<OdometryPose>& odometry,
+                                         std::size_t frame);
   // The rule applied to a registered frame; stores it when it is a key image.
   bool decide(const cv::Mat& image, const std::optional<KeyImagePose>& pose,
-              const std::optional<FrameOdometry>& odometry, SelectionRecord record,
+              const std::optional<KeyImageOdometry>& odometry, SelectionRecord record,
               const Comparison& c);
 
   MappingParameters parameters_;
@@ -91,8 +87,8 @@ class KeyImageSelector {
   std::vector<SelectionRecord> records_;
   cv::Mat last_image_;
   std::optional<KeyImagePose> last_pose_;
-  std::optional<FrameOdometry> offered_odometry_;     // of the last frame offered
-  std::optional<FrameOdometry> last_image_odometry_;  // of last_image_
+  std::optional<KeyImageOdometry> offered_odometry_;     // of the last frame offered
+  std::optional<KeyImageOdometry> last_image_odometry_;  // of last_image_
   bool finished_ = false;
 };
 
