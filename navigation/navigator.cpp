@@ -1,9 +1,11 @@
 #include "navigation/navigator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "navigation/localization/initial_localization.hpp"
@@ -14,6 +16,12 @@ namespace {
 
 // The share of the robot's turn-rate limit that following the taught curvature may take.
 constexpr double kCurvatureShare = 0.8;
+// With frames that are not confident but say something, the whole memory is checked every this
+// distance driven, once the robot has driven that far blind.
+constexpr double kUnsureCheckM = 0.05;
+// A key image elsewhere along the memory must match this much better than any near the estimated
+// distance for the appearance to overrule the odometry.
+constexpr double kRelocalizeMargin = 1.2;
 
 }  // namespace
 
@@ -84,6 +92,10 @@ Navigator::Navigator(std::unique_ptr<ImageComparator> comparator, const CameraIn
       key_information_.push_back(comparator_->reference_information(k));
     }
     comparator_->set_reference_headings(headings);
+    std::vector<double> sorted = key_information_;
+    std::nth_element(sorted.begin(),
+                     sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+    typical_information_ = sorted[sorted.size() / 2];
   }
 }
 
@@ -110,7 +122,6 @@ std::unique_ptr<ImageComparator> mi_comparator_for(
   options.omega_level = parameters.omega_level;
   options.coarse.max_iterations = parameters.switch_iterations;
   options.coarse_first.max_iterations = parameters.switch_iterations;
-  options.zoom_in_switching = parameters.zoom_in_switching;
   auto comparator = std::make_unique<MiComparator>(map.camera, options);
   if (!prepared.empty() && prepared.size() != map.key_images.size()) {
     throw std::invalid_argument("Navigator: " + std::to_string(prepared.size()) +
@@ -191,8 +202,9 @@ bool Navigator::apply_switch(SwitchDecision decision, NavigationCommand& command
 }
 
 NavigationCommand Navigator::localize(NavigationCommand command,
-                                      const std::optional<OdometryPose>& odometry) {
-  InitialLocalization found = localize_initially(*comparator_);
+                                      const std::optional<OdometryPose>& odometry,
+                                      std::optional<InitialLocalization> given) {
+  InitialLocalization found = given ? std::move(*given) : localize_initially(*comparator_);
   // At the end of a closed memory: the end is also the start, and the repeat goes round.
   if (found.next + 1 == key_count_ && key_count_ > 2 && parameters_.closed_memory_nmi > 0.0) {
     const Comparison closing = comparator_->compare_references(key_count_ - 1, 0);
@@ -205,7 +217,10 @@ NavigationCommand Navigator::localize(NavigationCommand command,
   if (progress_ && odometry) {
     // The closed memory restarts at its beginning; otherwise the best match fixes the distance.
     const std::size_t at = found.previous == 0 && found.best + 1 == key_count_ ? 0 : found.best;
-    progress_->start(std::clamp(at, found.previous, found.next), *odometry);
+    // Turned left of I_k, the current view is I_k's content moved right: I_k is reached by
+    // turning right, atan(tx / fx).
+    const double offset = at == found.best ? std::atan(-found.best_tx_px / camera_.fx) : 0.0;
+    progress_->start(std::clamp(at, found.previous, found.next), *odometry, offset);
     command.distance_m = progress_->distance_m();
     command.blind_m = 0.0;
   }
@@ -298,11 +313,11 @@ NavigationCommand Navigator::step(const cv::Mat& image, double time_s,
 NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
                                                 const OdometryPose& odometry) {
   PathProgress& progress = *progress_;
+  const ProgressParameters& rules = parameters_.progress;
   // A key image guides while it carries information and is not behind the robot: past its
   // place, the view is a part of it seen closer (parallax and zoom bias the registration).
   const auto ahead = [&](std::size_t k) {
-    return progress.distance_m() <=
-           progress.key_distance_m(k) + parameters_.progress.switch_window_m;
+    return progress.distance_m() <= progress.key_distance_m(k) + rules.switch_window_m;
   };
   const auto usable = [&](std::optional<std::size_t> k) {
     return k && key_information_[*k] >= parameters_.min_image_information && ahead(*k);
@@ -310,16 +325,21 @@ NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
   // Where the memory's own images say nothing (a blank end wall, a last key image far behind),
   // the teach had only its odometry too: driving on it there is not blind.
   const auto guides = [&](std::optional<std::size_t> k) {
-    return k && key_information_[*k] >= parameters_.progress.min_key_information && ahead(*k);
+    return k && key_information_[*k] >= rules.min_key_information && ahead(*k);
   };
   progress.advance(odometry, guides(switcher_->next()) || guides(switcher_->next_next()));
 
-  const auto [to_next, to_next_next] = register_targets(command);
-  const double best_nmi = std::max(to_next.nmi, to_next_next ? to_next_next->nmi : to_next.nmi);
-  // MI(I_a, I_a): what the current image can say at all.
-  const double information = to_next.nmi > 0.0 ? to_next.mi / to_next.nmi : 0.0;
-  const bool informative = information >= parameters_.min_image_information &&
-                           best_nmi >= parameters_.progress.confident_nmi;
+  // A frame whose own information MI(I_a, I_a) is next to nothing (black, flat, saturated) is not
+  // registered at all: the robot drives it through on the odometry.
+  const bool seen = comparator_->current_information() >= parameters_.min_image_information;
+  Comparison to_next;
+  std::optional<Comparison> to_next_next;
+  bool informative = false;
+  if (seen) {
+    std::tie(to_next, to_next_next) = register_targets(command);
+    const double best_nmi = std::max(to_next.nmi, to_next_next ? to_next_next->nmi : to_next.nmi);
+    informative = best_nmi >= rules.confident_nmi;
+  }
 
   // Switching within the odometry's bounds; the appearance has no say on a frame that says
   // nothing, nor while lost.
@@ -327,7 +347,9 @@ NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
   bounds.may_pass =
       informative && state_ != NavigatorState::kLost && progress.may_pass(switcher_->next());
   bounds.must_pass = progress.must_pass(switcher_->next());
-  const SwitchDecision decision = switcher_->update(to_next, to_next_next, bounds);
+  SwitchDecision decision = SwitchDecision::kKeep;
+  if (seen || bounds.must_pass)
+    decision = switcher_->update(to_next, to_next_next, bounds);
   if (decision != SwitchDecision::kKeep && decision != SwitchDecision::kEnd &&
       decision != SwitchDecision::kSwitchOdometry)
     progress.on_switch(switcher_->next());
@@ -338,47 +360,58 @@ NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
   name_targets(command);
 
   // The heading measured by each key image's MI maximum: its taught heading less the step to it.
-  const auto [d_next, d_next_next] =
-      comparator_->omega_derivatives_pair(switcher_->next(), target_nn);
   const ControlParameters& control = parameters_.control;
-  const auto measure = [&](const OmegaDerivatives& d, std::size_t key,
-                           double& step_out) -> std::optional<double> {
-    if (!has_maximum(d))
-      return std::nullopt;
-    step_out = newton_step(d);
-    if (!usable(key))
-      return std::nullopt;
-    const double heading = progress.key_heading_rad(key) - step_out;
-    if (!progress.plausible(heading)) {
-      // A false maximum: the next registration starts where the odometry expects the true one.
-      comparator_->expect_step(key,
-                               progress.key_heading_rad(key) - progress.predicted_heading_rad());
-      return std::nullopt;
-    }
-    return heading;
-  };
-  const std::optional<double> by_next = measure(d_next, switcher_->next(), command.step_next_rad);
-  std::optional<double> by_next_next;
-  if (d_next_next && control.h2 > 0.0)
-    by_next_next = measure(*d_next_next, *target_nn, command.step_next_next_rad);
-  // Two headings that disagree: one of them is on a false maximum; I_N, the nearer, is kept.
-  if (by_next && by_next_next &&
-      std::abs(*by_next - *by_next_next) > parameters_.progress.heading_gate_rad)
-    by_next_next.reset();
   double measured = 0.0;
   double weights = 0.0;
-  if (by_next) {
-    measured += control.h1 * *by_next;
-    weights += control.h1;
-  }
-  if (by_next_next) {
-    measured += control.h2 * *by_next_next;
-    weights += control.h2;
+  if (seen) {
+    const auto [d_next, d_next_next] =
+        comparator_->omega_derivatives_pair(switcher_->next(), target_nn);
+    const auto measure = [&](const OmegaDerivatives& d, std::size_t key,
+                             double& step_out) -> std::optional<double> {
+      if (!has_maximum(d))
+        return std::nullopt;
+      step_out = newton_step(d);
+      if (!usable(key))
+        return std::nullopt;
+      const double heading = progress.key_heading_rad(key) - step_out;
+      if (!progress.plausible(heading)) {
+        // A false maximum: the next registration starts where the odometry expects the true one.
+        comparator_->expect_step(key,
+                                 progress.key_heading_rad(key) - progress.predicted_heading_rad());
+        return std::nullopt;
+      }
+      return heading;
+    };
+    const std::optional<double> by_next = measure(d_next, switcher_->next(), command.step_next_rad);
+    std::optional<double> by_next_next;
+    if (d_next_next && control.h2 > 0.0)
+      by_next_next = measure(*d_next_next, *target_nn, command.step_next_next_rad);
+    // Two headings that disagree: one of them is on a false maximum; I_N, the nearer, is kept.
+    if (by_next && by_next_next && std::abs(*by_next - *by_next_next) > rules.heading_gate_rad)
+      by_next_next.reset();
+    if (by_next) {
+      measured += control.h1 * *by_next;
+      weights += control.h1;
+    }
+    if (by_next_next) {
+      measured += control.h2 * *by_next_next;
+      weights += control.h2;
+    }
   }
   const bool confident = informative && weights > 0.0;
   if (confident)
     progress.correct(measured / weights);
   good_frames_ = confident ? good_frames_ + 1 : 0;
+
+  // Where the appearance and the odometry disagree (the robot was carried elsewhere), the whole
+  // memory decides where it is: the initial localization again.
+  if (seen && relocalization_wanted(confident)) {
+    if (std::optional<InitialLocalization> found = relocalization()) {
+      command = localize(std::move(command), odometry, std::move(found));
+      command.relocalized = true;
+      return command;
+    }
+  }
 
   // State: confident frames navigate; without them the robot drives on blind for a bounded
   // distance, then stops until the images recover.
@@ -391,8 +424,8 @@ NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
   } else if (confident) {
     state_ = NavigatorState::kNavigating;
   } else {
-    state_ = progress.blind_m() <= parameters_.progress.blind_distance_m ? NavigatorState::kBlind
-                                                                         : NavigatorState::kLost;
+    state_ = progress.blind_m() <= rules.blind_distance_m ? NavigatorState::kBlind
+                                                          : NavigatorState::kLost;
   }
   command.state = state_;
   command.distance_m = progress.distance_m();
@@ -417,6 +450,76 @@ NavigationCommand Navigator::step_with_odometry(NavigationCommand command,
   const double omega = command.v_mps * progress.curvature_per_m() + feedback;
   command.omega_radps = std::clamp(omega, -control.max_omega_radps, control.max_omega_radps);
   return command;
+}
+
+bool Navigator::relocalization_wanted(bool confident) {
+  const PathProgress& progress = *progress_;
+  const ProgressParameters& rules = parameters_.progress;
+  const bool lost = state_ == NavigatorState::kLost;
+  // While the frames are confident, now and then; while they are not (but say something), often.
+  const double interval = confident ? rules.relocalize_check_m : kUnsureCheckM;
+  const double since = progress.travelled_m() - last_check_m_;
+  if (!lost && !(since >= interval && (confident || progress.blind_m() >= kUnsureCheckM)))
+    return false;
+  last_check_m_ = progress.travelled_m();
+
+  const std::vector<Comparison> all = comparator_->compare_all(RegistrationMode::kCoarse);
+  const double s = progress.distance_m();
+  std::optional<std::size_t> best;
+  double near_mi = 0.0;
+  for (std::size_t k = 0; k < key_count_; ++k) {
+    if (!std::isfinite(all[k].mi))
+      continue;
+    if (near_estimate(k))
+      near_mi = std::max(near_mi, all[k].mi);
+    if (key_information_[k] >= typical_information_ / 2.0 && (!best || all[k].mi > all[*best].mi))
+      best = k;
+  }
+  const bool elsewhere = best && !near_estimate(*best) && all[*best].nmi >= rules.relocalize_nmi &&
+                         all[*best].mi > kRelocalizeMargin * near_mi;
+  if (!elsewhere) {
+    suspected_.reset();
+    return false;
+  }
+  // Carried elsewhere, the robot is the same distance off wherever it drives; a view that merely
+  // looks like another place is not. Stopped and lost, one check is enough; driving, the checks
+  // must agree on the offset over relocalize_distance_m.
+  const double offset = progress.key_distance_m(*best) - s;
+  if (!suspected_ || std::abs(suspected_->offset_m - offset) > rules.relocalize_distance_m / 2.0) {
+    suspected_ = Suspicion{offset, progress.travelled_m()};
+  }
+  if (!lost && progress.travelled_m() - suspected_->since_m < rules.relocalize_distance_m)
+    return false;
+  suspected_.reset();
+  return true;
+}
+
+bool Navigator::near_estimate(std::size_t k) const {
+  // I_P, I_N, I_NN, and any key image within relocalize_distance_m of the estimated distance.
+  const std::size_t previous = switcher_->previous();
+  return (k >= previous && k <= previous + 2) ||
+         std::abs(progress_->key_distance_m(k) - progress_->distance_m()) <=
+             parameters_.progress.relocalize_distance_m;
+}
+
+std::optional<InitialLocalization> Navigator::relocalization() {
+  // The fine registrations of the initial localization decide: the best key image must be far
+  // from the estimate, match confidently, and clearly better than every key image near it.
+  const ProgressParameters& rules = parameters_.progress;
+  InitialLocalization found = localize_initially(*comparator_);
+  double near_mi = 0.0;
+  for (std::size_t k = 0; k < key_count_; ++k) {
+    if (near_estimate(k) && std::isfinite(found.mi[k]))
+      near_mi = std::max(near_mi, found.mi[k]);
+  }
+  // Normalized by both images' own information: a view that says little matches many.
+  const std::size_t best = found.best;
+  if (!near_estimate(best) && key_information_[best] >= typical_information_ / 2.0 &&
+      found.nmi[best] >= rules.relocalize_nmi &&
+      found.mi[best] >= rules.relocalize_nmi * key_information_[best] &&
+      found.mi[best] > kRelocalizeMargin * near_mi)
+    return found;
+  return std::nullopt;
 }
 
 }  // namespace minav::navigation

@@ -11,6 +11,7 @@
 #include "navigation/camera_intrinsics.hpp"
 #include "navigation/control/lost_guard.hpp"
 #include "navigation/control/omega_law.hpp"
+#include "navigation/localization/initial_localization.hpp"
 #include "navigation/localization/key_image_switching.hpp"
 #include "navigation/localization/path_progress.hpp"
 #include "navigation/memory/image_comparator.hpp"
@@ -35,8 +36,6 @@ struct NavigatorParameters {
   int omega_level = MiComparatorOptions::kCoarsestLevel;
   /// Iterations per level of the coarse registrations of switching (the map constructor only).
   int switch_iterations = 4;
-  /// MiComparatorOptions::zoom_in_switching (the map constructor only).
-  bool zoom_in_switching = false;
   /// A memory that ends where it starts (a circuit): when the initial localization puts the
   /// current image between the last two key images, the run would end at once. If the last key
   /// image registers to the first with at least this normalized M̂I (the selection's threshold:
@@ -81,6 +80,9 @@ struct NavigationCommand {
   double nmi_next_next = kNan;
   bool switched = false;  ///< The key images advanced on this frame.
   bool turning = false;   ///< Reduced speed because of the commanded ω.
+  /// This frame ran the initial localization again: the appearance and the odometry disagreed
+  /// (localization_mi holds its result).
+  bool relocalized = false;
   /// The heading steps of eq. (26) toward the MI maxima of I_N and I_NN (offset - L/H, rad,
   /// positive = left); NaN where the term has no maximum (H >= 0) or does not exist.
   double step_next_rad = kNan;
@@ -145,9 +147,18 @@ class Navigator {
   [[nodiscard]] std::size_t key_count() const { return key_count_; }
 
  private:
-  NavigationCommand localize(NavigationCommand command,
-                             const std::optional<OdometryPose>& odometry);
+  // The initial localization (section II.D), or the one given, applied: the pair, the start of
+  // the progress along the memory, zero velocity on this frame.
+  NavigationCommand localize(NavigationCommand command, const std::optional<OdometryPose>& odometry,
+                             std::optional<InitialLocalization> given = std::nullopt);
   NavigationCommand step_with_odometry(NavigationCommand command, const OdometryPose& odometry);
+  // Whether the whole memory, registered coarsely now, says the robot is far from where the
+  // odometry puts it (see ProgressParameters::relocalize_check_m).
+  bool relocalization_wanted(bool confident);
+  // The initial localization of this frame if it confirms that the robot is elsewhere.
+  std::optional<InitialLocalization> relocalization();
+  // Whether key image k is one the robot may be at by the estimate (see near_estimate()).
+  [[nodiscard]] bool near_estimate(std::size_t k) const;
   // Coarse registration of the current image to I_N and I_NN, written into the command.
   std::pair<Comparison, std::optional<Comparison>> register_targets(NavigationCommand& command);
   // The command's I_P, I_N, I_NN from the switcher.
@@ -165,7 +176,14 @@ class Navigator {
   std::vector<KeyImageOdometry> taught_;
   std::optional<PathProgress> progress_;  // with odometry; started at the localization
   std::vector<double> key_information_;   // MI(I_k, I_k) of each key image, with odometry
-  int good_frames_ = 0;  // confident frames in a row (recovery from lost, with odometry)
+  double typical_information_ = 0.0;      // their median
+  int good_frames_ = 0;        // confident frames in a row (recovery from lost, with odometry)
+  double last_check_m_ = 0.0;  // PathProgress::travelled_m() at the last memory check
+  struct Suspicion {
+    double offset_m = 0.0;  // the key image elsewhere's distance less the estimate
+    double since_m = 0.0;   // PathProgress::travelled_m() when checks began to agree on it
+  };
+  std::optional<Suspicion> suspected_;  // the memory checks that put the robot elsewhere
   std::optional<double> last_time_s_;
 };
 

@@ -145,8 +145,6 @@ struct NavigationConfig {
   double h2 = 0.3;                ///< Weight of I_NN in eq. (26).
   int switch_iterations = 4;      ///< Coarse registration iterations for switching.
   double turn_omega_radps = 0.1;  ///< |omega| above which the robot slows to turn_speed_mps.
-  /// Order I_N and I_NN by their zoom-compensated MI when switching (see the README).
-  bool zoom_in_switching = false;
   /// Use the robot's odometry as well as appearance: progress along the memory, the taught turn
   /// rates, driving through frames that say nothing (paper: appearance only).
   bool odometry = true;

@@ -304,9 +304,6 @@ struct Schema<NavigationConfig> {
         doc("coarse registration iterations when switching (paper: 3-4)").at_least(1).at_most(100));
     v.field("turn_omega_radps", n.turn_omega_radps,
             doc("|omega| above which the robot slows to turn_speed_mps [rad/s]").above(0));
-    v.field("zoom_in_switching", n.zoom_in_switching,
-            doc("order I_N and I_NN by their zoom-compensated MI when switching (long "
-                "corridors whose far end fills the view)"));
     v.field("odometry", n.odometry,
             doc("use the odometry as well as appearance: distance along the memory bounds "
                 "switching and ends the run, the taught turn rates feed the omega law, frames "

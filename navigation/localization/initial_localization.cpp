@@ -69,6 +69,7 @@ InitialLocalization localize_initially(ImageComparator& comparator, BracketRule 
     result = bracket_from_mi_ratio(std::move(mi), to_previous, to_next);
   }
   result.nmi = std::move(nmi);
+  result.best_tx_px = all.at(result.best).tx_px;
   return result;
 }
 

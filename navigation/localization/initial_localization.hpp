@@ -15,6 +15,9 @@ struct InitialLocalization {
   std::size_t next = 1;      ///< I_N.
   std::vector<double> mi;    ///< Registered M̂I(I_a, I_k) for every key image k (Fig. 5/8 bars).
   std::vector<double> nmi;   ///< The same, normalized by MI(I_a, I_a).
+  /// The registered horizontal translation of I_k (full-resolution pixels, content moved right):
+  /// how far the current view is turned from I_k's.
+  double best_tx_px = 0.0;
 };
 
 /// How the side of I_k is chosen once I_k is known.

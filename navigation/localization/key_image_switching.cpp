@@ -117,8 +117,7 @@ SwitchDecision KeyImageSwitcher::update(const Comparison& to_next,
   if (!to_next_next)
     throw std::invalid_argument("KeyImageSwitcher: I_NN exists but was not given");
   const Comparison& nn = *to_next_next;
-  const bool zoomed = std::isfinite(nn.mi_zoomed) && std::isfinite(to_next.mi_zoomed);
-  const bool mi_order = zoomed ? nn.mi_zoomed > to_next.mi_zoomed : nn.mi > to_next.mi;
+  const bool mi_order = nn.mi > to_next.mi;
   const bool both_low = !(nn.nmi >= eps) && !(to_next.nmi >= eps);
   if (!both_low)
     blind_switch_armed_ = true;

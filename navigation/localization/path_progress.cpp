@@ -26,14 +26,17 @@ void ProgressParameters::validate() const {
         std::pair{heading_gate_growth_rad_per_m, "heading_gate_growth_rad_per_m"},
         std::pair{turn_lookahead_m, "turn_lookahead_m"},
         std::pair{max_heading_deviation_rad, "max_heading_deviation_rad"},
-        std::pair{min_key_information, "min_key_information"}}) {
+        std::pair{min_key_information, "min_key_information"},
+        std::pair{relocalize_check_m, "relocalize_check_m"},
+        std::pair{relocalize_distance_m, "relocalize_distance_m"}}) {
     if (!(value >= 0.0) || !std::isfinite(value)) {
       throw InputError(std::string("progress.") + key + ": expected a finite value >= 0, got " +
                        std::to_string(value));
     }
   }
-  for (const auto& [value, key] : {std::pair{heading_filter_gain, "heading_filter_gain"},
-                                   std::pair{confident_nmi, "confident_nmi"}}) {
+  for (const auto& [value, key] :
+       {std::pair{heading_filter_gain, "heading_filter_gain"},
+        std::pair{confident_nmi, "confident_nmi"}, std::pair{relocalize_nmi, "relocalize_nmi"}}) {
     if (!(value > 0.0 && value <= 1.0)) {
       throw InputError(std::string("progress.") + key + ": expected a value in (0, 1], got " +
                        std::to_string(value));
@@ -61,12 +64,12 @@ PathProgress::PathProgress(const std::vector<KeyImageOdometry>& taught,
   }
 }
 
-void PathProgress::start(std::size_t key, const OdometryPose& odometry) {
+void PathProgress::start(std::size_t key, const OdometryPose& odometry, double offset_rad) {
   s_m_ = distance_m_.at(key);
-  heading_rad_now_ = heading_rad_.at(key);
+  heading_rad_now_ = heading_rad_.at(key) + offset_rad;
   filtered_rad_ = heading_rad_now_;
   blind_m_ = 0.0;
-  measured_ = false;
+  measurements_ = 0;
   last_ = odometry;
 }
 
@@ -80,6 +83,7 @@ void PathProgress::advance(const OdometryPose& odometry, bool blind) {
   const double mean_yaw = last_->yaw_rad + 0.5 * turned;
   const double ds = dx * std::cos(mean_yaw) + dy * std::sin(mean_yaw);
   s_m_ += ds;
+  travelled_m_ += std::abs(ds);
   if (blind)
     blind_m_ += std::abs(ds);
   heading_rad_now_ += turned;
@@ -98,16 +102,19 @@ bool PathProgress::must_pass(std::size_t next) const {
 }
 
 void PathProgress::on_switch(std::size_t next) {
-  // Back only: the switch says the robot is not past `next`. Not forward: where the MI of I_N and
-  // I_NN cross depends on the views, not only on the distance (on sparse key images it can come
-  // before I_N's place), and the odometry's distance is the better one.
-  s_m_ = std::min(s_m_, distance_m_.at(next));
+  // The switch says the robot is between key image next - 1 and next, within what the crossing of
+  // their MI can tell: where it crosses depends on the views, not only on the distance (on sparse
+  // key images it can come before I_N's place; on dense ones, in a turn, after it), and the
+  // odometry's distance is the better one within that.
+  const double window = parameters_.switch_window_m;
+  const double before = next > 0 ? distance_m_.at(next - 1) : distance_m_.at(next);
+  s_m_ = std::clamp(s_m_, before - window, distance_m_.at(next) + window);
 }
 
 bool PathProgress::plausible(double heading_rad) const {
   if (std::abs(heading_rad - reference_heading_rad()) > parameters_.max_heading_deviation_rad)
     return false;
-  if (!measured_)
+  if (measurements_ < kSettlingMeasurements)
     return true;
   const double gate =
       parameters_.heading_gate_rad + parameters_.heading_gate_growth_rad_per_m * blind_m_;
@@ -115,14 +122,12 @@ bool PathProgress::plausible(double heading_rad) const {
 }
 
 void PathProgress::correct(double heading_rad) {
-  if (measured_) {
-    heading_rad_now_ = heading_rad;
-    filtered_rad_ += parameters_.heading_filter_gain * (heading_rad - filtered_rad_);
-  } else {
-    heading_rad_now_ = heading_rad;
-    filtered_rad_ = heading_rad;
-  }
-  measured_ = true;
+  // The filter starts as the mean of its first measurements (gain 1/n), then forgets at its gain.
+  ++measurements_;
+  const double gain =
+      std::max(parameters_.heading_filter_gain, 1.0 / static_cast<double>(measurements_));
+  heading_rad_now_ = heading_rad;
+  filtered_rad_ += gain * (heading_rad - filtered_rad_);
   blind_m_ = 0.0;
 }
 

@@ -47,6 +47,21 @@ struct ProgressParameters {
   double confident_nmi = 0.15;
   /// The robot slows to the turn speed when the taught path turns within this distance ahead.
   double turn_lookahead_m = 0.3;
+  /// Every this distance driven (more often while the frames are not confident, and on every
+  /// frame while lost) the current image is registered coarsely to the whole memory. A key image
+  /// more than relocalize_distance_m from the estimated distance that matches confidently and
+  /// clearly better than any near it, on checks in a row that agree on the offset (within half
+  /// this distance) while the robot drives this distance (one check while lost), means that the
+  /// robot is not where the odometry says (it was carried): the navigator runs the initial
+  /// localization again and, if its fine registrations confirm it, goes on from there.
+  double relocalize_check_m = 1.0;
+  double relocalize_distance_m = 0.5;
+  /// ... "confidently": the key image elsewhere carries at least half the memory's median
+  /// information MI(I_k, I_k) (a view that says little matches many) and matches with at least
+  /// this normalized M̂I, coarse on the checks, and fine in the initial localization that confirms
+  /// them, normalized by either image's information (the selection's threshold is 0.45: a frame
+  /// at a key image's place matches it about that well or better).
+  double relocalize_nmi = 0.4;
 
   /// Throws minav::InputError when a value is out of range.
   void validate() const;
@@ -66,8 +81,9 @@ class PathProgress {
   [[nodiscard]] double key_heading_rad(std::size_t k) const { return heading_rad_.at(k); }
 
   /// The initial localization put the robot at key image `key`: the distance starts there and
-  /// the heading is assumed to be the key image's until a frame measures it.
-  void start(std::size_t key, const OdometryPose& odometry);
+  /// the heading is taken to be the key image's plus `offset_rad` (what its registration says)
+  /// until a frame measures it.
+  void start(std::size_t key, const OdometryPose& odometry, double offset_rad = 0.0);
   /// Whether start() was called.
   [[nodiscard]] bool started() const { return last_.has_value(); }
   /// A new frame's odometry: the distance grows by the signed distance driven, the predicted
@@ -79,18 +95,24 @@ class PathProgress {
   [[nodiscard]] double distance_m() const { return s_m_; }
   /// Distance driven since the last confident frame (or since start()).
   [[nodiscard]] double blind_m() const { return blind_m_; }
+  /// Distance driven in all (either way), since the construction.
+  [[nodiscard]] double travelled_m() const { return travelled_m_; }
   /// Whether a switch past key image `next` is allowed / forced (see ProgressParameters).
   [[nodiscard]] bool may_pass(std::size_t next) const;
   [[nodiscard]] bool must_pass(std::size_t next) const;
-  /// After a switch to I_N = `next`: the appearance says the robot is not past it, and
-  /// the distance is brought back to next's if it is beyond.
+  /// After a switch to I_N = `next`: the appearance says the robot is between key images
+  /// next - 1 and next; a distance more than the switch window outside that is brought to the
+  /// window's edge.
   void on_switch(std::size_t next);
 
   /// The heading estimate in the teach's frame.
   [[nodiscard]] double heading_rad() const { return heading_rad_now_; }
   /// The filtered heading the gate compares with (see ProgressParameters::heading_gate_rad).
   [[nodiscard]] double predicted_heading_rad() const { return filtered_rad_; }
-  /// Whether a measured heading agrees with the prediction (always, before the first one).
+  /// The first measurements after start() settle the filtered heading: they are only checked
+  /// against the taught heading (max_heading_deviation_rad), and the filter is their mean.
+  static constexpr int kSettlingMeasurements = 5;
+  /// Whether a measured heading agrees with the prediction (see kSettlingMeasurements).
   [[nodiscard]] bool plausible(double heading_rad) const;
   /// A confident frame measured this heading.
   void correct(double heading_rad);
@@ -110,9 +132,10 @@ class PathProgress {
   std::vector<double> heading_rad_;
   double s_m_ = 0.0;
   double blind_m_ = 0.0;
+  double travelled_m_ = 0.0;
   double heading_rad_now_ = 0.0;
   double filtered_rad_ = 0.0;
-  bool measured_ = false;
+  int measurements_ = 0;  // confident frames since start()
   std::optional<OdometryPose> last_;
 };
 

@@ -15,11 +15,8 @@ enum class RegistrationMode { kCoarse, kFine };
 
 /// The outcome of registering the current image to one reference (key) image, eq. (8-9).
 struct Comparison {
-  double mi = 0.0;   ///< Registered mutual information M̂I(I_a, I_k), in nats.
-  double nmi = 0.0;  ///< M̂I(I_a, I_k) / MI(I_a, I_a), the normalization of section II.E.
-  /// M̂I after compensating the zoom between the images (coarse mode, when the comparator does
-  /// it; NaN otherwise). The switching rule orders I_N and I_NN by it when both have it.
-  double mi_zoomed = std::numeric_limits<double>::quiet_NaN();
+  double mi = 0.0;     ///< Registered mutual information M̂I(I_a, I_k), in nats.
+  double nmi = 0.0;    ///< M̂I(I_a, I_k) / MI(I_a, I_a), the normalization of section II.E.
   double tx_px = 0.0;  ///< Registered translation in full-resolution pixels (content moved right).
   double ty_px = 0.0;  ///< Registered translation in full-resolution pixels (content moved down).
   bool converged = false;
@@ -89,6 +86,10 @@ class ImageComparator {
   [[nodiscard]] virtual double reference_information(std::size_t k) {
     return compare_references(k, k).mi;
   }
+
+  /// MI(I_a, I_a) of the current image (nats) as coarse comparisons normalize by it: what the
+  /// current image can say at all, known before registering it to anything.
+  [[nodiscard]] virtual double current_information() = 0;
 
   /// MI and its derivatives with respect to ω between the current image and `reference`.
   [[nodiscard]] virtual OmegaDerivatives omega_derivatives(std::size_t reference) = 0;

@@ -174,7 +174,7 @@ void MiComparator::add_reference(std::shared_ptr<const PreparedKeyImage> key) {
         "MiComparator: the key image was prepared for another camera, bins, levels, coarse "
         "level or ω level");
   }
-  keys_.push_back(Key{std::move(key), std::nullopt, std::nullopt, -1, 1.0, std::nullopt, -1, 0.0});
+  keys_.push_back(Key{std::move(key), std::nullopt, std::nullopt, -1, 1.0, std::nullopt, -1});
   // The mapping registers frames to its newest key image only: the one before is done with.
   if (keys_.size() >= 2)
     keys_[keys_.size() - 2].prepared->reference.release_transient_derivatives();
@@ -218,6 +218,11 @@ void MiComparator::ensure_reduced() {
                              ? reduce(current_coarse_, omega_level_ - coarse_level_)
                              : reduce(current_, omega_level_);
   reduced_ready_ = true;
+}
+
+double MiComparator::current_information() {
+  ensure_current(RegistrationMode::kCoarse);
+  return coarse_level_ > 0 ? current_coarse_self_mi_ : current_self_mi_;
 }
 
 bool MiComparator::recent(const Key& key) const {
@@ -296,13 +301,7 @@ Comparison MiComparator::compare_on(std::size_t reference, RegistrationMode mode
   }
   key.last = Translation{r.tx, r.ty};
   key.registered_frame = frame_;
-  Comparison c = to_comparison(r, self_mi, mode);
-  if (mode == RegistrationMode::kCoarse && options_.zoom_compensation &&
-      options_.zoom_in_switching) {
-    (void)track_zoom(key, lane);
-    c.mi_zoomed = std::max(c.mi, key.zoom_mi);
-  }
-  return c;
+  return to_comparison(r, self_mi, mode);
 }
 
 Comparison MiComparator::to_comparison(const RegistrationResult& r, double self_mi,
@@ -372,7 +371,7 @@ OmegaDerivatives MiComparator::omega_on(std::size_t reference, Lane& lane) {
     double zoom = 1.0;
     Translation t = *key.last;
     if (options_.zoom_compensation) {
-      t = track_zoom(key, lane);  // once per frame: compare may have done it for switching
+      t = track_zoom(key, lane);  // once per frame
       zoom = key.zoom;
     }
     const double scale = std::ldexp(1.0, -omega_level_);

@@ -49,7 +49,7 @@ struct MiComparatorOptions {
   /// frame to frame: the translation is registered at the zoom and at a zoom_step smaller or
   /// larger (zoom_neighbours), and the best MI wins; the zoom stays in [1, 2] (key images ahead). A
   /// key image whose estimate is stale (the new I_NN) starts from a scan of zooms 1 to 1.6 (steps
-  /// of zoom_step^4). Switching uses the translation-only M̂I unless zoom_in_switching.
+  /// of zoom_step^4). Switching uses the translation-only M̂I.
   bool zoom_compensation = true;
   double zoom_step = 1.02;
   /// Neighbouring zooms registered per frame in the tracking: 2, both (zoom_step smaller and
@@ -59,9 +59,6 @@ struct MiComparatorOptions {
   /// The six shipped scenarios drift as with 2 (within 0.2 cm, max and rms, at 640 x 480), and
   /// the navigation takes 11-17 % less time.
   int zoom_neighbours = 1;
-  /// The switching rule compares the zoom-compensated M̂I (the larger of it and the
-  /// translation-only one) instead of the translation-only M̂I.
-  bool zoom_in_switching = false;
   RegistrationOptions fine = RegistrationOptions::fine();
   RegistrationOptions coarse = RegistrationOptions::coarse();
   /// A fine comparison with a key image registered on one of the last two frames (mapping: every
@@ -168,6 +165,7 @@ class MiComparator final : public ImageComparator {
   void set_reference_headings(const std::vector<double>& heading_rad) override;
   void expect_step(std::size_t k, double step_rad) override;
   [[nodiscard]] OmegaDerivatives omega_derivatives(std::size_t reference) override;
+  [[nodiscard]] double current_information() override;
   [[nodiscard]] std::pair<Comparison, std::optional<Comparison>> compare_pair(
       std::size_t a, std::optional<std::size_t> b, RegistrationMode mode) override;
   [[nodiscard]] std::pair<OmegaDerivatives, std::optional<OmegaDerivatives>> omega_derivatives_pair(
@@ -191,7 +189,6 @@ class MiComparator final : public ImageComparator {
     double zoom = 1.0;                  // zoom of the current frame onto this key image
     std::optional<Translation> zoomed;  // translation after that zoom (reduced-level pixels)
     long zoom_frame = -1;               // frame of the zoom estimate
-    double zoom_mi = 0.0;               // MI at that zoom
   };
 
   // The scratch buffers of one thread's comparisons.

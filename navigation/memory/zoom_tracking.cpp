@@ -96,7 +96,6 @@ Translation MiComparator::track_zoom(Key& key, Lane& lane) {
   }
   key.zoom = best_zoom;
   key.zoomed = best;
-  key.zoom_mi = best_mi;
   key.zoom_frame = frame_;
   return Translation{best.tx * scale, best.ty * scale};
 }

@@ -60,6 +60,8 @@ class FakeComparator final : public ImageComparator {
     return compare_views(views_.at(current_), views_.at(references_.at(reference)));
   }
 
+  double current_information() override { return views_.at(current_).blank ? 0.0 : model_.self_mi; }
+
   Comparison compare_references(std::size_t a, std::size_t b) override {
     return compare_views(views_.at(references_.at(a)), views_.at(references_.at(b)));
   }

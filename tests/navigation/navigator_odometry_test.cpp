@@ -209,6 +209,68 @@ TEST(NavigatorWithOdometry, SlowsWhereTheTaughtTurnIsTighterThanTheRobotCanTurn)
   EXPECT_NEAR(robot.heading_rad, 90.0 * kDeg, 3.0 * kDeg);
 }
 
+// The robot is carried `by_m` along the path (the odometry does not see it) once it has driven
+// to `at_m`; returns the last command, with the frames that relocalized.
+NavigationCommand drive_carried(Rig& rig, Robot& robot, double at_m, double by_m,
+                                std::vector<int>& relocalized, double& distance_error_after) {
+  NavigationCommand c;
+  bool carried = false;
+  distance_error_after = 0.0;
+  for (int step = 0; step < 2000; ++step) {
+    if (!carried && robot.s_m >= at_m) {
+      robot.s_m += by_m;
+      robot.heading_rad = path_heading(robot.s_m);
+      carried = true;
+    }
+    c = rig.navigator->step(rig.fake->image_of({robot.s_m, robot.heading_rad}), step * kDt,
+                            robot.odometry);
+    if (c.relocalized)
+      relocalized.push_back(step);
+    if (c.state == NavigatorState::kFinished)
+      break;
+    if (!relocalized.empty() && c.relocalized == false)
+      distance_error_after = std::max(distance_error_after, std::abs(c.distance_m - robot.s_m));
+    robot.obey(c);
+  }
+  return c;
+}
+
+TEST(NavigatorWithOdometry, RelocalizesWhenCarriedForward) {
+  Rig rig = make_navigator();
+  Robot robot;
+  std::vector<int> relocalized;
+  double error_after = 0.0;
+  const NavigationCommand c = drive_carried(rig, robot, 0.4, 1.2, relocalized, error_after);
+  ASSERT_EQ(c.state, NavigatorState::kFinished);
+  ASSERT_EQ(relocalized.size(), 1u);
+  EXPECT_LT(error_after, 0.15);
+  // It ends at the end of the path, not 1.2 m past it where the odometry alone would.
+  EXPECT_NEAR(robot.s_m, kPathLength_m, 0.12);
+  EXPECT_NEAR(robot.heading_rad, 90.0 * kDeg, 3.0 * kDeg);
+}
+
+TEST(NavigatorWithOdometry, RelocalizesWhenCarriedBack) {
+  Rig rig = make_navigator();
+  Robot robot;
+  std::vector<int> relocalized;
+  double error_after = 0.0;
+  const NavigationCommand c = drive_carried(rig, robot, 2.6, -1.5, relocalized, error_after);
+  ASSERT_EQ(c.state, NavigatorState::kFinished);
+  ASSERT_EQ(relocalized.size(), 1u);
+  EXPECT_LT(error_after, 0.15);
+  EXPECT_NEAR(robot.s_m, kPathLength_m, 0.12);
+}
+
+TEST(NavigatorWithOdometry, DoesNotRelocalizeOnAPlainRun) {
+  Rig rig = make_navigator();
+  Robot robot;
+  std::vector<int> relocalized;
+  double error_after = 0.0;
+  const NavigationCommand c = drive_carried(rig, robot, 100.0, 0.0, relocalized, error_after);
+  ASSERT_EQ(c.state, NavigatorState::kFinished);
+  EXPECT_TRUE(relocalized.empty());
+}
+
 TEST(NavigatorWithOdometry, IsOffWhenDisabledOrWithoutTheTeachOdometry) {
   NavigatorParameters parameters;
   parameters.progress.enabled = false;

@@ -73,7 +73,6 @@ navigation::NavigatorParameters navigator_parameters(const engine::Scenario& sce
   parameters.control.turn_speed_mps = scenario.repeat.turn_speed_mps;
   parameters.control.turn_omega_threshold_radps = nav.turn_omega_radps;
   parameters.switch_iterations = nav.switch_iterations;
-  parameters.zoom_in_switching = nav.zoom_in_switching;
   parameters.progress.enabled = nav.odometry;
   parameters.closed_memory_nmi = nav.mapping.min_normalized_mi;
   parameters.validate();
@@ -269,8 +268,12 @@ engine::ControllerOutput NavigatorController::on_frame(int frame, double t_s, co
   if (!command.localization_mi.empty()) {
     event.kind = engine::RunEventKind::kLocalized;
     event.mi_p = command.localization_mi[static_cast<std::size_t>(command.previous)];
+    if (command.relocalized)
+      event.detail = "relocalized";
     events_.push_back(event);
-    for (std::size_t k = 0; k < command.localization_mi.size(); ++k) {
+    event.detail.clear();
+    // localization.csv: the initial localization's scores (a relocalization has its event).
+    for (std::size_t k = 0; !command.relocalized && k < command.localization_mi.size(); ++k) {
       const int key = static_cast<int>(k);
       localization_.push_back({key, command.localization_mi[k],
                                key == command.previous ? "P"

@@ -15,24 +15,6 @@ Comparison with(double mi, double nmi) {
   return c;
 }
 
-Comparison zoomed(double mi, double mi_zoomed) {
-  Comparison c = with(mi, 2.0 * mi);
-  c.mi_zoomed = mi_zoomed;
-  return c;
-}
-
-TEST(KeyImageSwitching, OrdersByTheZoomedMiWhenBothHaveIt) {
-  // In the corridor, a far I_NN whose view is mostly the far end can beat the nearer I_N on the
-  // translation-only M̂I (0.288 vs 0.238); compensating the zoom restores the order.
-  KeyImageSwitcher s(SwitchingParameters{}, 5, 0);
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(s.update(zoomed(0.238, 0.36), zoomed(0.288, 0.30)), SwitchDecision::kKeep);
-  }
-  // Only one of them zoomed: the translation-only values decide.
-  EXPECT_EQ(s.update(zoomed(0.238, 0.36), with(0.288, 0.5)), SwitchDecision::kKeep);
-  EXPECT_EQ(s.update(zoomed(0.238, 0.36), with(0.288, 0.5)), SwitchDecision::kSwitchMi);
-}
-
 TEST(KeyImageSwitching, MiOrderMustHoldForTwoConsecutiveFrames) {
   KeyImageSwitcher s(SwitchingParameters{}, 5, 0);
   EXPECT_EQ(s.next(), 1u);

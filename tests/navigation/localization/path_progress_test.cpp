@@ -55,23 +55,32 @@ TEST(PathProgress, BoundsSwitchingByTheDistance) {
   EXPECT_FALSE(p.must_pass(1));
   p.advance({2.05, 0.0, 0.0});  // past key image 2 as well: key image 1 is behind
   EXPECT_TRUE(p.must_pass(1));
-  // A switch to (1, 2) keeps the distance at most key image 2's.
+  // A switch to (1, 2) keeps the distance within the window of key image 2.
   p.on_switch(2);
-  EXPECT_DOUBLE_EQ(p.distance_m(), 2.0);
+  EXPECT_DOUBLE_EQ(p.distance_m(), 2.05);
   EXPECT_FALSE(p.must_pass(3));
   p.advance({3.2, 0.0, 0.0});
   EXPECT_TRUE(p.must_pass(3));  // the last one, passed by the margin
 }
 
-TEST(PathProgress, SwitchesDoNotCarryTheDistanceForward) {
-  PathProgress p(taught(), {});
+TEST(PathProgress, SwitchesBoundTheDistanceWithinTheWindow) {
+  PathProgress p(taught(), {});  // switch window 0.15 m
   p.start(0, {0.0, 0.0, 0.0});
   p.advance({0.9, 0.0, 0.0});
-  p.on_switch(2);  // the images say: past key image 1; the odometry says 0.9 m
+  p.on_switch(2);  // the images say: between key images 1 and 2; the odometry says 0.9 m
   EXPECT_NEAR(p.distance_m(), 0.9, 1e-12);
+  p.advance({2.1, 0.0, 0.0});
+  p.on_switch(2);  // not past key image 2 by more than the window: the odometry is kept
+  EXPECT_NEAR(p.distance_m(), 2.1, 1e-12);
   p.advance({2.5, 0.0, 0.0});
-  p.on_switch(2);  // not past key image 2: the distance comes back to it
-  EXPECT_DOUBLE_EQ(p.distance_m(), 2.0);
+  p.on_switch(2);  // far past it: the distance comes back to the window's edge
+  EXPECT_NEAR(p.distance_m(), 2.15, 1e-12);
+
+  PathProgress behind(taught(), {});
+  behind.start(0, {0.0, 0.0, 0.0});
+  behind.advance({0.5, 0.0, 0.0});
+  behind.on_switch(2);  // between key images 1 and 2 while the odometry says 0.5 m: forward
+  EXPECT_NEAR(behind.distance_m(), 0.85, 1e-12);
 }
 
 TEST(PathProgress, FollowsTheTaughtHeadingAndItsRate) {
@@ -94,9 +103,13 @@ TEST(PathProgress, RefusesHeadingsFarFromThePredictionAndWidensTheGateWhenBlind)
   parameters.heading_gate_growth_rad_per_m = 0.2;
   PathProgress p(taught(), parameters);
   p.start(0, {0.0, 0.0, 0.0});
-  EXPECT_TRUE(p.plausible(0.25));  // nothing measured yet: within the deviation from the path
-  EXPECT_FALSE(p.plausible(0.35));
-  p.correct(0.02);
+  // Settling: within the deviation from the path, whatever the filter says.
+  for (int k = 0; k < PathProgress::kSettlingMeasurements; ++k) {
+    EXPECT_TRUE(p.plausible(0.25));
+    EXPECT_FALSE(p.plausible(0.35));
+    p.correct(0.02);
+  }
+  EXPECT_NEAR(p.predicted_heading_rad(), 0.02, 1e-12);  // the mean of the settling ones
   EXPECT_TRUE(p.plausible(0.1));
   EXPECT_FALSE(p.plausible(0.2));
   p.advance({0.5, 0.0, 0.0});  // half a metre without a measurement: gate 0.2 rad

@@ -23,10 +23,6 @@ void expect_same(const Comparison& a, const Comparison& b, int frame) {
   EXPECT_EQ(a.tx_px, b.tx_px) << "frame " << frame;
   EXPECT_EQ(a.ty_px, b.ty_px) << "frame " << frame;
   EXPECT_EQ(a.converged, b.converged) << "frame " << frame;
-  EXPECT_EQ(std::isnan(a.mi_zoomed), std::isnan(b.mi_zoomed)) << "frame " << frame;
-  if (!std::isnan(a.mi_zoomed)) {
-    EXPECT_EQ(a.mi_zoomed, b.mi_zoomed) << "frame " << frame;
-  }
 }
 
 void expect_same(const OmegaDerivatives& a, const OmegaDerivatives& b, int frame) {
@@ -50,14 +46,12 @@ std::pair<std::unique_ptr<MiComparator>, std::unique_ptr<MiComparator>> two_and_
   return {std::move(two), std::move(one)};
 }
 
-void check_pairs_match(bool zoom_in_switching) {
+TEST(MiComparatorPairs, TwoThreadsGiveTheBitsOfOne) {
   const PanoramaViews views;
   const PanoramaPath path;
   const KeyImageMap map = testing::map_panorama_path(views);
   ASSERT_GE(map.key_images.size(), 4u);
-  MiComparatorOptions options;
-  options.zoom_in_switching = zoom_in_switching;
-  auto [two, one] = two_and_one_thread(views, map, options);
+  auto [two, one] = two_and_one_thread(views, map, MiComparatorOptions{});
   // The pair moves along the memory as a navigator's would: a new I_NN every few frames (its
   // start is composed through I_N: compared after it), a key image far away now and then (no
   // warm start at all), and the last key image alone->
@@ -92,14 +86,6 @@ void check_pairs_match(bool zoom_in_switching) {
     if (dd2)
       expect_same(*dd2, *dd1, frame);
   }
-}
-
-TEST(MiComparatorPairs, TwoThreadsGiveTheBitsOfOne) {
-  check_pairs_match(false);
-}
-
-TEST(MiComparatorPairs, TwoThreadsGiveTheBitsOfOneWithZoomInSwitching) {
-  check_pairs_match(true);
 }
 
 TEST(MiComparatorPairs, AllKeyImagesOnTwoThreadsGiveTheBitsOfOne) {
