@@ -250,3 +250,16 @@ add_test(NAME docs.scenario_fields
   COMMAND ${CMAKE_COMMAND} -DMINAV=$<TARGET_FILE:minav> -DDOC=${PROJECT_SOURCE_DIR}/docs/scenarios.md
     -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_fields.cmake)
 set_tests_properties(docs.scenario_fields PROPERTIES LABELS unit)
+
+# Every YAML example in README.md and docs/*.md loads (scenarios with validate --check-files,
+# sweep files with sweep --dry-run; blocks marked <!-- fragment --> are skipped).
+add_test(NAME docs.doc_examples
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples.sh $<TARGET_FILE:minav> ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/doc_examples)
+set_tests_properties(docs.doc_examples PROPERTIES LABELS unit)
+
+# The README's scenario example, run as printed (640 x 480), passes its thresholds.
+add_test(NAME scenario.readme_example
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples.sh --run $<TARGET_FILE:minav>
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_example)
+set_tests_properties(scenario.readme_example PROPERTIES LABELS scenario TIMEOUT 600)
