@@ -7,5 +7,6 @@ target_sources(minav_engine PRIVATE
   odometry.cpp
   pioneer_robot.cpp
   physics_world.cpp
+  placement.cpp
   gauss_seidel_lcp.cpp)
 target_link_libraries(minav_engine PRIVATE minav_bullet)

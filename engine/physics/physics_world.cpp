@@ -257,6 +257,33 @@ void PhysicsWorld::set_command(double v_mps, double omega_radps) {
   impl_->require_robot().set_command({v_mps, omega_radps});
 }
 
+void PhysicsWorld::move_robot(double dx_m, double dy_m, double dyaw_rad) {
+  if (!std::isfinite(dx_m) || !std::isfinite(dy_m) || !std::isfinite(dyaw_rad)) {
+    throw std::invalid_argument("PhysicsWorld::move_robot: displacement must be finite");
+  }
+  PioneerRobot& robot = impl_->require_robot();
+  const btTransform X_WB = robot.X_WB();
+  // Turned about the vertical through the base origin, then shifted: the base keeps its height,
+  // roll and pitch on the floor.
+  btTransform turned(btQuaternion(btVector3(0.0, 0.0, 1.0), dyaw_rad) * X_WB.getRotation(),
+                     X_WB.getOrigin() + btVector3(dx_m, dy_m, 0.0));
+  robot.place_at_rest(turned);
+}
+
+void PhysicsWorld::set_wheel_friction(double left, double right) {
+  if (!(left >= 0.0) || !(right >= 0.0) || !std::isfinite(left) || !std::isfinite(right)) {
+    throw std::invalid_argument("PhysicsWorld::set_wheel_friction: need finite values >= 0");
+  }
+  impl_->require_robot().set_wheel_friction(left, right);
+}
+
+void PhysicsWorld::set_wheel_torque_fraction(double left, double right) {
+  if (!(left >= 0.0 && left <= 1.0) || !(right >= 0.0 && right <= 1.0)) {
+    throw std::invalid_argument("PhysicsWorld::set_wheel_torque_fraction: need values in 0..1");
+  }
+  impl_->require_robot().set_torque_fraction(left, right);
+}
+
 void PhysicsWorld::step() {
   impl_->step();
 }

@@ -114,6 +114,21 @@ class PhysicsWorld {
   /// positive). Values beyond the limits saturate. Throws std::invalid_argument if not finite.
   void set_command(double v_mps, double omega_radps);
 
+  /// Lifts the robot and puts it down moved by (dx, dy) in the world frame and turned by dyaw
+  /// about its base origin, at rest: every velocity of the body and its wheels is zeroed. The
+  /// wheels do not turn, so the encoders and the odometry see nothing of the move (a kidnapped
+  /// robot). The held command stays. Throws std::invalid_argument if not finite.
+  void move_robot(double dx_m, double dy_m, double dyaw_rad);
+
+  /// Friction coefficients of the left and right drive tyres on the floor (a slippery patch);
+  /// PioneerParams::wheel_friction restores them. Throws std::invalid_argument if negative.
+  void set_wheel_friction(double left, double right);
+
+  /// The torque limits of the left and right drive motors as fractions (0..1) of
+  /// PioneerParams::wheel_max_torque_nm (a weak motor); 1 restores them. Throws
+  /// std::invalid_argument outside 0..1.
+  void set_wheel_torque_fraction(double left, double right);
+
   /// Advances the world by one fixed time step.
   void step();
 

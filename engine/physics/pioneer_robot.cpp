@@ -86,18 +86,13 @@ PioneerRobot::PioneerRobot(btMultiBodyDynamicsWorld& world, const PioneerParams&
   caster_shape_ = std::make_unique<btSphereShape>(p.caster_wheel_radius_m);
   add_collider(-1, chassis_shape_.get(), kGroupChassis,
                kGroupFloor | kGroupStatic | kGroupKinematic, p.chassis_friction, kTagChassis);
-  add_collider(kLinkRightWheel, wheel_shape_.get(), kGroupWheel, kGroupFloor, p.wheel_friction,
-               kTagWheel);
-  add_collider(kLinkLeftWheel, wheel_shape_.get(), kGroupWheel, kGroupFloor, p.wheel_friction,
-               kTagWheel);
+  wheel_right_collider_ = add_collider(kLinkRightWheel, wheel_shape_.get(), kGroupWheel,
+                                       kGroupFloor, p.wheel_friction, kTagWheel);
+  wheel_left_collider_ = add_collider(kLinkLeftWheel, wheel_shape_.get(), kGroupWheel, kGroupFloor,
+                                      p.wheel_friction, kTagWheel);
   add_collider(kLinkCasterWheel, caster_shape_.get(), kGroupWheel, kGroupFloor, p.caster_friction,
                kTagWheel);
-  btAlignedObjectArray<btQuaternion> world_to_local;
-  btAlignedObjectArray<btVector3> local_origin;
-  world_to_local.resize(kNumLinks + 1);
-  local_origin.resize(kNumLinks + 1);
-  mb.forwardKinematics(world_to_local, local_origin);
-  mb.updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+  update_colliders();
 
   motor_right_ = add_motor(kLinkRightWheel, p.wheel_max_torque_nm);
   motor_left_ = add_motor(kLinkLeftWheel, p.wheel_max_torque_nm);
@@ -119,8 +114,37 @@ PioneerRobot::~PioneerRobot() {
   world_.removeMultiBody(body_.get());
 }
 
-void PioneerRobot::add_collider(int link, btCollisionShape* shape, int group, int mask,
-                                double friction, int tag) {
+void PioneerRobot::update_colliders() {
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  world_to_local.resize(kNumLinks + 1);
+  local_origin.resize(kNumLinks + 1);
+  body_->forwardKinematics(world_to_local, local_origin);
+  body_->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+}
+
+void PioneerRobot::place_at_rest(const btTransform& X_WB) {
+  body_->setBaseWorldTransform(X_WB * X_CB_.inverse());
+  body_->setBaseVel(btVector3(0.0, 0.0, 0.0));
+  body_->setBaseOmega(btVector3(0.0, 0.0, 0.0));
+  for (int link = 0; link < kNumLinks; ++link)
+    body_->setJointVel(link, 0.0);
+  update_colliders();
+}
+
+void PioneerRobot::set_wheel_friction(double left, double right) {
+  wheel_left_collider_->setFriction(left);
+  wheel_right_collider_->setFriction(right);
+}
+
+void PioneerRobot::set_torque_fraction(double left, double right) {
+  const double full = params_.wheel_max_torque_nm * params_.time_step_s;
+  motor_left_->setMaxAppliedImpulse(left * full);
+  motor_right_->setMaxAppliedImpulse(right * full);
+}
+
+btMultiBodyLinkCollider* PioneerRobot::add_collider(int link, btCollisionShape* shape, int group,
+                                                    int mask, double friction, int tag) {
   auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), link);
   collider->setCollisionShape(shape);
   collider->setFriction(friction);
@@ -133,6 +157,7 @@ void PioneerRobot::add_collider(int link, btCollisionShape* shape, int group, in
   }
   world_.addCollisionObject(collider.get(), group, mask);
   colliders_.push_back(std::move(collider));
+  return colliders_.back().get();
 }
 
 btMultiBodyJointMotor* PioneerRobot::add_motor(int link, double max_torque_nm) {

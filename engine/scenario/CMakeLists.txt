@@ -13,5 +13,9 @@ target_sources(minav_engine PRIVATE
   teach_driver.cpp
   run_outputs.cpp
   run_plan.cpp
+  camera_sensor.cpp
+  faults.cpp
+  placement_checks.cpp
+  simulated_world.cpp
   runner.cpp)
 target_link_libraries(minav_engine PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

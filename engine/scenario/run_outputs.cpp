@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -158,6 +159,30 @@ std::string metrics_json_text(const RunMetrics& m) {
   j["end_reason"] = m.end_reason;
   j["failures"] = m.failures;
   j["seed"] = m.seed;
+  // Only a run with faults has the key: the metrics of a run without are as they were.
+  if (!m.faults.empty()) {
+    Json faults = Json::array();
+    for (const FaultReport& f : m.faults) {
+      Json entry{{"index", f.index}, {"type", to_string(f.type)}};
+      if (f.type != FaultType::kSlip)
+        entry["start_s"] = f.start_s;
+      if (f.type != FaultType::kSlip && f.type != FaultType::kKidnap) {
+        entry["end_s"] = f.end_s;
+        entry["frames_in_window"] = f.frames_in_window;
+      }
+      entry["frames_affected"] = f.frames_affected;
+      if (f.type == FaultType::kSlip)
+        entry["entries"] = f.entries;
+      if (f.type == FaultType::kKidnap) {
+        entry["applied"] = f.applied;
+        entry["put_down"] = Json{{"x", f.put_down.x_m},
+                                 {"y", f.put_down.y_m},
+                                 {"yaw_deg", f.put_down.yaw_rad * 180.0 / std::numbers::pi}};
+      }
+      faults.push_back(entry);
+    }
+    j["faults"] = faults;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -39,6 +39,25 @@ struct PhaseProfile {
   double setup_s = 0.0;    ///< Loading the world, creating the GL context and uploading.
 };
 
+/// What one fault did during a repeat (metrics.json "faults").
+struct FaultReport {
+  int index = 0;  ///< Its index in repeat.faults.
+  FaultType type = FaultType::kBlackout;
+  double start_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN for slip.
+  double end_s = std::numeric_limits<double>::quiet_NaN();    ///< NaN for slip and kidnap.
+  /// Camera frames in the fault's interval (timed faults): by their capture time for the
+  /// camera's faults, by the time they were due at the controller for frame_drop and
+  /// wheel_torque.
+  int frames_in_window = 0;
+  /// The frames it acted on: the frames the controller received carrying it (blackout,
+  /// occlusion, lights_off), the frames lost (frame_drop), the camera frames taken while it
+  /// acted on a wheel (slip, wheel_torque), the camera frames after it (kidnap).
+  int frames_affected = 0;
+  int entries = 0;       ///< slip: how many times a drive wheel entered the region.
+  bool applied = false;  ///< kidnap: whether the robot was moved.
+  Pose2D put_down;       ///< kidnap: where the base was put down (applied or blocked).
+};
+
 /// Everything metrics.json reports about a run.
 struct RunMetrics {
   std::string scenario;  ///< Scenario name.
@@ -66,9 +85,10 @@ struct RunMetrics {
   double run_cpu_time_s = 0.0;
   int collisions = 0;
   int lost_frames = 0;
-  FrameStats teach_images;   ///< What the teach's camera frames were like.
-  FrameStats repeat_images;  ///< The same for the repeat's.
-  PassConfig thresholds;     ///< The pass block used.
+  FrameStats teach_images;          ///< What the teach's camera frames were like.
+  FrameStats repeat_images;         ///< The same for the repeat's.
+  PassConfig thresholds;            ///< The pass block used.
+  std::vector<FaultReport> faults;  ///< What each of repeat.faults did (none: no "faults" key).
 };
 
 /// metrics.json as text (2-space indented JSON object, keys in the documented order).
@@ -87,8 +107,9 @@ enum class RunEventKind {
   kCollision,  ///< teach or repeat: the robot touched something (detail: what)
   kEnd,        ///< end of a phase (detail: finished | timeout | collision | lost)
   kWarning,    ///< the run may not mean what it should (detail: what was seen, likely causes)
-  kFault,      ///< repeat: a camera fault's first frame, or its first frame after it (detail:
-               ///< blackout start | blackout end | blackout (frozen) start | ... end)
+  kFault,      ///< repeat: a fault's start and end (detail: "<type> start[: ...]", "<type>
+               ///< end[: ...]"; "kidnap: ...", "kidnap blocked: ..."; "slip enter: ...", "slip
+               ///< leave: ..."), see docs/faults.md
 };
 [[nodiscard]] const char* to_string(RunEventKind kind);
 

@@ -17,10 +17,11 @@
 
 #include "core/error.hpp"
 #include "engine/physics/physics_world.hpp"
-#include "engine/render/renderer.hpp"
-#include "engine/scenario/exposure.hpp"
+#include "engine/scenario/camera_sensor.hpp"
+#include "engine/scenario/faults.hpp"
 #include "engine/scenario/polyline.hpp"
 #include "engine/scenario/run_plan.hpp"
+#include "engine/scenario/simulated_world.hpp"
 #include "engine/world/walker.hpp"
 #include "engine/world/world.hpp"
 
@@ -50,209 +51,16 @@ class ScopedTimer {
   Clock::time_point start_;
 };
 
-world::Light to_world_light(const LightConfig& config) {
-  world::Light light;
-  light.name = std::string("scenario ") + to_string(config.type);
-  light.position_m = {config.position[0], config.position[1], config.position[2]};
-  light.intensity = config.intensity;
-  switch (config.type) {
-    case LightType::kPoint:
-      light.type = world::Light::Type::kPoint;
-      break;
-    case LightType::kSpot:
-      light.type = world::Light::Type::kSpot;
-      light.direction =
-          Eigen::Vector3d(config.direction[0], config.direction[1], config.direction[2])
-              .normalized();
-      light.outer_cone_deg = config.spot_angle_deg;
-      light.inner_cone_deg = 0.75 * config.spot_angle_deg;
-      break;
-  }
-  return light;
-}
+using internal::DevelopFrame;
+using internal::odometry_pose;
+using internal::SimulatedWorld;
 
-world::WalkerSpec to_walker_spec(const WalkerConfig& config, std::size_t index) {
-  world::WalkerSpec spec;
-  spec.name = "walker " + std::to_string(index);
-  for (const Point2& p : config.waypoints)
-    spec.waypoints_m.emplace_back(p.x, p.y);
-  spec.speed_mps = config.speed_mps;
-  spec.loop = config.loop;
-  spec.start_time_s = config.start_time_s;
-  spec.radius_m = config.radius_m;
-  spec.height_m = config.height_m;
-  return spec;
-}
-
-Eigen::Isometry3d isometry_of(const StampedPose& pose) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = pose.orientation.normalized().toRotationMatrix();
-  X.translation() = pose.position_m;
-  return X;
-}
-
-StampedPose odometry_pose(const Pose2D& odometry, double t_s) {
-  StampedPose pose;
-  pose.t_s = t_s;
-  pose.position_m = {odometry.x_m, odometry.y_m, 0.0};
-  pose.orientation =
-      Eigen::Quaterniond(Eigen::AngleAxisd(odometry.yaw_rad, Eigen::Vector3d::UnitZ()));
-  return pose;
-}
-
-// A walker's feet frame to its upright capsule's centre.
-Eigen::Isometry3d capsule_pose(const Eigen::Isometry3d& X_WF, double height_m) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = X_WF.translation() + Eigen::Vector3d(0.0, 0.0, 0.5 * height_m);
-  return X;
-}
-
-}  // namespace
-
-struct SimulationScene::Impl {
-  world::World world;
-  std::vector<std::array<std::uint32_t, 3>> collision_triangles;
-  render::PinholeCamera camera;
-  Eigen::Isometry3d X_RC = Eigen::Isometry3d::Identity();
-
-  // Built on first use, on the thread that renders: the teach steps its physics meanwhile.
-  render::Renderer& renderer() {
-    if (!renderer_)
-      renderer_ = std::make_unique<render::Renderer>(world, camera);
-    return *renderer_;
-  }
-
- private:
-  std::unique_ptr<render::Renderer> renderer_;
-};
-
-world::WorldOptions world_options(const Scenario& scenario) {
-  world::WorldOptions options;
-  for (const LightConfig& light : scenario.lights)
-    options.lights.push_back(to_world_light(light));
-  for (std::size_t i = 0; i < scenario.repeat.walkers.size(); ++i)
-    options.walkers.push_back(to_walker_spec(scenario.repeat.walkers[i], i));
-  options.up_axis =
-      scenario.world.up_axis == WorldUpAxis::kZ ? world::UpAxis::kZ : world::UpAxis::kY;
-  options.scale = scenario.world.scale;
-  options.two_sided = scenario.world.two_sided;
-  return options;
-}
-
-SimulationScene::SimulationScene(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
-  Impl& s = *impl_;
-  s.world = world::load_world(scenario.world.file.string(), world_options(scenario));
-  const world::CollisionMesh& collision = s.world.collision;
-  s.collision_triangles.resize(collision.triangle_count());
-  for (std::size_t t = 0; t < s.collision_triangles.size(); ++t) {
-    s.collision_triangles[t] = {collision.indices[3 * t], collision.indices[3 * t + 1],
-                                collision.indices[3 * t + 2]};
-  }
-  const CameraConfig& camera = scenario.camera;
-  render::CameraMount mount;
-  mount.height_m = camera.height_m;
-  mount.forward_m = camera.forward_m;
-  mount.pitch_deg = camera.pitch_deg;
-  s.X_RC = mount.X_RC();
-  s.camera = render::PinholeCamera::from_hfov(camera.width, camera.height, camera.hfov_deg);
-}
-
-SimulationScene::~SimulationScene() = default;
-
-namespace {
-
-// One phase's simulated world: the shared scene (mesh, renderer) set up for the phase's lighting
-// and walkers, and the phase's own Bullet world with the robot and the walkers' kinematic bodies.
-struct SimulatedWorld {
-  SimulationScene::Impl& scene;
-  const world::World& world;
-  std::unique_ptr<PhysicsWorld> physics;
-  std::vector<KinematicBodyId> walker_bodies;
-  render::Renderer* renderer = nullptr;  // set by prepare_renderer()
-  bool walkers_visible;
-  double lighting, emissive_scale;
-  ExposureControl exposure;
-  cv::Mat image;
-
-  SimulatedWorld(const Scenario& scenario, SimulationScene::Impl& scene, bool walkers,
-                 double lighting, double emissive_scale, double camera_rate_hz,
-                 std::mt19937_64& rng)
-      : scene(scene),
-        world(scene.world),
-        walkers_visible(walkers),
-        lighting(lighting),
-        emissive_scale(emissive_scale),
-        exposure(scenario.camera.exposure, 1.0 / camera_rate_hz) {
-    PioneerParams params;
-    params.time_step_s = scenario.physics.dt_s;
-    physics = std::make_unique<PhysicsWorld>(params, rng);
-    if (!scene.collision_triangles.empty()) {
-      physics->add_static_mesh(world.collision.vertices, scene.collision_triangles,
-                               scenario.world.file.string());
-    }
-    if (walkers) {
-      for (const world::Walker& walker : world.walkers) {
-        const Eigen::Isometry3d X_WF = world::walker_pose(walker.spec, 0.0);
-        walker_bodies.push_back(physics->add_kinematic_capsule(
-            walker.spec.radius_m, walker.spec.height_m, capsule_pose(X_WF, walker.spec.height_m)));
-      }
-    }
-  }
-
-  // Builds the scene's renderer if no phase has yet (on the calling thread, which is then the
-  // one that renders) and sets it up for this phase.
-  void prepare_renderer() {
-    renderer = &scene.renderer();
-    renderer->set_walkers_visible(walkers_visible);
-    renderer->set_lighting_scale(lighting);
-    renderer->set_emissive_scale(emissive_scale);
-    renderer->set_time(0.0);
-  }
-
-  // Moves every walker to where it is at time t (reached at the end of the next step).
-  void move_walkers(double t_s) {
-    for (std::size_t i = 0; i < walker_bodies.size(); ++i) {
-      const world::WalkerSpec& spec = world.walkers[i].spec;
-      physics->set_kinematic_pose(walker_bodies[i],
-                                  capsule_pose(world::walker_pose(spec, t_s), spec.height_m));
-    }
-  }
-
-  // The camera image at time t with the robot base at `robot`, at the exposure the camera chose
-  // from the frames before; the frame is then metered for the next one.
-  const cv::Mat& render(double t_s, const StampedPose& robot) {
-    frame_exposure = exposure.exposure();
-    shoot(t_s, robot);
-    exposure.meter(image);
-    return image;
-  }
-  double frame_exposure = 1.0;  // the exposure of the last frame render() returned
-
-  // Lets the auto-exposure settle at the phase's first pose before its first frame (a camera
-  // switched on before the robot moves): a few frames metered all the way, none recorded.
-  void settle_exposure(double t_s, const StampedPose& robot) {
-    if (!exposure.automatic())
-      return;
-    for (int i = 0; i < 4; ++i) {
-      shoot(t_s, robot);
-      exposure.meter(image, true);
-    }
-  }
-
- private:
-  void shoot(double t_s, const StampedPose& robot) {
-    renderer->set_lighting_scale(lighting * exposure.exposure());
-    renderer->set_emissive_scale(emissive_scale * exposure.exposure());
-    renderer->set_time(t_s);
-    renderer->render_gray_into(isometry_of(robot) * scene.X_RC, image);
-  }
-};
-
-// A teach camera frame: when it is taken and where the robot base is.
+// A teach camera frame: when it is taken, where the robot base is and how it moves.
 struct TeachFramePose {
   double t_s = 0.0;
   StampedPose robot;
   Pose2D odometry;
+  BodyVelocity velocity;
 };
 
 // The teach's camera frames, from the thread that steps its physics (the driver follows ground
@@ -376,64 +184,6 @@ struct DueOutput {
   ControllerOutput output;
 };
 
-// The repeat's camera faults (repeat.faults): the frame the controller receives in place of each
-// rendered one, and an event at the first frame of each fault and at its first frame after it.
-class CameraFaults {
- public:
-  explicit CameraFaults(const std::vector<FaultConfig>& faults)
-      : faults_(faults),
-        active_(faults.size(), 0),
-        keep_previous_(std::any_of(faults.begin(), faults.end(),
-                                   [](const FaultConfig& f) { return f.frozen; })) {}
-
-  // The frame handed on for `image`, captured as `frame` at `t_s` (valid until the next call).
-  const cv::Mat& apply(const cv::Mat& image, int frame, double t_s, std::vector<RunEvent>& events) {
-    if (faults_.empty())
-      return image;
-    std::vector<char> now(faults_.size(), 0);
-    for (std::size_t i = 0; i < faults_.size(); ++i) {
-      const FaultConfig& f = faults_[i];
-      now[i] = f.start_s <= t_s && t_s < f.start_s + f.duration_s;
-      if (active_[i] && !now[i])
-        events.push_back(event(f, frame, t_s, "end"));
-    }
-    const FaultConfig* current = nullptr;
-    for (std::size_t i = 0; i < faults_.size(); ++i) {
-      if (!now[i])
-        continue;
-      current = &faults_[i];
-      if (!active_[i]) {
-        events.push_back(event(*current, frame, t_s, "start"));
-        if (current->frozen && !previous_.empty())
-          previous_.copyTo(held_);
-        else
-          held_ = cv::Mat::zeros(image.size(), image.type());
-      }
-    }
-    active_ = std::move(now);
-    if (keep_previous_)
-      image.copyTo(previous_);
-    return current != nullptr ? held_ : image;
-  }
-
- private:
-  static RunEvent event(const FaultConfig& f, int frame, double t_s, const char* edge) {
-    RunEvent e;
-    e.t_s = t_s;
-    e.phase = RunPhase::kRepeat;
-    e.kind = RunEventKind::kFault;
-    e.frame = frame;
-    e.detail = std::string(to_string(f.type)) + (f.frozen ? " (frozen) " : " ") + edge;
-    return e;
-  }
-
-  const std::vector<FaultConfig>& faults_;
-  std::vector<char> active_;  // per fault: active at the previous frame
-  bool keep_previous_;        // a frozen fault needs the frame before it
-  cv::Mat previous_;          // the previous rendered frame
-  cv::Mat held_;              // what the active fault hands on
-};
-
 }  // namespace
 
 PhaseResult run_teach(const Scenario& scenario, TeachFrameSink& sink, std::mt19937_64& rng,
@@ -448,8 +198,15 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
                       std::optional<std::chrono::steady_clock::time_point> started) {
   const Clock::time_point start = started.value_or(Clock::now());
   PhaseResult result;
-  SimulatedWorld sim(scenario, scene.parts(), false, scenario.teach.lighting,
-                     scenario.teach.emissive_scale, scenario.teach.camera_rate_hz, rng);
+  SimulationScene::Impl& parts = scene.parts();
+  SimulatedWorld sim(scenario, parts, false, scenario.teach.lighting, scenario.teach.emissive_scale,
+                     scenario.teach.camera_rate_hz, rng);
+  // The sensor's noise draws from a generator of its own, forked here before the physics thread
+  // starts: the run's generator is not shared between threads.
+  const CameraSensor sensor(scenario.camera, parts.camera, parts.X_RC);
+  std::mt19937_64 sensor_rng;
+  if (sensor.draws_random())
+    sensor_rng.seed(rng());
 
   const Polyline path(scenario.teach.waypoints);
   const PurePursuitParams driver = PurePursuitParams::from(scenario.teach);
@@ -475,7 +232,8 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
       while (end_reason.empty() && !queue.cancelled()) {
         recorder.record_pose(physics);
         if (camera_clock.is_frame_step(physics.step_count())) {
-          queue.push({physics.time_s(), physics.ground_truth(), physics.odometry()});
+          queue.push({physics.time_s(), physics.ground_truth(), physics.odometry(),
+                      sensor.enabled() ? physics.robot_state().velocity : BodyVelocity{}});
           ++frames;
         }
         const DriveCommand command =
@@ -500,13 +258,20 @@ PhaseResult run_teach(const Scenario& scenario, SimulationScene& scene, TeachFra
     sim.prepare_renderer();
     result.profile.setup_s = seconds_since(start);
     TeachFramePose frame;
+    DevelopFrame develop;
+    if (sensor.enabled()) {
+      develop = [&](cv::Mat& image) {
+        sensor.apply_blur(image, frame.velocity);
+        sensor.apply_sensor(image, sensor_rng);
+      };
+    }
     while (queue.pop(frame)) {
       const cv::Mat* image = nullptr;
       {
         ScopedTimer timer(result.profile.render_s);
         if (result.frames == 0)
-          sim.settle_exposure(frame.t_s, frame.robot);
-        image = &sim.render(frame.t_s, frame.robot);
+          sim.settle_exposure(frame.t_s, frame.robot, sim.lighting, develop);
+        image = &sim.render(frame.t_s, frame.robot, sim.lighting, develop);
       }
       result.images.add(*image, sim.frame_exposure);
       {
@@ -542,10 +307,18 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
                        std::optional<std::chrono::steady_clock::time_point> started) {
   const Clock::time_point start = started.value_or(Clock::now());
   PhaseResult result;
-  SimulatedWorld sim(scenario, scene.parts(), true, scenario.repeat.lighting,
+  SimulationScene::Impl& parts = scene.parts();
+  SimulatedWorld sim(scenario, parts, true, scenario.repeat.lighting,
                      scenario.repeat.emissive_scale, scenario.repeat.camera_rate_hz, rng);
   sim.prepare_renderer();
   result.profile.setup_s = seconds_since(start);
+  // Generators of the sensor's noise and of the faults, forked from the run's in this order, each
+  // only when it is needed.
+  const CameraSensor sensor(scenario.camera, parts.camera, parts.X_RC);
+  std::mt19937_64 sensor_rng;
+  if (sensor.draws_random())
+    sensor_rng.seed(rng());
+  RepeatFaults faults(scenario.repeat.faults, sim.physics->params(), rng, parts.placement.get());
 
   const Pose2Config start_pose = repeat_start_pose(scenario.repeat);
   sim.physics->spawn_robot(start_pose.x, start_pose.y, radians(start_pose.yaw_deg));
@@ -556,9 +329,14 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
   const std::int64_t step_budget = camera_clock.steps_for(scenario.repeat.timeout_s);
   // The command computed from frame k takes effect when frame k + delay is captured.
   const int delay = scenario.repeat.command_delay_frames;
+  // Frame k reaches the controller at its frame step n_k and was captured latency steps before
+  // (at the phase's start when that is earlier: the robot stood there, at rest).
+  const std::int64_t latency_steps = std::llround(scenario.camera.latency_s / dt);
+  std::deque<CameraFrame> in_flight;  // captured frames, in order, waiting for their frame step
+  std::vector<cv::Mat> spare;         // image buffers of delivered frames, reused
+  int captured = 0;
   std::deque<DueOutput> due;   // outputs in frame order, each waiting for its frame
   double lost_since_s = -1.0;  // < 0: not lost
-  CameraFaults faults(scenario.repeat.faults);
   std::string end_reason;
   // Applies the output due at `frame`, if any; returns why the phase ends ("" to go on).
   const auto apply_due = [&](PhysicsWorld& physics, int frame) -> std::string {
@@ -582,9 +360,41 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
     physics.set_command(d.output.command.v_mps, d.output.command.omega_radps);
     return "";
   };
+  // Takes camera frame `k` now: rendered, blurred by the robot's motion, occluded, through the
+  // sensor, blacked out; then on its way to the controller.
+  const auto capture = [&](PhysicsWorld& physics, int k, double t) {
+    CameraFrame f;
+    f.frame = k;
+    f.t_s = t;
+    faults.begin_capture(f);
+    const double lighting = faults.lighting(f, sim.lighting);
+    const BodyVelocity velocity =
+        sensor.enabled() ? physics.robot_state().velocity : BodyVelocity{};
+    const DevelopFrame develop = [&](cv::Mat& image) {
+      sensor.apply_blur(image, velocity);
+      faults.occlude(f, image, lighting * sim.exposure.exposure());
+      sensor.apply_sensor(image, sensor_rng);
+    };
+    {
+      ScopedTimer timer(result.profile.render_s);
+      const StampedPose robot = physics.ground_truth();
+      if (k == 0)
+        sim.settle_exposure(t, robot, lighting, develop);
+      const cv::Mat& image = sim.render(t, robot, lighting, develop);
+      if (!spare.empty()) {
+        f.image = std::move(spare.back());
+        spare.pop_back();
+      }
+      image.copyTo(f.image);
+    }
+    f.exposure = sim.frame_exposure;
+    faults.black_out(f);
+    in_flight.push_back(std::move(f));
+  };
   while (end_reason.empty()) {
     PhysicsWorld& physics = *sim.physics;
     const double t = physics.time_s();
+    const std::int64_t step = physics.step_count();
     recorder.record_pose(physics);
     if (recorder.is_record_step(physics)) {
       for (std::size_t i = 0; i < sim.walker_bodies.size(); ++i) {
@@ -592,34 +402,37 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
         result.walkers.push_back({t, static_cast<int>(i), p.x(), p.y()});
       }
     }
-    if (camera_clock.is_frame_step(physics.step_count())) {
-      const int frame = result.frames;
-      // With a delay, an earlier frame's verdict may end the phase before this one is looked at.
-      if (!(end_reason = apply_due(physics, frame)).empty())
-        break;
-      const cv::Mat* image = nullptr;
-      {
-        ScopedTimer timer(result.profile.render_s);
-        if (frame == 0)
-          sim.settle_exposure(t, physics.ground_truth());
-        image = &sim.render(t, physics.ground_truth());
+    const bool frame_step = camera_clock.is_frame_step(step);
+    const int frame = result.frames;
+    // With a delay, an earlier frame's verdict may end the phase before this one is looked at.
+    if (frame_step && !(end_reason = apply_due(physics, frame)).empty())
+      break;
+    while (captured < camera_clock.frames_through(step + latency_steps))
+      capture(physics, captured++, t);
+    if (frame_step) {
+      CameraFrame f = std::move(in_flight.front());
+      in_flight.pop_front();
+      // A lost frame never reaches the controller: it is not called, its last command holds.
+      if (faults.deliver(f, t, result.events)) {
+        // The statistics are those of what the controller receives.
+        result.images.add(f.image, f.exposure);
+        ControllerOutput output;
+        {
+          ScopedTimer timer(result.profile.client_s);
+          output = controller.on_frame(frame, t, f.image, physics.odometry());
+        }
+        due.push_back({frame + delay, t, output});
       }
-      // The statistics are those of what the controller receives.
-      image = &faults.apply(*image, frame, t, result.events);
-      result.images.add(*image, sim.frame_exposure);
-      ControllerOutput output;
-      {
-        ScopedTimer timer(result.profile.client_s);
-        output = controller.on_frame(frame, t, *image, physics.odometry());
-      }
+      spare.push_back(std::move(f.image));
       ++result.frames;
       if (progress)
         progress(RunPhase::kRepeat, result.frames, t, seconds_since(start));
-      due.push_back({frame + delay, t, output});
       // Without one, this frame's verdict acts at once.
       if (!(end_reason = apply_due(physics, frame)).empty())
         break;
     }
+    if (!(end_reason = faults.before_step(physics, result.frames - 1, result.events)).empty())
+      break;
     {
       ScopedTimer timer(result.profile.physics_s);
       sim.move_walkers(t + dt);
@@ -627,6 +440,8 @@ PhaseResult run_repeat(const Scenario& scenario, SimulationScene& scene,
     }
     end_reason = recorder.end_after_step(physics, result.frames - 1, step_budget);
   }
+  faults.finish(sim.physics->time_s(), result.frames - 1, result.events);
+  result.faults = faults.reports();
   recorder.finish(*sim.physics, end_reason, result.frames - 1, start);
   return result;
 }

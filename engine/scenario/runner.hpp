@@ -46,8 +46,14 @@ struct ControllerOutput {
 class RepeatController {
  public:
   virtual ~RepeatController() = default;
-  /// `odometry`: the robot's wheel odometry when the frame was taken (dead reckoning from the
-  /// pose where the repeat started; a controller should only use its changes).
+  /// Called once per camera frame that reaches the controller, in order: `frame` is the camera
+  /// frame's index (a frame lost by a frame_drop fault leaves a gap: the controller is not called
+  /// for it, and its last command holds), `t_s` the time of the call, `gray` the image, captured
+  /// camera.latency_s before `t_s` and carrying the camera's faults (black, frozen, occluded,
+  /// dark). `odometry`: the robot's wheel odometry at `t_s` (dead reckoning from the pose where
+  /// the repeat started; a controller should only use its changes). Nothing says when a fault
+  /// acts: a kidnapped robot's images show the world it was put down in while its odometry goes
+  /// on from where it was lifted.
   virtual ControllerOutput on_frame(int frame, double t_s, const cv::Mat& gray,
                                     const Pose2D& odometry) = 0;
 };
@@ -56,7 +62,7 @@ class RepeatController {
 struct PhaseResult {
   std::vector<StampedPose> ground_truth;  ///< Robot base pose, every trajectory period.
   std::vector<StampedPose> odometry;      ///< Encoder dead reckoning at the same times.
-  int frames = 0;                         ///< Camera frames rendered.
+  int frames = 0;  ///< Camera frames taken (repeat: those lost by a frame_drop included).
   PhaseTiming timing;
   PhaseProfile profile;
   std::string end_reason;        ///< finished | timeout | collision | lost
@@ -65,6 +71,7 @@ struct PhaseResult {
   std::vector<RunEvent> events;  ///< Collisions and the end of the phase.
   std::vector<WalkerSample> walkers;  ///< Walker positions, every trajectory period (repeat).
   FrameStats images;                  ///< What the camera frames were like.
+  std::vector<FaultReport> faults;    ///< What each of repeat.faults did (repeat).
 };
 
 /// Reports progress: phase, frames so far, simulated and wall time of the phase.
@@ -84,14 +91,15 @@ inline constexpr double kTrajectoryPeriodS = 0.05;
 /// them. Built from the scenario the phases run.
 class SimulationScene {
  public:
-  /// Throws minav::InputError when the world or a texture cannot be read. The first phase
-  /// throws std::runtime_error when no OpenGL context can be created.
+  /// Throws minav::InputError when the world or a texture cannot be read, or when the scenario
+  /// puts the robot in a wall or off the floor (check_placements). The first phase throws
+  /// std::runtime_error when no OpenGL context can be created.
   explicit SimulationScene(const Scenario& scenario);
   ~SimulationScene();
   SimulationScene(const SimulationScene&) = delete;
   SimulationScene& operator=(const SimulationScene&) = delete;
 
-  /// The scene's parts, defined in runner.cpp for the phases.
+  /// The scene's parts, defined in simulated_world.hpp for the phases.
   struct Impl;
   [[nodiscard]] Impl& parts() { return *impl_; }
 
@@ -116,9 +124,10 @@ class SimulationScene {
 /// The repeat phase: the robot starts at repeat.start with the walkers moving, under the repeat
 /// lighting; every camera frame (repeat.camera_rate_hz) goes to `controller`, whose command
 /// takes effect repeat.command_delay_frames frames later (0: at once) and is held until the next
-/// command does. Ends when the controller finishes, on timeout, on a collision, or
-/// when the controller has been lost for repeat.lost_timeout_s. During a fault of repeat.faults
-/// the controller receives the faulty frame instead (and a `fault` event marks each interval).
+/// command does. Ends when the controller finishes, on timeout, on a collision, when the
+/// controller has been lost for repeat.lost_timeout_s, or when a kidnap cannot put the robot
+/// down ("kidnap_blocked"). The camera's sensor effects (scenario.camera) and the faults of
+/// repeat.faults act on the frames and the robot as RepeatFaults says; `fault` events mark them.
 [[nodiscard]] PhaseResult run_repeat(const Scenario& scenario, RepeatController& controller,
                                      std::mt19937_64& rng, const ProgressCallback& progress = {});
 /// The same in a scene built from `scenario` (see run_teach).

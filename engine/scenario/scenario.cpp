@@ -44,8 +44,36 @@ const char* to_string(FaultType type) {
   switch (type) {
     case FaultType::kBlackout:
       return "blackout";
+    case FaultType::kFrameDrop:
+      return "frame_drop";
+    case FaultType::kOcclusion:
+      return "occlusion";
+    case FaultType::kLightsOff:
+      return "lights_off";
+    case FaultType::kKidnap:
+      return "kidnap";
+    case FaultType::kSlip:
+      return "slip";
+    case FaultType::kWheelTorque:
+      return "wheel_torque";
   }
   return "blackout";
+}
+
+const char* to_string(WheelSide wheel) {
+  return wheel == WheelSide::kRight ? "right" : "left";
+}
+
+std::string SourceNotes::at(std::string path) const {
+  while (true) {
+    const auto it = where.find(path);
+    if (it != where.end())
+      return it->second;
+    const auto dot = path.rfind('.');
+    if (dot == std::string::npos)
+      return file;
+    path.resize(dot);
+  }
 }
 
 Pose2Config teach_start_pose(const TeachConfig& teach) {

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,15 +42,30 @@ struct ExposureConfig {
   bool operator==(const ExposureConfig&) const = default;
 };
 
-/// The robot's camera: image size, field of view and mounting on the robot base.
+/// The strength of the camera's motion blur: 0 is off, 1 the blur of the image motion over the
+/// exposure time (`true` in a file), other values scale it.
+struct MotionBlurConfig {
+  double strength = 0.0;
+  bool operator==(const MotionBlurConfig&) const = default;
+};
+
+/// The robot's camera: image size, field of view, mounting on the robot base, and the sensor's
+/// imperfections (all off by default, so that images are the renderer's own).
 struct CameraConfig {
-  int width = 640;          ///< Image width in pixels.
-  int height = 480;         ///< Image height in pixels.
-  double hfov_deg = 60.0;   ///< Horizontal field of view.
-  double height_m = 0.45;   ///< Optical centre above the floor.
-  double forward_m = 0.15;  ///< Optical centre ahead of the robot's base origin.
-  double pitch_deg = 0.0;   ///< Pitch of the optical axis, positive looking down.
-  ExposureConfig exposure;  ///< Fixed at 1 by default.
+  int width = 640;                ///< Image width in pixels.
+  int height = 480;               ///< Image height in pixels.
+  double hfov_deg = 60.0;         ///< Horizontal field of view.
+  double height_m = 0.45;         ///< Optical centre above the floor.
+  double forward_m = 0.15;        ///< Optical centre ahead of the robot's base origin.
+  double pitch_deg = 0.0;         ///< Pitch of the optical axis, positive looking down.
+  ExposureConfig exposure;        ///< Fixed at 1 by default.
+  double noise_sigma = 0.0;       ///< Gaussian sensor noise, gray levels (before the gain).
+  double gain = 1.0;              ///< Multiplies signal and noise.
+  double vignetting = 0.0;        ///< Brightness falls as 1 - vignetting r^2 (r = 1 at a corner).
+  MotionBlurConfig motion_blur;   ///< Blur along the image motion during the exposure.
+  double exposure_time_s = 0.02;  ///< Shutter time of a frame: the span the motion blur covers.
+  /// Delay from a frame's capture to the navigator receiving it (repeat).
+  double latency_s = 0.0;
   bool operator==(const CameraConfig&) const = default;
 };
 
@@ -90,17 +106,40 @@ struct StartOffsetConfig {
   bool operator==(const StartOffsetConfig&) const = default;
 };
 
-/// The kind of a camera fault.
-enum class FaultType { kBlackout };
+/// The kind of a fault of the repeat.
+enum class FaultType {
+  kBlackout,    ///< The frames the navigator receives are black (or frozen).
+  kFrameDrop,   ///< Frames are lost before they reach the navigator.
+  kOcclusion,   ///< A patch near the lens covers part of the view.
+  kLightsOff,   ///< The lights are dimmed or switched off.
+  kKidnap,      ///< The robot is lifted and put down elsewhere.
+  kSlip,        ///< A floor region where the drive wheels grip less.
+  kWheelTorque  ///< One drive motor gives only part of its torque.
+};
 
-/// A camera fault of the repeat: while it is active (start_s <= capture time < start_s +
-/// duration_s) the controller receives a corrupted frame instead of the rendered one.
+/// A drive wheel of the robot.
+enum class WheelSide { kLeft, kRight };
+
+/// A fault of the repeat. Which fields a type takes is in fault_field_rules() (scenario_schema):
+/// timed faults are active while start_s <= time < start_s + duration_s (for the camera's faults,
+/// the time a frame is captured), a kidnap happens once at start_s, a slip region acts all the
+/// time.
 struct FaultConfig {
   FaultType type = FaultType::kBlackout;
   double start_s = 0.0;     ///< Repeat time at which the fault begins.
   double duration_s = 1.0;  ///< How long it lasts.
   /// blackout: the last frame captured before the fault instead of black (black if none).
   bool frozen = false;
+  double probability = 0.0;  ///< frame_drop: chance of losing each frame.
+  /// occlusion: fraction of the view covered; wheel_torque: fraction of the torque limit left.
+  double fraction = 0.0;
+  double lighting = 0.0;  ///< lights_off: the lighting scale meanwhile.
+  double dx_m = 0.0;      ///< kidnap: displacement in the world frame.
+  double dy_m = 0.0;
+  double dyaw_deg = 0.0;               ///< kidnap: turn about the robot's base origin.
+  std::array<Point2, 2> region{};      ///< slip: corners [x0, y0], [x1, y1] with x0 < x1, y0 < y1.
+  double friction = 0.0;               ///< slip: the wheels' friction coefficient inside.
+  WheelSide wheel = WheelSide::kLeft;  ///< wheel_torque: which drive wheel.
   bool operator==(const FaultConfig&) const = default;
 };
 
@@ -117,7 +156,7 @@ struct RepeatConfig {
   double lost_timeout_s = 10.0;       ///< The run ends (failed) when lost this long.
   int command_delay_frames = 0;       ///< Frames from a frame's capture to its command acting.
   std::vector<WalkerConfig> walkers;  ///< People walking during the repeat.
-  std::vector<FaultConfig> faults;    ///< Camera faults during the repeat.
+  std::vector<FaultConfig> faults;    ///< Faults of the camera and the robot during the repeat.
   bool operator==(const RepeatConfig&) const = default;
 };
 
@@ -204,6 +243,17 @@ struct SourceNote {
   bool operator==(const SourceNote&) const { return true; }
 };
 
+/// Where each value of a scenario was given, for the checks that need the world (a start pose in
+/// a wall): like SourceNote, not part of the value.
+struct SourceNotes {
+  /// Key path ("repeat.start.x", "repeat.faults.0") to "file:line:column" or "--set key.path".
+  std::map<std::string, std::string> where;
+  std::string file;  ///< The scenario's source, for values left at their defaults.
+  /// Where `path` (or the nearest enclosing key given) was set; `file` when none was.
+  [[nodiscard]] std::string at(std::string path) const;
+  bool operator==(const SourceNotes&) const { return true; }
+};
+
 /// A whole experiment: one world, one taught path, one repeat run and its pass thresholds.
 /// Every field has the unit of its name; angles are in degrees where the name says `_deg`.
 struct Scenario {
@@ -219,6 +269,7 @@ struct Scenario {
   std::vector<LightConfig> lights;
   PassConfig pass;
   SourceNote world_source;  ///< Where `world` was given (set by the loader).
+  SourceNotes sources;      ///< Where every value was given (set by the loader).
   bool operator==(const Scenario&) const = default;
 };
 
@@ -232,8 +283,10 @@ struct Scenario {
 [[nodiscard]] const char* to_string(ExposureMode mode);
 /// The name of an up axis as written in scenario files ("y", "z").
 [[nodiscard]] const char* to_string(WorldUpAxis axis);
-/// The name of a fault type as written in scenario files ("blackout").
+/// The name of a fault type as written in scenario files ("blackout", "frame_drop", ...).
 [[nodiscard]] const char* to_string(FaultType type);
+/// The name of a wheel as written in scenario files ("left", "right").
+[[nodiscard]] const char* to_string(WheelSide wheel);
 
 /// The pose where the teach phase starts: the first waypoint, heading to the second.
 [[nodiscard]] Pose2Config teach_start_pose(const TeachConfig& teach);

@@ -54,6 +54,89 @@ struct Validator {
                   " coincide (expected distinct consecutive waypoints)");
     }
   }
+  // A fault's fields against its type (fault_field_rules), its region, and the overlaps of faults
+  // of one type in time.
+  void check_faults() const {
+    const std::vector<FaultConfig>& faults = s.repeat.faults;
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      const FaultConfig& f = faults[i];
+      const std::string item = "repeat.faults." + std::to_string(i);
+      const std::vector<FaultFieldRule> rules = fault_field_rules(f.type);
+      std::string takes = "type";
+      std::string needs = "type";
+      for (const FaultFieldRule& rule : rules) {
+        takes += std::string(", ") + rule.key;
+        if (rule.required)
+          needs += std::string(", ") + rule.key;
+      }
+      const std::string name = to_string(f.type);
+      // "an occlusion fault", "a blackout fault".
+      const bool vowel = name.find_first_of("aeiou") == 0;
+      const std::string kind = (vowel ? "an " : "a ") + name + " fault";
+      for (const auto& [path, at] : locations) {
+        if (path.rfind(item + ".", 0) != 0)
+          continue;
+        const std::string key = path.substr(item.size() + 1);
+        if (key.find('.') != std::string::npos || fault_takes(f.type, key))
+          continue;
+        throw InputError(where_what(
+            at, path + ": " + kind + " has no '" + key + "' (expected its fields: " + takes + ")"));
+      }
+      for (const FaultFieldRule& rule : rules) {
+        if (rule.required && locations.count(item + "." + rule.key) == 0) {
+          throw InputError(where_what(where(item), std::string("missing required key '") +
+                                                       rule.key + "' in " + item + " (" + kind +
+                                                       " requires " + needs + ")"));
+        }
+      }
+      if (f.type == FaultType::kSlip) {
+        const Point2& a = f.region[0];
+        const Point2& b = f.region[1];
+        require(a.x < b.x && a.y < b.y, item + ".region",
+                "[[" + format_number(a.x) + ", " + format_number(a.y) + "], [" +
+                    format_number(b.x) + ", " + format_number(b.y) +
+                    "]] is not a rectangle from its lower to its upper corner (expected [[x0, "
+                    "y0], [x1, y1]] with x0 < x1 and y0 < y1)");
+      }
+    }
+    // Two timed faults of one type at once (two blackouts, two frame-drop rates, two torque
+    // limits of one wheel) would leave what acts undefined.
+    const auto timed = [](const FaultConfig& f) {
+      return f.type != FaultType::kKidnap && f.type != FaultType::kSlip;
+    };
+    const auto interval = [](const FaultConfig& f) {
+      std::string text = "[";
+      text += format_number(f.start_s);
+      text += ", ";
+      text += format_number(f.start_s + f.duration_s);
+      text += ") s";
+      return text;
+    };
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        const FaultConfig& a = faults[i];
+        const FaultConfig& b = faults[j];
+        if (!timed(a) || a.type != b.type)
+          continue;
+        if (a.type == FaultType::kWheelTorque && a.wheel != b.wheel)
+          continue;
+        const bool overlap =
+            a.start_s < b.start_s + b.duration_s && b.start_s < a.start_s + a.duration_s;
+        if (!overlap)
+          continue;
+        std::string what = interval(a);
+        what += " overlaps repeat.faults.";
+        what += std::to_string(j);
+        what += " ";
+        what += interval(b);
+        what += " (expected ";
+        what += to_string(a.type);
+        what += a.type == FaultType::kWheelTorque ? " faults of one wheel" : " faults";
+        what += " that do not overlap)";
+        require(false, "repeat.faults." + std::to_string(i) + ".start_s", what);
+      }
+    }
+  }
   void run() const {
     std::string extension = s.world.file.extension().string();
     for (char& c : extension)
@@ -98,31 +181,7 @@ struct Validator {
       require(!s.repeat.walkers[i].waypoints.empty(), p, "expected at least 1 waypoint");
       distinct_points(s.repeat.walkers[i].waypoints, p);
     }
-    // Two blackouts at once would leave the frame they hand on undefined.
-    const std::vector<FaultConfig>& faults = s.repeat.faults;
-    const auto interval = [](const FaultConfig& f) {
-      std::string text = "[";
-      text += format_number(f.start_s);
-      text += ", ";
-      text += format_number(f.start_s + f.duration_s);
-      text += ") s";
-      return text;
-    };
-    for (std::size_t i = 0; i < faults.size(); ++i) {
-      for (std::size_t j = 0; j < i; ++j) {
-        const bool overlap = faults[i].start_s < faults[j].start_s + faults[j].duration_s &&
-                             faults[j].start_s < faults[i].start_s + faults[i].duration_s;
-        if (!overlap)
-          continue;
-        std::string what = interval(faults[i]);
-        what += " overlaps repeat.faults.";
-        what += std::to_string(j);
-        what += " ";
-        what += interval(faults[j]);
-        what += " (expected blackouts that do not overlap)";
-        require(false, "repeat.faults." + std::to_string(i) + ".start_s", what);
-      }
-    }
+    check_faults();
     require_pair(
         s.pass.rms_lateral_drift_m <= s.pass.max_lateral_drift_m, "pass.rms_lateral_drift_m",
         "pass.max_lateral_drift_m",

@@ -244,8 +244,57 @@ void apply_navigation_preset(NavigationConfig& n, const std::map<std::string, st
 
 void read_leaf(const YAML::Node& node, FaultType& out, const Spec&, const std::string& path,
                const ReadContext& ctx) {
-  if (!read_named(node, out, {FaultType::kBlackout}))
-    fail(ctx, node, path, "expected one of blackout, got " + describe_node(node));
+  if (read_named(
+          node, out,
+          {FaultType::kBlackout, FaultType::kFrameDrop, FaultType::kOcclusion,
+           FaultType::kLightsOff, FaultType::kKidnap, FaultType::kSlip, FaultType::kWheelTorque}))
+    return;
+  std::string names;
+  for (const FaultType type : kFaultTypes)
+    names += (names.empty() ? "" : ", ") + std::string(to_string(type));
+  fail(ctx, node, path, "expected one of " + names + ", got " + describe_node(node));
+}
+
+void read_leaf(const YAML::Node& node, WheelSide& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  if (!read_named(node, out, {WheelSide::kLeft, WheelSide::kRight}))
+    fail(ctx, node, path, "expected one of left, right, got " + describe_node(node));
+}
+
+// camera.motion_blur: true and false switch it on (strength 1) and off; a number is the strength.
+void read_leaf(const YAML::Node& node, MotionBlurConfig& out, const Spec&, const std::string& path,
+               const ReadContext& ctx) {
+  constexpr double kMaxStrength = 10.0;
+  if (node.IsScalar() && node.Tag() != "!") {
+    const std::string& t = node.Scalar();
+    if (t == "true" || t == "True" || t == "TRUE") {
+      out.strength = 1.0;
+      return;
+    }
+    if (t == "false" || t == "False" || t == "FALSE") {
+      out.strength = 0.0;
+      return;
+    }
+  }
+  if (!node.IsScalar() || node.Tag() == "!")
+    fail(ctx, node, path, "expected true, false or a number, got " + describe_node(node));
+  double value = 0.0;
+  const std::string& text = node.Scalar();
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+    fail(ctx, node, path, "expected true, false or a number, got '" + printable(text) + "'");
+  check_range(value, text, Spec{}.non_negative().at_most(kMaxStrength), node, path, ctx);
+  out.strength = value;
+}
+
+// A rectangle of the floor as its two corners [[x0, y0], [x1, y1]].
+void read_leaf(const YAML::Node& node, std::array<Point2, 2>& out, const Spec& spec,
+               const std::string& path, const ReadContext& ctx) {
+  if (!node.IsSequence() || node.size() != 2) {
+    fail(ctx, node, path, "expected two corners [[x0, y0], [x1, y1]], got " + describe_node(node));
+  }
+  for (std::size_t i = 0; i < 2; ++i)
+    read_leaf(node[i], out[i], spec, path + "." + std::to_string(i), ctx);
 }
 
 void read_leaf(const YAML::Node& node, WorldUpAxis& out, const Spec&, const std::string& path,
@@ -273,7 +322,13 @@ void read_list(const YAML::Node& node, std::vector<T>& out, const Spec& spec,
   }
   std::vector<T> items(node.size());
   for (std::size_t i = 0; i < node.size(); ++i) {
-    read_value(node[i], items[i], Spec{}, path + "." + std::to_string(i), ctx);
+    const std::string item_path = path + "." + std::to_string(i);
+    // Where each item of a list of mappings is, for the checks of a whole item.
+    if constexpr (kIsMapping<T>) {
+      if (ctx.locations != nullptr)
+        (*ctx.locations)[item_path] = ctx.where(node[i]);
+    }
+    read_value(node[i], items[i], Spec{}, item_path, ctx);
   }
   out = std::move(items);
 }
@@ -430,6 +485,13 @@ struct OverrideApplier {
   void descend(M& member, const Spec& spec, std::size_t at) const {
     const std::string here = path_to(at);
     if (at + 1 == parts.size()) {
+      // The value replaces everything under its path: the locations of what it replaces go,
+      // and the value's own keys and items record theirs.
+      if (ctx.locations != nullptr) {
+        for (auto it = ctx.locations->begin(); it != ctx.locations->end();) {
+          it = it->first.rfind(here + ".", 0) == 0 ? ctx.locations->erase(it) : std::next(it);
+        }
+      }
       read_value(value, member, spec, here, ctx);
       if (ctx.locations != nullptr)
         (*ctx.locations)[here] = ctx.source;
@@ -493,7 +555,7 @@ void apply_override(Scenario& scenario, const ScenarioOverride& o,
   }
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(o.value);
+    documents = load_yaml_documents(o.value);
   } catch (const YAML::ParserException& e) {
     throw InputError(where_what(ctx.source, "cannot read '" + o.value + "' as YAML: " + e.msg));
   }
@@ -554,6 +616,8 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
   check_scenario_fields(scenario, locations, source);
   if (const auto it = locations.find("world"); it != locations.end())
     scenario.world_source.text = it->second;
+  scenario.sources.where = std::move(locations);
+  scenario.sources.file = source;
   return scenario;
 }
 

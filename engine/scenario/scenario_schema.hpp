@@ -5,6 +5,8 @@
 // Internal to engine/scenario/.
 
 #include <limits>
+#include <string_view>
+#include <vector>
 
 #include "engine/scenario/scenario.hpp"
 
@@ -68,6 +70,8 @@ inline constexpr double kMaxCoordinateM = 10000.0;
 /// The longest simulated time a phase may be given (a day), seconds: with the shortest physics
 /// step (1e-5 s) its step count stays far inside the counters' range.
 inline constexpr double kMaxSimTimeS = 86400.0;
+/// The largest displacement of a kidnap along each axis, metres (a room or a building).
+inline constexpr double kMaxKidnapM = 100.0;
 
 /// Schema<T>::describe(visitor, value) calls visitor.field(key, member, spec) for every field of
 /// a struct, in file order. Specialized for every struct that is a YAML mapping.
@@ -137,6 +141,29 @@ struct Schema<CameraConfig> {
     v.field("exposure", c.exposure,
             doc("fixed (default) or auto, or {mode, value, target_gray, time_constant_s, min, "
                 "max}; teach and repeat expose independently"));
+    v.field("noise_sigma", c.noise_sigma,
+            doc("Gaussian sensor noise, standard deviation in gray levels before the gain (teach "
+                "and repeat; 0: off)")
+                .non_negative()
+                .at_most(100));
+    v.field("gain", c.gain,
+            doc("multiplies signal and noise (teach and repeat; 1: off)").above(0).at_most(100));
+    v.field("vignetting", c.vignetting,
+            doc("brightness falls as 1 - vignetting r^2, r = 1 at a corner (teach and repeat; 0: "
+                "off)")
+                .non_negative()
+                .at_most(1));
+    v.field("motion_blur", c.motion_blur,
+            doc("blur along the image motion of the exposure time, from the robot's velocity: "
+                "true (1), false (0, off) or a strength that scales it (teach and repeat)"));
+    v.field(
+        "exposure_time_s", c.exposure_time_s,
+        doc("shutter time of a frame, the span the motion blur covers [s]").above(0).at_most(1));
+    v.field("latency_s", c.latency_s,
+            doc("repeat: delay from a frame's capture to the navigator receiving it; the "
+                "navigator gets the image captured this long before the call [s]")
+                .non_negative()
+                .at_most(5));
   }
 };
 
@@ -197,25 +224,99 @@ struct Schema<FaultConfig> {
   template <class V, class F>
   static void describe(V& v, F& f) {
     v.field("type", f.type,
-            doc("blackout: the controller receives black frames (or, frozen, the last frame "
-                "before the fault)")
+            doc("blackout: black (or frozen) frames; frame_drop: frames lost; occlusion: a patch "
+                "covers part of the view; lights_off: the lights dimmed; kidnap: the robot moved; "
+                "slip: a floor region of low wheel friction; wheel_torque: one weak drive motor "
+                "(docs/faults.md)")
                 .needed());
     v.field("start_s", f.start_s,
-            doc("repeat time at which the fault begins [s]")
-                .needed()
+            doc("repeat time at which the fault begins (kidnap: when it happens) [s]")
                 .non_negative()
                 .at_most(kMaxSimTimeS));
     v.field("duration_s", f.duration_s,
-            doc("how long it lasts: active while start_s <= capture time < start_s + duration_s "
-                "[s]")
-                .needed()
+            doc("how long it lasts: active while start_s <= time < start_s + duration_s [s]")
                 .positive()
                 .at_most(kMaxSimTimeS));
     v.field("frozen", f.frozen,
-            doc("blackout: the last frame captured before the fault instead of black (black if "
-                "there was none)"));
+            doc("the last frame captured before the fault instead of black (black if there was "
+                "none)"));
+    v.field("probability", f.probability,
+            doc("chance that each frame is lost (the navigator is not called for it)")
+                .non_negative()
+                .at_most(1));
+    v.field("fraction", f.fraction,
+            doc("the fraction of the view covered (occlusion) or of the motor's torque limit "
+                "it still gives (wheel_torque)")
+                .non_negative()
+                .at_most(1));
+    v.field("lighting", f.lighting,
+            doc("the lighting scale meanwhile (0: lights off; emissive surfaces keep theirs)")
+                .non_negative()
+                .at_most(10));
+    v.field("dx_m", f.dx_m,
+            doc("displacement along world x [m]").at_least(-kMaxKidnapM).at_most(kMaxKidnapM));
+    v.field("dy_m", f.dy_m,
+            doc("displacement along world y [m]").at_least(-kMaxKidnapM).at_most(kMaxKidnapM));
+    v.field("dyaw_deg", f.dyaw_deg,
+            doc("turn about the robot's base origin, positive to the left [deg]")
+                .at_least(-180)
+                .at_most(180));
+    v.field("region", f.region,
+            doc("[[x0, y0], [x1, y1]], x0 < x1 and y0 < y1: the floor rectangle (world frame) "
+                "where a drive wheel gets `friction`"));
+    v.field("friction", f.friction,
+            doc("friction coefficient of a drive wheel on the floor inside the region (outside: "
+                "the tyres' own)")
+                .non_negative()
+                .at_most(2));
+    v.field("wheel", f.wheel, doc("the drive wheel whose motor is weak"));
   }
 };
+
+/// One field a fault type takes beside `type`, and whether that type requires it.
+struct FaultFieldRule {
+  const char* key;
+  bool required;
+};
+
+/// The fields each fault type takes (beside `type`): the loader refuses the others and the
+/// missing required ones, the resolved scenario writes only these, and the field table lists the
+/// types of each field from here.
+[[nodiscard]] inline std::vector<FaultFieldRule> fault_field_rules(FaultType type) {
+  switch (type) {
+    case FaultType::kBlackout:
+      return {{"start_s", true}, {"duration_s", true}, {"frozen", false}};
+    case FaultType::kFrameDrop:
+      return {{"start_s", true}, {"duration_s", true}, {"probability", true}};
+    case FaultType::kOcclusion:
+      return {{"start_s", true}, {"duration_s", true}, {"fraction", true}};
+    case FaultType::kLightsOff:
+      return {{"start_s", true}, {"duration_s", true}, {"lighting", false}};
+    case FaultType::kKidnap:
+      return {{"start_s", true}, {"dx_m", false}, {"dy_m", false}, {"dyaw_deg", false}};
+    case FaultType::kSlip:
+      return {{"region", true}, {"friction", true}};
+    case FaultType::kWheelTorque:
+      return {{"start_s", true}, {"duration_s", true}, {"wheel", true}, {"fraction", true}};
+  }
+  return {};
+}
+
+/// Every fault type, in the order of the field table.
+inline constexpr FaultType kFaultTypes[] = {
+    FaultType::kBlackout, FaultType::kFrameDrop, FaultType::kOcclusion,  FaultType::kLightsOff,
+    FaultType::kKidnap,   FaultType::kSlip,      FaultType::kWheelTorque};
+
+/// Whether a fault of `type` takes the field `key` (`type` itself: always).
+[[nodiscard]] inline bool fault_takes(FaultType type, std::string_view key) {
+  if (key == "type")
+    return true;
+  for (const FaultFieldRule& rule : fault_field_rules(type)) {
+    if (key == rule.key)
+      return true;
+  }
+  return false;
+}
 
 template <>
 struct Schema<StartOffsetConfig> {
@@ -263,7 +364,9 @@ struct Schema<RepeatConfig> {
                 .at_most(10));
     v.field("walkers", r.walkers, doc("people walking during the repeat (list)"));
     v.field("faults", r.faults,
-            doc("camera faults during the repeat (list; blackouts may not overlap)"));
+            doc("faults of the camera and the robot during the repeat (list; two timed faults of "
+                "one type, or two wheel_torque faults of one wheel, may not overlap; "
+                "docs/faults.md)"));
   }
 };
 

@@ -87,8 +87,20 @@ void write_value(YAML::Emitter& out, NavigationPreset v) {
 void write_value(YAML::Emitter& out, FaultType v) {
   out << to_string(v);
 }
+void write_value(YAML::Emitter& out, WheelSide v) {
+  out << to_string(v);
+}
+void write_value(YAML::Emitter& out, const MotionBlurConfig& v) {
+  out << format_number(v.strength);
+}
 void write_value(YAML::Emitter& out, const Point2& p) {
   out << YAML::Flow << YAML::BeginSeq << format_number(p.x) << format_number(p.y) << YAML::EndSeq;
+}
+void write_value(YAML::Emitter& out, const std::array<Point2, 2>& corners) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const Point2& p : corners)
+    write_value(out, p);
+  out << YAML::EndSeq;
 }
 void write_value(YAML::Emitter& out, const std::array<double, 3>& a) {
   out << YAML::Flow << YAML::BeginSeq;
@@ -102,8 +114,11 @@ void write_any(YAML::Emitter& out, const T& value);
 
 struct FieldWriter {
   YAML::Emitter& out;
+  const FaultConfig* fault = nullptr;  // a fault writes only the fields of its type
   template <class M>
   void field(const char* name, const M& member, const Spec&) {
+    if (fault != nullptr && !fault_takes(fault->type, name))
+      return;
     out << YAML::Key << name << YAML::Value;
     write_any(out, member);
   }
@@ -125,6 +140,8 @@ void write_any(YAML::Emitter& out, const T& value) {
       out << YAML::Flow;
     out << YAML::BeginMap;
     FieldWriter writer{out};
+    if constexpr (std::is_same_v<T, FaultConfig>)
+      writer.fault = &value;
     Schema<T>::describe(writer, value);
     out << YAML::EndMap;
   } else if constexpr (IsVector<T>::value) {
@@ -171,7 +188,19 @@ std::string type_name(NavigationPreset) {
   return "none | paper";
 }
 std::string type_name(FaultType) {
-  return "blackout";
+  std::string names;
+  for (const FaultType type : kFaultTypes)
+    names += (names.empty() ? "" : " | ") + std::string(to_string(type));
+  return names;
+}
+std::string type_name(WheelSide) {
+  return "left | right";
+}
+std::string type_name(const MotionBlurConfig&) {
+  return "bool or number, >= 0 and <= 10";
+}
+std::string type_name(const std::array<Point2, 2>&) {
+  return "[[x0, y0], [x1, y1]]";
 }
 std::string type_name(const std::array<double, 3>&) {
   return "[x, y, z]";
@@ -209,6 +238,16 @@ std::string default_text(NavigationPreset v) {
 }
 std::string default_text(FaultType v) {
   return to_string(v);
+}
+std::string default_text(WheelSide v) {
+  return to_string(v);
+}
+std::string default_text(const MotionBlurConfig& v) {
+  return v.strength == 0.0 ? "false" : format_number(v.strength);
+}
+std::string default_text(const std::array<Point2, 2>& c) {
+  return "[[" + format_number(c[0].x) + ", " + format_number(c[0].y) + "], [" +
+         format_number(c[1].x) + ", " + format_number(c[1].y) + "]]";
 }
 std::string default_text(const std::array<double, 3>& a) {
   return "[" + format_number(a[0]) + ", " + format_number(a[1]) + ", " + format_number(a[2]) + "]";
@@ -296,11 +335,33 @@ std::vector<ScenarioFieldDoc> scenario_fields() {
   const Scenario defaults;
   internal::DocCollector collector{rows, ""};
   internal::Schema<Scenario>::describe(collector, defaults);
+  const std::string fault_prefix = "repeat.faults[].";
   for (ScenarioFieldDoc& row : rows) {
     if (row.path == "repeat.start")
       row.default_value = "taught start";
     if (row.path.rfind("repeat.start.", 0) == 0)
       row.default_value = "required in start";
+    // A fault's field: the types that take it, and those that require it.
+    if (row.path.rfind(fault_prefix, 0) == 0 && row.path != fault_prefix + "type") {
+      const std::string key = row.path.substr(fault_prefix.size());
+      std::string takes;
+      std::string requires_it;
+      for (const FaultType type : internal::kFaultTypes) {
+        for (const internal::FaultFieldRule& rule : internal::fault_field_rules(type)) {
+          if (key != rule.key)
+            continue;
+          takes += (takes.empty() ? "" : ", ") + std::string(to_string(type));
+          if (rule.required)
+            requires_it += (requires_it.empty() ? "" : ", ") + std::string(to_string(type));
+        }
+      }
+      if (!requires_it.empty()) {
+        row.default_value = requires_it == takes
+                                ? "required"
+                                : "required by " + requires_it + "; else " + row.default_value;
+      }
+      row.meaning = takes + ": " + row.meaning;
+    }
   }
   return rows;
 }

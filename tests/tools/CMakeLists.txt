@@ -34,6 +34,19 @@ minav_validate_test(missing_world_set 2
 minav_validate_test(directory 2 ARGS scenarios
   STDERR "scenarios: is a directory \\(expected a scenario YAML file\\)")
 minav_validate_test(fields 0 ARGS --fields STDOUT "\\| `repeat.lost_timeout_s` \\| number")
+# A start pose or a kidnap that puts the robot in a wall or off the floor: refused once the world
+# is loaded (--check-files), before a run.
+minav_validate_test(start_in_wall 2 ARGS scenarios/room.yaml --check-files
+  --set "repeat.start={x: 0.1, y: 1.5, yaw_deg: 0}"
+  STDERR "--set repeat.start: repeat.start: the repeat starts at \\(x 0.100 m, y 1.500 m, yaw 0.0 deg\\), but its chassis .* overlaps the world's geometry at .* \\(expected a pose on the world's floor with the robot clear of walls and furniture\\)")
+minav_validate_test(start_in_wall_unchecked 0 ARGS scenarios/room.yaml
+  --set "repeat.start={x: 0.1, y: 1.5, yaw_deg: 0}" STDOUT "start: {x: 0.1, y: 1.5, yaw_deg: 0}")
+minav_validate_test(kidnap_into_wall 2 ARGS scenarios/room.yaml --check-files
+  --set "repeat.faults=[{type: kidnap, start_s: 10, dy_m: -1.5}]"
+  STDERR "--set repeat.faults: repeat.faults.0: the kidnap is expected to put the robot down at \\(x 1.800 m, y 0.0[0-9]+ m, yaw .* deg\\) \\(the taught path at repeat.speed_mps after start_s, moved by dx_m, dy_m and dyaw_deg\\), but its chassis")
+minav_validate_test(fault_field_of_another_type 2 ARGS scenarios/room.yaml
+  --set "repeat.faults=[{type: blackout, start_s: 1, duration_s: 1, probability: 0.5}]"
+  STDERR "--set repeat.faults: repeat.faults.0.probability: a blackout fault has no 'probability' \\(expected its fields: type, start_s, duration_s, frozen\\)")
 minav_validate_test(short_path 2 ARGS scenarios/room.yaml
   --set "teach.waypoints=[[1, 1.5], [1.01, 1.5]]"
   STDERR "--set teach.waypoints: teach.waypoints: the path is 0.010 m long \\(expected longer than teach.goal_tolerance_m")

@@ -1,6 +1,7 @@
 # What a run does to the folder of an earlier run:
 # - bad input found only once the world is loaded or the teach has run (a world file no importer
-#   reads, a teach with one camera frame) exits 2 and leaves the earlier run's files as they were;
+#   reads, a start pose in a wall, a teach with one camera frame) exits 2 and leaves the earlier
+#   run's files as they were;
 # - a run that starts replaces them: one that ends early (its teach times out, so it neither maps
 #   nor repeats) leaves none of the earlier run's key images, navigation or drift files beside its
 #   own metrics.json;
@@ -35,7 +36,8 @@ function(digest_folder result)
 endfunction()
 digest_folder(before)
 foreach(bad "--set|world=${NOT_A_WORLD}"
-            "--set|teach.waypoints=[[1, 1.5], [1.05, 1.5]]|--set|teach.camera_rate_hz=0.2")
+            "--set|teach.waypoints=[[1, 1.5], [1.05, 1.5]]|--set|teach.camera_rate_hz=0.2"
+            "--set|repeat.start={x: 0.1, y: 1.5, yaw_deg: 0}")
   string(REPLACE "|" ";" extra "${bad}")
   execute_process(COMMAND ${MINAV} run ${small} ${extra} RESULT_VARIABLE code ERROR_VARIABLE err)
   if(NOT code EQUAL 2)

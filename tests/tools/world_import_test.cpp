@@ -194,11 +194,18 @@ TEST_F(WorldImport, TheThreeConventionsGiveTheSameRun) {
 
 TEST_F(WorldImport, AWrongUpAxisIsNamedBeforeTheRunMeansNothing) {
   // The Z-up file read as Y up: the floor stands as a wall, the taught path outside the world.
+  // The robot would start off the floor: refused (exit 2), after the warnings that say why.
   std::string output;
   const int code = run_minav(
       "validate '" + (dir_ / "z_up_m.yaml").string() + "' --check-files --set world.up_axis=y",
       output);
-  EXPECT_EQ(code, 0) << output;
+  EXPECT_EQ(code, 2) << output;
+  EXPECT_NE(output.find("z_up_m.yaml:4:9: teach.waypoints: the teach starts on waypoint 0 at (x "
+                        "1.000 m, y 2.000 m, yaw 0.0 deg), but its base origin at (1.000, 2.000) "
+                        "m is off the floor; the pose is outside the world's extent (are "
+                        "world.up_axis and world.scale right?)"),
+            std::string::npos)
+      << output;
   EXPECT_NE(output.find("bounds x [0.000, 6.000], y [-2.500, 0.000], z [0.000, 4.000] m"),
             std::string::npos)
       << output;
@@ -215,10 +222,22 @@ TEST_F(WorldImport, AWrongUpAxisIsNamedBeforeTheRunMeansNothing) {
 }
 
 TEST_F(WorldImport, ARunOnADegenerateSceneSaysSo) {
-  // The Z-up file read as Y up: the teach frames show almost nothing; the run says why.
-  const fs::path out = dir_ / "runs" / "wrong_up_axis";
+  // The Z-up file read as Y up: the taught path lies outside the world, so the run is refused
+  // before it writes anything, naming the likely cause.
+  const fs::path refused = dir_ / "runs" / "wrong_up_axis_refused";
   std::string output;
-  (void)run_minav("run '" + (dir_ / "z_up_m.yaml").string() + "' --set world.up_axis=y --out '" +
+  EXPECT_EQ(run_minav("run '" + (dir_ / "z_up_m.yaml").string() + "' --set world.up_axis=y " +
+                          "--out '" + refused.string() + "' --no-plots --quiet",
+                      output),
+            2)
+      << output;
+  EXPECT_NE(output.find("are world.up_axis and world.scale right?"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(refused / "metrics.json"));
+  // The world read right but taught in the dark: the teach frames show nothing, and the run
+  // says why.
+  const fs::path out = dir_ / "runs" / "dark_teach";
+  output.clear();
+  (void)run_minav("run '" + (dir_ / "z_up_m.yaml").string() + "' --set teach.lighting=0 --out '" +
                       out.string() + "' --no-plots --quiet",
                   output);
   EXPECT_NE(output.find("minav run: warning: "), std::string::npos) << output;

@@ -361,6 +361,7 @@ int run_scenario(const RunOptions& options) {
   metrics.lost_frames = repeat.lost_frames;
   metrics.teach_images = teach.images;
   metrics.repeat_images = repeat.images;
+  metrics.faults = repeat.faults;
   metrics.teach.sim_time_s = teach.timing.sim_time_s;
   metrics.teach.wall_time_s = teach.timing.wall_time_s - teach_waits_s;
   metrics.mapping_thread_s = mapping.busy_time_s();

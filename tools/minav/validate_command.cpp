@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "engine/scenario/placement_checks.hpp"
 #include "engine/scenario/runner.hpp"
 #include "engine/scenario/scenario_io.hpp"
 #include "engine/world/world.hpp"
@@ -15,7 +16,8 @@ namespace minav::cli {
 namespace {
 
 // With --check-files: the world as a run reads it, in metres, on stderr, and warnings where the
-// scenario and the mesh do not fit together (a wrong up axis or scale shows that way).
+// scenario and the mesh do not fit together (a wrong up axis or scale shows that way). A start
+// pose or kidnap the world has no room for is an error, as in a run.
 void report_world(const engine::Scenario& scenario) {
   const world::World w =
       world::load_world(scenario.world.file.string(), engine::world_options(scenario));
@@ -48,6 +50,9 @@ void report_world(const engine::Scenario& scenario) {
       break;
     }
   }
+  // The poses the run puts the robot at, as a run checks them before it starts (after the
+  // warnings, which often say why a pose does not fit).
+  engine::check_placements(scenario, *engine::make_placement_checker(scenario, w));
 }
 
 }  // namespace
@@ -66,7 +71,8 @@ Command add_validate_command(CLI::App& root) {
   app->add_option("--set", options->sets, "override a field: key.path=value (repeatable)")
       ->take_all();
   app->add_flag("--check-files", options->check_files,
-                "also load the world a run needs and report its bounds in metres (stderr)");
+                "also load the world a run needs, report its bounds in metres (stderr) and check "
+                "that the start poses and kidnaps put the robot on its floor, clear of walls");
   app->add_flag("--fields", options->fields,
                 "print the reference of every scenario field (Markdown table) and exit");
 

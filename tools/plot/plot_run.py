@@ -13,7 +13,8 @@ Reads from RUN_DIR:
 Writes to RUN_DIR (or --out):
   trajectory.png      taught path red with * at key images, repeat blue, start green dot,
                       walkers' paths dashed
-  lateral_drift.png   lateral drift vs distance travelled, with the pass thresholds
+  lateral_drift.png   lateral drift vs distance travelled, with the pass thresholds, the
+                      key-image switches and the repeat's faults (events.csv) shaded
   localization_mi.png MI of the first repeat image with every key image, I_P and I_N highlighted
 A figure whose inputs are missing is skipped with a note on stderr; a malformed file is an error
 (exit code 2) naming the file and line.
@@ -166,6 +167,54 @@ def switch_times(run_dir):
     return times
 
 
+# Shading and legend colour of each fault type on lateral_drift.png.
+FAULT_COLORS = {
+    "blackout": "0.25",
+    "frame_drop": "tab:purple",
+    "occlusion": "tab:brown",
+    "lights_off": "tab:olive",
+    "slip": "tab:cyan",
+    "wheel_torque": "tab:green",
+    "kidnap": "magenta",
+}
+
+
+def fault_intervals(run_dir):
+    """The repeat's faults from events.csv: (type, t_start, t_end) intervals (t_end None while
+    the fault lasted to the end of the data) and (type, t) instants (kidnaps).
+
+    A fault line's detail starts with its type and its edge: "<type> start...", "<type> end...",
+    "blackout (frozen) start", "slip enter: <wheel> wheel ...", "slip leave: <wheel> wheel ...",
+    "kidnap: ..." or "kidnap blocked: ...". Starts and ends pair in order per type (per wheel for
+    slip): faults of one type do not overlap.
+    """
+    events = optional(run_dir, "events.csv")
+    if not events:
+        return [], []
+    intervals, instants, open_at = [], [], {}
+    for i, r in enumerate(read_csv(events, ["t_s", "phase", "event", "detail"])):
+        if r["phase"] != "repeat" or r["event"] != "fault":
+            continue
+        t = number(r, "t_s", events, i + 2)
+        words = r["detail"].replace(":", " ").split()
+        if not words:
+            continue
+        kind = words[0]
+        rest = [w for w in words[1:] if w != "(frozen)"]
+        edge = rest[0] if rest else ""
+        if kind == "kidnap":
+            instants.append((kind, t))
+            continue
+        key = (kind, rest[1]) if kind == "slip" and len(rest) > 1 else (kind,)
+        if edge in ("start", "enter"):
+            open_at.setdefault(key, t)
+        elif edge in ("end", "leave") and key in open_at:
+            intervals.append((kind, open_at.pop(key), t))
+    for key, t in open_at.items():
+        intervals.append((key[0], t, None))
+    return intervals, instants
+
+
 def interpolate(x, xs, ys):
     if not xs:
         return None
@@ -194,6 +243,24 @@ def plot_drift(run_dir, out_dir, metrics):
         if at is not None:
             ax.axvline(at, color="0.75", linewidth=0.8, zorder=0,
                        label="key-image switch" if k == 0 else None)
+    # Each fault's interval shaded (a kidnap as a line), one legend entry per fault type.
+    intervals, instants = fault_intervals(run_dir)
+    labelled = set()
+    for kind, t0, t1 in intervals:
+        a = interpolate(t0, t, s)
+        b = interpolate(t1 if t1 is not None else (t[-1] if t else t0), t, s)
+        if a is None or b is None:
+            continue
+        ax.axvspan(a, max(b, a), color=FAULT_COLORS.get(kind, "0.5"), alpha=0.18, linewidth=0,
+                   zorder=0, label=None if kind in labelled else f"fault: {kind}")
+        labelled.add(kind)
+    for kind, ti in instants:
+        at = interpolate(ti, t, s)
+        if at is None:
+            continue
+        ax.axvline(at, color=FAULT_COLORS.get(kind, "0.5"), linestyle="-.", linewidth=1.2,
+                   zorder=1, label=None if kind in labelled else f"fault: {kind}")
+        labelled.add(kind)
     ax.axhline(0.0, color="0.3", linewidth=0.8)
     ax.plot(s, d, "-", color="blue", linewidth=1.2, label="lateral drift (+ = left)")
     thresholds = metrics.get("thresholds", {})

@@ -29,6 +29,15 @@ class PioneerRobot {
 
   void set_command(BodyVelocity command) { command_ = command; }
 
+  /// Puts the base frame at X_WB, every velocity of the body and its joints zero; the joint
+  /// angles, and so the encoders, stay as they were.
+  void place_at_rest(const btTransform& X_WB);
+  /// Friction coefficients of the two drive wheels' tyres (Bullet multiplies them with the
+  /// floor's 1).
+  void set_wheel_friction(double left, double right);
+  /// The drive motors' torque limits as fractions of wheel_max_torque_nm.
+  void set_torque_fraction(double left, double right);
+
   /// Shapes the command and sets the wheel motors' targets for the coming step.
   void before_step();
   /// Reads the encoders (with noise drawn from rng when enabled) and updates the odometry.
@@ -42,8 +51,10 @@ class PioneerRobot {
   void fill(RobotState& state) const;
 
  private:
-  void add_collider(int link, btCollisionShape* shape, int group, int mask, double friction,
-                    int tag);
+  btMultiBodyLinkCollider* add_collider(int link, btCollisionShape* shape, int group, int mask,
+                                        double friction, int tag);
+  // Moves the colliders to the body's current pose.
+  void update_colliders();
   btMultiBodyJointMotor* add_motor(int link, double max_torque_nm);
 
   btMultiBodyDynamicsWorld& world_;
@@ -57,6 +68,8 @@ class PioneerRobot {
   btMultiBodyJointMotor* motor_left_ = nullptr;
   btMultiBodyJointMotor* motor_right_ = nullptr;
   const btMultiBodyLinkCollider* chassis_collider_ = nullptr;
+  btMultiBodyLinkCollider* wheel_left_collider_ = nullptr;
+  btMultiBodyLinkCollider* wheel_right_collider_ = nullptr;
   // The base frame B (axle midpoint on the floor) in the chassis centre-of-mass frame C.
   btTransform X_CB_;
 

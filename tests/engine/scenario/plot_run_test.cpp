@@ -6,8 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
+#include <opencv2/core.hpp>
 
+#include "core/image_file.hpp"
 #include "engine/io/tum.hpp"
 #include "engine/scenario/drift.hpp"
 #include "engine/scenario/run_outputs.hpp"
@@ -139,6 +142,70 @@ TEST(PlotRun, WritesTheThreeFigures) {
     EXPECT_GT(fs::file_size(dir / name), 10000u);
     EXPECT_TRUE(is_png(dir / name));
   }
+}
+
+// The number of pixels of `image` (BGR) within 3 gray levels of `bgr` in each channel.
+int pixels_near(const cv::Mat& image, cv::Vec3b bgr) {
+  int n = 0;
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      const cv::Vec3b p = image.at<cv::Vec3b>(y, x);
+      n += std::abs(p[0] - bgr[0]) <= 3 && std::abs(p[1] - bgr[1]) <= 3 &&
+           std::abs(p[2] - bgr[2]) <= 3;
+    }
+  }
+  return n;
+}
+
+RunEvent fault_event(double t_s, const std::string& detail) {
+  RunEvent e;
+  e.t_s = t_s;
+  e.kind = RunEventKind::kFault;
+  e.detail = detail;
+  return e;
+}
+
+TEST(PlotRun, ShadesTheFaultsOnTheDriftPlot) {
+  const fs::path dir = fs::path(MINAV_BINARY_DIR) / "test_scratch" / "plot_run_faults";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_synthetic_run(dir);
+  ASSERT_EQ(run_plot(dir, dir / "plot.log"), 0) << "see " << (dir / "plot.log");
+  // tab:purple (148, 103, 189) at alpha 0.18 over white, in BGR.
+  const cv::Vec3b frame_drop_shade(243, 228, 236);
+  const cv::Mat clean =
+      minav::io::read_image(dir / "lateral_drift.png", minav::io::ImageMode::kColor);
+  ASSERT_FALSE(clean.empty());
+  const int before = pixels_near(clean, frame_drop_shade);
+  write_events_csv(
+      dir / "events.csv",
+      {fault_event(10.0, "frame_drop start: probability 0.30"),
+       fault_event(20.0, "frame_drop end: 7 of 50 frames lost"),
+       fault_event(40.0, "slip enter: left wheel enters repeat.faults.1 (friction 0.10)"),
+       fault_event(45.0, "slip leave: left wheel leaves repeat.faults.1"),
+       fault_event(50.0, "blackout (frozen) start"), fault_event(52.0, "blackout (frozen) end"),
+       fault_event(60.0,
+                   "kidnap: moved by (0.300, 0.000) m and 0.0 deg, from (1, 2, "
+                   "3 deg) to (1.3, 2, 3 deg)"),
+       fault_event(70.0, "occlusion start: 30 % of the view from the left")});
+  ASSERT_EQ(run_plot(dir, dir / "plot.log"), 0) << "see " << (dir / "plot.log");
+  const cv::Mat faulty =
+      minav::io::read_image(dir / "lateral_drift.png", minav::io::ImageMode::kColor);
+  ASSERT_FALSE(faulty.empty());
+  // The frame drop's 10 s of the 85 s repeat: a band of the plot, with its legend entry.
+  EXPECT_GT(pixels_near(faulty, frame_drop_shade), before + 5000);
+  // The intervals as the plot reads them from events.csv (an occlusion to the end of the data).
+  const fs::path out = dir / "intervals.txt";
+  const std::string command = "cd " MINAV_SOURCE_DIR
+                              "/tools/plot && /usr/bin/python3 -c "
+                              "'import plot_run; print(plot_run.fault_intervals(\"" +
+                              dir.string() + "\"))' > '" + out.string() + "' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text,
+            "([('frame_drop', 10.0, 20.0), ('slip', 40.0, 45.0), ('blackout', 50.0, 52.0), "
+            "('occlusion', 70.0, None)], [('kidnap', 60.0)])\n");
 }
 
 TEST(PlotRun, FailsWithoutTheTaughtTrajectory) {

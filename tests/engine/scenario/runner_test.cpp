@@ -236,4 +236,184 @@ TEST(RepeatFaults, AFrozenBlackoutRepeatsTheFrameBeforeIt) {
   EXPECT_EQ(events[3].frame, 6);
 }
 
+// The room with camera fields and faults of its own (frames every 0.2 s, 64 x 48).
+Scenario room_with(const std::string& camera, const std::string& faults) {
+  const std::string text = std::string("name: loop\nworld: ") + MINAV_SOURCE_DIR +
+                           "/worlds/room/room.glb\n"
+                           "camera: {width: 64, height: 48" +
+                           camera +
+                           "}\n"
+                           "teach: {waypoints: [[1.0, 3.0], [4.0, 3.0]]}\n"
+                           "repeat:\n"
+                           "  start: {x: 1.0, y: 3.0, yaw_deg: 0}\n"
+                           "  camera_rate_hz: 5\n"
+                           "  timeout_s: 30\n"
+                           "  lost_timeout_s: 1.0\n"
+                           "  faults: " +
+                           faults + "\n";
+  return parse_scenario(text, "loop.yaml", MINAV_SOURCE_DIR);
+}
+
+TEST(RepeatCamera, WithLatencyTheControllerGetsTheImageCapturedBefore) {
+  // 0.4 s of latency at 5 Hz: frame k carries what frame k - 2 showed without latency (the
+  // script drives the same whatever it sees); the first two carry the robot at rest at its
+  // start.
+  RecordingController clean, late;
+  const PhaseResult a = repeat_with(room_with("", "[]"), clean);
+  const PhaseResult b = repeat_with(room_with(", latency_s: 0.4", "[]"), late);
+  ASSERT_EQ(clean.images.size(), 10u);
+  ASSERT_EQ(late.images.size(), 10u);
+  for (std::size_t k = 0; k < late.images.size(); ++k) {
+    SCOPED_TRACE("frame " + std::to_string(k));
+    EXPECT_TRUE(same_image(late.images[k], clean.images[k < 2 ? 0 : k - 2]));
+  }
+  EXPECT_FALSE(same_image(clean.images[2], clean.images[4]));
+  ASSERT_EQ(a.ground_truth.size(), b.ground_truth.size());
+  for (std::size_t i = 0; i < a.ground_truth.size(); ++i)
+    EXPECT_EQ(a.ground_truth[i].position_m, b.ground_truth[i].position_m) << i;
+}
+
+TEST(RepeatFaults, ALostFrameNeverReachesTheController) {
+  // Every frame captured in [0.5, 1.1) s is lost: frames 3, 4 and 5. The controller is called
+  // for the others, with their camera frame numbers; its command of frame 2 holds meanwhile.
+  ScriptedController clean(/*finish=*/9), dropping(/*finish=*/9);
+  const PhaseResult a = repeat_with(room_scenario(0), clean);
+  const PhaseResult b = repeat_with(
+      room_scenario(0, "[{type: frame_drop, start_s: 0.5, duration_s: 0.6, probability: 1}]"),
+      dropping);
+  EXPECT_EQ(dropping.frames, std::vector<int>({0, 1, 2, 6, 7, 8, 9}));
+  EXPECT_EQ(b.frames, 10);
+  EXPECT_EQ(b.images.frames, 7);
+  EXPECT_EQ(b.end_reason, "finished");
+  // The turn commanded from frame 3 on starts at frame 6 instead: a different path.
+  EXPECT_NE(a.ground_truth.back().position_m, b.ground_truth.back().position_m);
+  const std::vector<RunEvent> events = fault_events(b);
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].detail, "frame_drop start: probability 1.00");
+  EXPECT_EQ(events[0].frame, 3);
+  EXPECT_EQ(events[1].detail, "frame_drop end: 3 of 3 frames lost");
+  EXPECT_EQ(events[1].frame, 6);
+  ASSERT_EQ(b.faults.size(), 1u);
+  EXPECT_EQ(b.faults[0].frames_affected, 3);
+}
+
+// Everything a repeat hands on and records, for comparing two runs bit for bit.
+struct RepeatRecord {
+  PhaseResult result;
+  std::vector<cv::Mat> images;
+};
+
+RepeatRecord record(const Scenario& scenario) {
+  RecordingController controller;
+  RepeatRecord r{repeat_with(scenario, controller), {}};
+  r.images = std::move(controller.images);
+  return r;
+}
+
+void expect_same_run(const RepeatRecord& a, const RepeatRecord& b) {
+  ASSERT_EQ(a.images.size(), b.images.size());
+  for (std::size_t k = 0; k < a.images.size(); ++k)
+    EXPECT_TRUE(same_image(a.images[k], b.images[k])) << "frame " << k;
+  ASSERT_EQ(a.result.ground_truth.size(), b.result.ground_truth.size());
+  for (std::size_t i = 0; i < a.result.ground_truth.size(); ++i) {
+    EXPECT_EQ(a.result.ground_truth[i].position_m, b.result.ground_truth[i].position_m) << i;
+    EXPECT_EQ(a.result.odometry[i].position_m, b.result.odometry[i].position_m) << i;
+  }
+  ASSERT_EQ(a.result.events.size(), b.result.events.size());
+  for (std::size_t i = 0; i < a.result.events.size(); ++i) {
+    EXPECT_EQ(a.result.events[i].t_s, b.result.events[i].t_s) << i;
+    EXPECT_EQ(a.result.events[i].detail, b.result.events[i].detail) << i;
+  }
+}
+
+TEST(RepeatFaults, AFaultRunDependsOnlyOnItsScenarioAndSeed) {
+  const struct {
+    const char* name;
+    const char* camera;
+    const char* faults;
+  } cases[] = {
+      {"frame_drop", "", "[{type: frame_drop, start_s: 0, duration_s: 2, probability: 0.5}]"},
+      {"occlusion with noise", ", noise_sigma: 6, motion_blur: true",
+       "[{type: occlusion, start_s: 0.3, duration_s: 1, fraction: 0.4}]"},
+      {"kidnap", "", "[{type: kidnap, start_s: 1, dx_m: 0.2, dy_m: -0.1, dyaw_deg: 5}]"},
+  };
+  const RepeatRecord clean = record(room_with("", "[]"));
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const Scenario scenario = room_with(c.camera, c.faults);
+    const RepeatRecord a = record(scenario);
+    const RepeatRecord b = record(scenario);
+    expect_same_run(a, b);
+    EXPECT_FALSE(fault_events(a.result).empty());
+    // The fault changes the run (what the controller saw, or where the robot went).
+    bool differs = a.images.size() != clean.images.size();
+    for (std::size_t k = 0; !differs && k < a.images.size(); ++k)
+      differs = !same_image(a.images[k], clean.images[k]);
+    differs = differs || a.result.ground_truth.back().position_m !=
+                             clean.result.ground_truth.back().position_m;
+    EXPECT_TRUE(differs);
+    // Another seed, another draw of the random faults.
+    if (std::string(c.name) != "kidnap") {
+      Scenario other = scenario;
+      other.seed = 2;
+      const RepeatRecord o = record(other);
+      bool same = o.images.size() == a.images.size();
+      for (std::size_t k = 0; same && k < a.images.size(); ++k)
+        same = same_image(a.images[k], o.images[k]);
+      EXPECT_FALSE(same);
+    }
+  }
+}
+
+TEST(RepeatFaults, AKidnapMovesTheRobotButNotItsOdometry) {
+  const RepeatRecord r =
+      record(room_with("", "[{type: kidnap, start_s: 1, dx_m: 0.3, dy_m: 0.2, dyaw_deg: 0}]"));
+  // Trajectory samples every 0.05 s, each taken before its step's faults act: the one after
+  // 1.0 s is the first after the put-down.
+  const auto& gt = r.result.ground_truth;
+  const auto& odo = r.result.odometry;
+  std::size_t at = 0;
+  while (at < gt.size() && gt[at].t_s < 1.0 + 1e-9)
+    ++at;
+  ASSERT_LT(at + 1, gt.size());
+  const Eigen::Vector3d jump = gt[at].position_m - gt[at - 1].position_m;
+  EXPECT_NEAR(jump.x(), 0.3, 0.03);
+  EXPECT_NEAR(jump.y(), 0.2, 0.01);
+  EXPECT_LT((odo[at].position_m - odo[at - 1].position_m).norm(), 0.03);
+  const std::vector<RunEvent> events = fault_events(r.result);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].detail.rfind("kidnap: moved by (0.300, 0.200) m and 0.0 deg", 0), 0u);
+  EXPECT_EQ(r.result.collisions, 0);
+}
+
+// Keeps a copy of every teach frame.
+class RecordingSink : public TeachFrameSink {
+ public:
+  void on_teach_frame(int, double, const cv::Mat& gray, const StampedPose&,
+                      const Pose2D&) override {
+    images.push_back(gray.clone());
+  }
+  std::vector<cv::Mat> images;
+};
+
+TEST(TeachCamera, SensorEffectsActOnTheTeachFramesAndAreReproducible) {
+  const auto teach = [](const Scenario& s) {
+    RecordingSink sink;
+    std::mt19937_64 rng(s.seed);
+    (void)run_teach(s, sink, rng);
+    return sink.images;
+  };
+  const std::vector<cv::Mat> clean = teach(room_with("", "[]"));
+  const Scenario noisy = room_with(", noise_sigma: 4, vignetting: 0.3, motion_blur: 2", "[]");
+  const std::vector<cv::Mat> a = teach(noisy);
+  const std::vector<cv::Mat> b = teach(noisy);
+  ASSERT_GT(clean.size(), 20u);
+  ASSERT_EQ(a.size(), clean.size());
+  ASSERT_EQ(b.size(), clean.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_TRUE(same_image(a[k], b[k])) << k;
+    EXPECT_FALSE(same_image(a[k], clean[k])) << k;
+  }
+}
+
 }  // namespace

@@ -202,6 +202,45 @@ TEST(ScenarioLoad, BinaryBytesAreNamedNotEchoed) {
             "'\\x1b[31m'");
 }
 
+// Found by fuzzing (tests/fuzz/fuzz_scenario): a byte that is not UTF-8 went through to the
+// Scenario, and its resolved YAML (where the writer puts U+FFFD in its place) did not read back
+// the same. It is refused where it stands; UTF-8 text of any script loads.
+TEST(ScenarioLoad, BytesThatAreNotUtf8AreRefusedWhereTheyStand) {
+  const auto described = [](const std::string& text) {
+    return replace(kMinimal, "name: room\n", "name: room\ndescription: Fig. 5" + text + "\n");
+  };
+  EXPECT_EQ(error_of(described("\xb6).")),
+            "scenarios/room.yaml:2:20: byte 0xb6 is not UTF-8 (expected a UTF-8 text file)");
+  // An overlong '/', a UTF-16 surrogate, a character cut at the end of the file.
+  EXPECT_EQ(error_of(described("\xc0\xaf")),
+            "scenarios/room.yaml:2:20: byte 0xc0 is not UTF-8 (expected a UTF-8 text file)");
+  EXPECT_EQ(error_of(described("\xed\xa0\x80")),
+            "scenarios/room.yaml:2:20: byte 0xed is not UTF-8 (expected a UTF-8 text file)");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "# \xe2\x82"),
+            "scenarios/room.yaml:9:3: byte 0xe2 is not UTF-8 (expected a UTF-8 text file)");
+  EXPECT_EQ(error_of(kMinimal, {parse_override("description=\xff")}),
+            "--set description: cannot read '\xff' as YAML: byte 0xff is not UTF-8 (expected a "
+            "UTF-8 text file)");
+  const Scenario s = parse_scenario(described(" \xc3\xa9\xce\xa9\xe2\x82\xac\xf0\x9f\xa4\x96"),
+                                    "scenarios/room.yaml", "/base/scenarios");
+  EXPECT_EQ(s.description, "Fig. 5 \xc3\xa9\xce\xa9\xe2\x82\xac\xf0\x9f\xa4\x96");
+  EXPECT_EQ(parse_scenario(minav::engine::resolved_scenario_yaml(s), "r.yaml", "/base"), s);
+}
+
+// Found by fuzzing (fuzz_scenario, fuzz_sweep): yaml-cpp 0.7's LoadAll never returned on a
+// document that starts with ',' (its parser gave an empty document there again and again). It is
+// a syntax error at the ',', in the file and in an override's value.
+TEST(ScenarioLoad, ACommaThatStartsADocumentIsASyntaxError) {
+  const std::string what =
+      "YAML syntax error: unexpected ',' (a comma separates the items of a [list] or a {mapping})";
+  EXPECT_EQ(error_of(", 1.2], windows\n" + std::string(kMinimal)),
+            "scenarios/room.yaml:1:1: " + what);
+  EXPECT_EQ(error_of(std::string(kMinimal) + "---\n!tag , x\n"),
+            "scenarios/room.yaml:10:6: " + what);
+  EXPECT_EQ(error_of(kMinimal, {parse_override("description=,")}),
+            "--set description: cannot read ',' as YAML: " + what.substr(19));
+}
+
 // Text after the scenario, or after an override's value, is not dropped silently.
 TEST(ScenarioLoad, OneDocumentAndOneValueOnly) {
   EXPECT_EQ(error_of(std::string(kMinimal) + "---\nbogus: 1\n"),
@@ -304,12 +343,18 @@ TEST(ScenarioFaults, AListOfBlackoutsLoadsAndRoundTrips) {
             "(no error)");
 }
 
+// Every fault type, as the loader lists them.
+const char* const kFaultTypeNames =
+    "blackout, frame_drop, occlusion, lights_off, kidnap, slip, wheel_torque";
+
 TEST(ScenarioFaults, BadFaultsNameTheirKeyPath) {
   EXPECT_EQ(error_of(with_faults("type: fog, start_s: 2, duration_s: 1.5", kFrozen)),
-            "scenarios/room.yaml:9:14: repeat.faults.0.type: expected one of blackout, got 'fog'");
+            std::string("scenarios/room.yaml:9:14: repeat.faults.0.type: expected one of ") +
+                kFaultTypeNames + ", got 'fog'");
   EXPECT_EQ(error_of(with_faults(kBlackout, "type: blackout, start: 5, duration_s: 0.5")),
             "scenarios/room.yaml:10:24: unknown key 'start' in repeat.faults.1 (expected one of: "
-            "type, start_s, duration_s, frozen)");
+            "type, start_s, duration_s, frozen, probability, fraction, lighting, dx_m, dy_m, "
+            "dyaw_deg, region, friction, wheel)");
   EXPECT_EQ(error_of(with_faults("type: blackout, start_s: -1, duration_s: 1.5", kFrozen)),
             "scenarios/room.yaml:9:33: repeat.faults.0.start_s: -1 is out of range (expected >= 0 "
             "and <= 86400)");
@@ -320,17 +365,20 @@ TEST(ScenarioFaults, BadFaultsNameTheirKeyPath) {
       error_of(with_faults(kBlackout, "type: blackout, start_s: 5, duration_s: 1, frozen: yes")),
       "scenarios/room.yaml:10:59: repeat.faults.1.frozen: expected true or false, got 'yes'");
   EXPECT_EQ(error_of(with_faults(kBlackout, "type: blackout, start_s: 5")),
-            "scenarios/room.yaml:10:7: missing required key 'duration_s' in repeat.faults.1");
+            "scenarios/room.yaml:10:7: missing required key 'duration_s' in repeat.faults.1 (a "
+            "blackout fault requires type, start_s, duration_s)");
   EXPECT_EQ(error_of(with_faults(kBlackout, "type: blackout, start_s: 3, duration_s: 1")),
             "scenarios/room.yaml:10:24: repeat.faults.1.start_s: [3, 4) s overlaps "
-            "repeat.faults.0 [2, 3.5) s (expected blackouts that do not overlap)");
+            "repeat.faults.0 [2, 3.5) s (expected blackout faults that do not overlap)");
   EXPECT_EQ(error_of(kMinimal, {parse_override("repeat.faults=blackout")}),
             "--set repeat.faults: expected a list, got 'blackout'");
   EXPECT_EQ(error_of(kMinimal,
                      {parse_override("repeat.faults=[{type: smoke, start_s: 1, duration_s: 1}]")}),
-            "--set repeat.faults: repeat.faults.0.type: expected one of blackout, got 'smoke'");
-  EXPECT_EQ(error_of(with_faults(kBlackout, kFrozen), {parse_override("repeat.faults.1.type=x")}),
-            "--set repeat.faults.1.type: expected one of blackout, got 'x'");
+            std::string("--set repeat.faults: repeat.faults.0.type: expected one of ") +
+                kFaultTypeNames + ", got 'smoke'");
+  EXPECT_EQ(
+      error_of(with_faults(kBlackout, kFrozen), {parse_override("repeat.faults.1.type=x")}),
+      std::string("--set repeat.faults.1.type: expected one of ") + kFaultTypeNames + ", got 'x'");
 }
 
 TEST(ScenarioOverrides, ApplyAfterTheFileInOrder) {

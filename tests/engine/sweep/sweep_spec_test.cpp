@@ -126,6 +126,16 @@ TEST(SweepSpec, RefusesBadInputWithItsLine) {
             "s.yaml:4:1: text after the sweep (expected one YAML document)");
 }
 
+// Found by fuzzing (tests/fuzz/fuzz_sweep): a sweep file that starts with ',' made yaml-cpp 0.7's
+// LoadAll loop forever; a byte that is not UTF-8 went through to the sweep's values.
+TEST(SweepSpec, RefusesWhatYamlCppWouldLoopOnOrPassThrough) {
+  EXPECT_EQ(error_of(",name: s\nscenarios: [../scenarios/room.yaml]\n"),
+            "s.yaml:1:1: YAML syntax error: unexpected ',' (a comma separates the items of a "
+            "[list] or a {mapping})");
+  EXPECT_EQ(error_of("name: s\nscenarios: [../scenarios/room.yaml]\nset: {description: \x80}\n"),
+            "s.yaml:3:20: byte 0x80 is not UTF-8 (expected a UTF-8 text file)");
+}
+
 TEST(SweepTasks, ExpandsScenariosGridAndSeedsInOrder) {
   const SweepManifest m = expand_sweep(
       parse_sweep("name: s\nscenarios: [../scenarios/room.yaml, ../scenarios/room_dimmed.yaml]\n"
@@ -230,7 +240,8 @@ TEST(SweepTasks, AGridSetsWholeListsOfFaults) {
   // A fault the scenario loader refuses stops the sweep at its value.
   const std::string err =
       expand_error_of(head + "    - [{type: fog, start_s: 10, duration_s: 2}]\n");
-  EXPECT_NE(err.find("s.yaml:7:7: repeat.faults.0.type: expected one of blackout, got 'fog'"),
+  EXPECT_NE(err.find("s.yaml:7:7: repeat.faults.0.type: expected one of blackout, frame_drop, "
+                     "occlusion, lights_off, kidnap, slip, wheel_torque, got 'fog'"),
             std::string::npos)
       << err;
 }
