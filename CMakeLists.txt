@@ -15,6 +15,7 @@ option(MINAV_WERROR "Treat compiler warnings as errors" OFF)
 option(MINAV_BUILD_SIMULATOR "Build the simulator (engine/, the minav CLI); OFF builds navigation/ alone" ON)
 option(MINAV_BUILD_TESTS "Build the test suite" ON)
 option(MINAV_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(MINAV_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; instruments every target)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
@@ -35,6 +36,10 @@ endif()
 if(MINAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The fuzz targets do not need the test suite (./dev fuzz builds them without it).
+if(MINAV_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(cmake/MinavInstall.cmake)

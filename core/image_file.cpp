@@ -85,12 +85,22 @@ bool decode_png(PngReader& r, MemorySource& source, ImageMode mode, cv::Mat& out
   if (setjmp(png_jmpbuf(r.png)))
     return false;
   png_set_read_fn(r.png, &source, read_from_memory);
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+  // Under the fuzzer, damaged checksums do not stop the decoding: the mutated bytes reach the
+  // code past them (as libpng's own fuzz target does).
+  png_set_crc_action(r.png, PNG_CRC_QUIET_USE, PNG_CRC_QUIET_USE);
+  png_set_option(r.png, PNG_IGNORE_ADLER32, PNG_OPTION_ON);
+#endif
   png_read_info(r.png, r.info);
   png_uint_32 width = 0;
   png_uint_32 height = 0;
   int bit_depth = 0;
   int color_type = 0;
   png_get_IHDR(r.png, r.info, &width, &height, &bit_depth, &color_type, nullptr, nullptr, nullptr);
+  // The header states the size before any pixel: a file of a hundred bytes may claim 1000000 x
+  // 1000000 pixels, a terabyte whose allocation throws. Refused before anything is allocated.
+  if (std::uint64_t{width} * height > kMaxImagePixels)
+    return false;
   int channels = 1;
   int depth = CV_8U;
   if (mode == ImageMode::kColor) {
@@ -249,6 +259,10 @@ bool decode_jpeg(JpegReader& r, std::span<const std::uint8_t> bytes, ImageMode m
   r.created = true;
   jpeg_mem_src(&r.cinfo, bytes.data(), static_cast<unsigned long>(bytes.size()));
   jpeg_read_header(&r.cinfo, TRUE);
+  // As for PNG: a few hundred bytes may claim 65500 x 65500 pixels (4 GB, which libjpeg would
+  // fill with gray where the data lacks), and a progressive one as much again for its scans.
+  if (std::uint64_t{r.cinfo.image_width} * r.cinfo.image_height > kMaxImagePixels)
+    return false;
   if (r.cinfo.num_components == 4) {
     cmyk = true;
     return false;
@@ -260,13 +274,17 @@ bool decode_jpeg(JpegReader& r, std::span<const std::uint8_t> bytes, ImageMode m
   r.cinfo.out_color_space = channels == 3 ? JCS_EXT_BGR : JCS_GRAYSCALE;
   r.cinfo.out_color_components = channels;
   jpeg_start_decompress(&r.cinfo);
-  if (r.cinfo.output_components != channels)
+  // A progressive JPEG's scans are all read here: cut, it has no more to give.
+  if (r.cinfo.output_components != channels || r.error.truncated)
     return false;
   out.create(static_cast<int>(r.cinfo.output_height), static_cast<int>(r.cinfo.output_width),
              CV_MAKETYPE(CV_8U, channels));
   while (r.cinfo.output_scanline < r.cinfo.output_height) {
     JSAMPROW row = out.ptr<JSAMPLE>(static_cast<int>(r.cinfo.output_scanline));
     jpeg_read_scanlines(&r.cinfo, &row, 1);
+    // The data ended: the rows left would be libjpeg's gray, and the image is refused anyway.
+    if (r.error.truncated)
+      return false;
   }
   jpeg_finish_decompress(&r.cinfo);
   return !r.error.truncated;

@@ -21,7 +21,12 @@ enum class ImageMode {
   kUnchanged,  ///< As stored: 1, 3 (BGR) or 4 (BGRA) channels, 8 or 16 bits.
 };
 
-/// Decodes an image held in memory; an empty Mat when the bytes are not a readable image.
+/// The most pixels a PNG or JPEG may have (8192 x 8192, the largest camera a scenario has, or
+/// e.g. a 16384 x 4096 texture); larger ones are not decoded.
+inline constexpr std::uint64_t kMaxImagePixels = std::uint64_t{1} << 26;
+
+/// Decodes an image held in memory; an empty Mat when the bytes are not a readable image (or a
+/// PNG or JPEG of more than kMaxImagePixels).
 [[nodiscard]] cv::Mat decode_image(std::span<const std::uint8_t> bytes, ImageMode mode);
 
 /// Reads and decodes an image file; an empty Mat when it cannot be read or decoded.

@@ -9,6 +9,8 @@ packages=(
   libbullet-dev libosmesa6-dev libegl-dev libgl-dev libopencv-dev libeigen3-dev libassimp-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libpng-dev
   libjpeg-dev
+  # Fuzzing (./dev fuzz): clang, libFuzzer, the sanitizer runtimes and llvm-symbolizer.
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev llvm-14
   python3 python3-matplotlib python3-numpy time
   # The world generator (tools/worldgen): its photographs and filters.
   python3-skimage python3-scipy python3-pil

@@ -425,8 +425,11 @@ std::vector<Light> default_ceiling_lights(const Eigen::Vector3d& bounds_min,
   const Eigen::Vector3d extent = bounds_max - bounds_min;
   const double height = std::max(extent.z(), 1.0);
   const double z = bounds_max.z() - 0.05 * height;
-  const int nx = std::max(1, static_cast<int>(std::lround(extent.x() / 3.0)));
-  const int ny = std::max(1, static_cast<int>(std::lround(extent.y() / 3.0)));
+  // At most 64 lights a side: a world kilometres wide (a file in millimetres read as metres)
+  // would otherwise get millions of lights, and the renderer draws 32 of them.
+  constexpr double kMaxPerSide = 64.0;
+  const int nx = static_cast<int>(std::lround(std::clamp(extent.x() / 3.0, 1.0, kMaxPerSide)));
+  const int ny = static_cast<int>(std::lround(std::clamp(extent.y() / 3.0, 1.0, kMaxPerSide)));
   std::vector<Light> lights;
   for (int i = 0; i < nx; ++i) {
     for (int j = 0; j < ny; ++j) {

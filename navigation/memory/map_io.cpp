@@ -54,6 +54,12 @@ class Reader {
     allowed.insert(optional.begin(), optional.end());
     std::set<std::string> seen;
     for (const auto& item : node) {
+      // A list or a mapping in a key's place ("? [a, b]: 1") has no name to check.
+      if (item.first.IsSequence() || item.first.IsMap()) {
+        fail(item.first, path,
+             std::string("expected a key name, got ") +
+                 (item.first.IsSequence() ? "a list" : "a mapping"));
+      }
       const std::string key = item.first.as<std::string>();
       if (!allowed.contains(key))
         fail(item.first, path, "unknown key '" + key + "'");

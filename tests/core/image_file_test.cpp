@@ -168,5 +168,40 @@ TEST(ImageFile, BadInputGivesNoImage) {
   EXPECT_EQ(why, "expected an 8-bit gray or BGR image");
 }
 
+// A header that claims a huge image in a file of a few bytes: refused before anything is
+// allocated (a terabyte for the PNG, whose allocation threw; 4 GB for the JPEGs, which libjpeg
+// filled with gray row by row).
+TEST(ImageFile, HeadersClaimingMoreThanTheMostPixelsGiveNoImage) {
+  // 1000000 x 1000000 8-bit gray (libpng's largest), valid checksums, two bytes of pixels.
+  const std::vector<std::uint8_t> png{
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+      0x44, 0x52, 0x00, 0x0f, 0x42, 0x40, 0x00, 0x0f, 0x42, 0x40, 0x08, 0x00, 0x00, 0x00,
+      0x00, 0x79, 0x06, 0x67, 0xa1, 0x00, 0x00, 0x00, 0x0a, 0x49, 0x44, 0x41, 0x54, 0x78,
+      0x9c, 0x63, 0x60, 0x00, 0x00, 0x00, 0x02, 0x00, 0x01, 0x48, 0xaf, 0xa4, 0x71, 0x00,
+      0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  for (const ImageMode mode : kModes)
+    EXPECT_TRUE(decode_image(png, mode).empty());
+  // 16 x 16 baseline and progressive JPEGs whose frame header says 65500 x 65500, cut after
+  // their first bytes of scan data.
+  for (const int progressive : {0, 1}) {
+    std::vector<std::uint8_t> jpeg;
+    ASSERT_TRUE(cv::imencode(".jpg", cv::Mat(16, 16, CV_8UC3, cv::Scalar(10, 200, 30)), jpeg,
+                             {cv::IMWRITE_JPEG_PROGRESSIVE, progressive}));
+    const std::uint8_t sof = progressive != 0 ? 0xC2 : 0xC0;
+    std::size_t at = 0;
+    while (at + 9 < jpeg.size() && !(jpeg[at] == 0xFF && jpeg[at + 1] == sof))
+      ++at;
+    ASSERT_LT(at + 9, jpeg.size()) << "no SOF marker";
+    // FF Cn, length (2 bytes), precision (1 byte), then height and width, big-endian.
+    for (const std::size_t byte : {at + 5, at + 7}) {
+      jpeg[byte] = 0xFF;
+      jpeg[byte + 1] = 0xDC;
+    }
+    jpeg.resize(jpeg.size() - 8);
+    for (const ImageMode mode : kModes)
+      EXPECT_TRUE(decode_image(jpeg, mode).empty()) << "progressive " << progressive;
+  }
+}
+
 }  // namespace
 }  // namespace minav::io

@@ -174,6 +174,23 @@ TEST(WorldLoader, ObjWithoutLightsGetsDefaultCeilingLighting) {
   EXPECT_EQ(world::load_world(path, by_z).collision.triangle_count(), 6u);
 }
 
+// Seen under tests/fuzz/fuzz_world (out of memory): the default lighting put a light every 3 m of
+// the world's extent, 10^8 of them for one triangle 30 km wide (a file in millimetres read as
+// metres is as wide). It has at most 64 lights a side.
+TEST(WorldLoader, DefaultLightingOfAHugeWorldStaysBounded) {
+  const auto dir = test::test_dir("huge_obj");
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "huge.obj").string();
+  std::ofstream(path) << "v 0 0 0\nv 30000 0 0\nv 0 0 30000\nf 1 2 3\n";
+  world::WorldOptions o;
+  o.max_render_edge_m = 0.0;  // the file's one triangle, unsplit
+  const world::World w = world::load_world(path, o);
+  EXPECT_TRUE(w.default_lighting);
+  EXPECT_EQ(w.lights.size(), 64u * 64u);
+  // A room keeps a light every 3 m or so.
+  EXPECT_EQ(world::default_ceiling_lights({0, 0, 0}, {9, 6, 2.5}).size(), 6u);
+}
+
 // One triangle, counter-clockwise around its normal +z (glTF frame, y up), drawn by three nodes:
 // as it is, mirrored by a negative scale, and with a double-sided material.
 constexpr const char* kSidedGltf = R"({

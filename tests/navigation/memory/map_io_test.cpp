@@ -150,6 +150,18 @@ TEST(MapIo, RefusesUnknownAndMissingKeys) {
   expect_refused(dir, {"key_images[1].source_frame"});
 }
 
+// Found by fuzzing (tests/fuzz/fuzz_map): a list or a mapping in a key's place threw yaml-cpp's
+// bad-conversion exception out of load_map, which the CLI reports as an internal error.
+TEST(MapIo, RefusesAListOrAMappingAsAKey) {
+  const fs::path dir = scratch("collection_keys");
+  save_map(small_map(), dir);
+  const std::string good = read_text(dir / "map.yaml");
+  write_text(dir / "map.yaml", good + "? - {file: key_0000.png, source_frame: 1}\n");
+  expect_refused(dir, {"map.yaml:", ":3: map: expected a key name, got a list"});
+  write_text(dir / "map.yaml", std::regex_replace(good, std::regex("bins: 16"), "{bins: 16}: 1"));
+  expect_refused(dir, {"map.yaml:7:3: parameters: expected a key name, got a mapping"});
+}
+
 TEST(MapIo, RefusesInconsistentFrames) {
   const fs::path dir = scratch("frames");
   save_map(small_map(), dir);

@@ -1,0 +1,2 @@
+,name: s
+scenarios: [../scenarios/room.yaml]
