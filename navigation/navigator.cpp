@@ -464,27 +464,21 @@ bool Navigator::relocalization_wanted(bool confident) {
   last_check_m_ = progress.travelled_m();
 
   const std::vector<Comparison> all = comparator_->compare_all(RegistrationMode::kCoarse);
-  const double s = progress.distance_m();
-  std::optional<std::size_t> best;
-  double near_mi = 0.0;
-  for (std::size_t k = 0; k < key_count_; ++k) {
-    if (!std::isfinite(all[k].mi))
-      continue;
-    if (near_estimate(k))
-      near_mi = std::max(near_mi, all[k].mi);
-    if (key_information_[k] >= typical_information_ / 2.0 && (!best || all[k].mi > all[*best].mi))
-      best = k;
+  std::vector<double> mi;
+  std::vector<double> nmi;
+  for (const Comparison& c : all) {
+    mi.push_back(c.mi);
+    nmi.push_back(c.nmi);
   }
-  const bool elsewhere = best && !near_estimate(*best) && all[*best].nmi >= rules.relocalize_nmi &&
-                         all[*best].mi > kRelocalizeMargin * near_mi;
-  if (!elsewhere) {
+  const std::optional<std::size_t> best = match_elsewhere(mi, nmi);
+  if (!best) {
     suspected_.reset();
     return false;
   }
   // Carried elsewhere, the robot is the same distance off wherever it drives; a view that merely
   // looks like another place is not. Stopped and lost, one check is enough; driving, the checks
   // must agree on the offset over relocalize_distance_m.
-  const double offset = progress.key_distance_m(*best) - s;
+  const double offset = progress.key_distance_m(*best) - progress.distance_m();
   if (!suspected_ || std::abs(suspected_->offset_m - offset) > rules.relocalize_distance_m / 2.0) {
     suspected_ = Suspicion{offset, progress.travelled_m()};
   }
@@ -502,22 +496,33 @@ bool Navigator::near_estimate(std::size_t k) const {
              parameters_.progress.relocalize_distance_m;
 }
 
-std::optional<InitialLocalization> Navigator::relocalization() {
-  // The fine registrations of the initial localization decide: the best key image must be far
-  // from the estimate, match confidently, and clearly better than every key image near it.
-  const ProgressParameters& rules = parameters_.progress;
-  InitialLocalization found = localize_initially(*comparator_);
+std::optional<std::size_t> Navigator::match_elsewhere(const std::vector<double>& mi,
+                                                      const std::vector<double>& nmi) const {
+  // The best of the informative key images (a view that says little matches many), if it is not
+  // near the estimate, matches confidently, and clearly better than every key image near it.
+  std::optional<std::size_t> best;
   double near_mi = 0.0;
   for (std::size_t k = 0; k < key_count_; ++k) {
-    if (near_estimate(k) && std::isfinite(found.mi[k]))
-      near_mi = std::max(near_mi, found.mi[k]);
+    if (!std::isfinite(mi[k]))
+      continue;
+    if (near_estimate(k))
+      near_mi = std::max(near_mi, mi[k]);
+    if (key_information_[k] >= typical_information_ / 2.0 && (!best || mi[k] > mi[*best]))
+      best = k;
   }
-  // Normalized by both images' own information: a view that says little matches many.
-  const std::size_t best = found.best;
-  if (!near_estimate(best) && key_information_[best] >= typical_information_ / 2.0 &&
-      found.nmi[best] >= rules.relocalize_nmi &&
-      found.mi[best] >= rules.relocalize_nmi * key_information_[best] &&
-      found.mi[best] > kRelocalizeMargin * near_mi)
+  if (best && !near_estimate(*best) && nmi[*best] >= parameters_.progress.relocalize_nmi &&
+      mi[*best] > kRelocalizeMargin * near_mi)
+    return best;
+  return std::nullopt;
+}
+
+std::optional<InitialLocalization> Navigator::relocalization() {
+  // The fine registrations of the initial localization decide, the match normalized by either
+  // image's information.
+  InitialLocalization found = localize_initially(*comparator_);
+  const std::optional<std::size_t> best = match_elsewhere(found.mi, found.nmi);
+  if (best && *best == found.best &&
+      found.mi[*best] >= parameters_.progress.relocalize_nmi * key_information_[*best])
     return found;
   return std::nullopt;
 }

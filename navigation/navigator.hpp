@@ -157,6 +157,10 @@ class Navigator {
   bool relocalization_wanted(bool confident);
   // The initial localization of this frame if it confirms that the robot is elsewhere.
   std::optional<InitialLocalization> relocalization();
+  // The key image elsewhere along the memory that these MI values say the robot is at, if any
+  // (see ProgressParameters::relocalize_check_m).
+  [[nodiscard]] std::optional<std::size_t> match_elsewhere(const std::vector<double>& mi,
+                                                           const std::vector<double>& nmi) const;
   // Whether key image k is one the robot may be at by the estimate (see near_estimate()).
   [[nodiscard]] bool near_estimate(std::size_t k) const;
   // Coarse registration of the current image to I_N and I_NN, written into the command.
