@@ -101,7 +101,6 @@ class RepeatFaults {
   std::vector<char> held_for_;       // per fault: held_ was taken for it
   int slip_[2] = {-1, -1};           // per wheel (left, right): the slip region it is in
   double torque_[2] = {1.0, 1.0};    // per wheel: the torque fraction set
-  bool kidnapped_ = false;           // a kidnap happened: later frames are affected
 };
 
 }  // namespace minav::engine
